@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.22)
+project(covis VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(CovisCompilerOptions)
+
+# Real test data lives outside the repository (DEVELOPERS.md); tests read it through this path.
+set(COVIS_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Folder with the real test data (oxford-graf, kitti07-mini, pcl, ...); the environment variable COVIS_DATA_DIR overrides it at run time")
+
+option(COVIS_BUILD_TESTS "Build the test suite" ON)
+option(COVIS_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
+
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs features2d calib3d videoio)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(verilator REQUIRED HINTS $ENV{VERILATOR_ROOT} /usr/share/verilator)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+find_package(Threads REQUIRED)
+
+# Generated sources (register headers, register blocks) land here.
+set(COVIS_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
+file(MAKE_DIRECTORY ${COVIS_GENERATED_DIR})
+
+if(COVIS_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+
+add_subdirectory(hw)
+add_subdirectory(hls)
+add_subdirectory(sw)
+add_subdirectory(sim)
+add_subdirectory(drivers)
+add_subdirectory(sw/cli)
+if(COVIS_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,51 @@
+// covis: one executable, one subcommand per task (`covis help` lists them).
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "sw/cli/command.h"
+#include "sw/core/error.h"
+
+namespace covis::cli {
+
+std::map<std::string, Command>& Commands() {
+  static std::map<std::string, Command> commands;
+  return commands;
+}
+
+namespace {
+
+int PrintHelp(std::ostream& out) {
+  out << "usage: covis <command> [options]\n\ncommands:\n";
+  for (const auto& [name, command] : Commands()) out << "  " << name << std::string(12 - std::min<size_t>(name.size(), 11), ' ') << command.summary << "\n";
+  out << "\n`covis <command> --help` describes a command's options.\n";
+  return 0;
+}
+
+}  // namespace
+}  // namespace covis::cli
+
+int main(int argc, char** argv) {
+  using namespace covis::cli;
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "help" || args[0] == "--help" || args[0] == "-h") {
+    PrintHelp(args.empty() ? std::cerr : std::cout);
+    return args.empty() ? 2 : 0;
+  }
+  auto it = Commands().find(args[0]);
+  if (it == Commands().end()) {
+    std::cerr << "covis: unknown command '" << args[0] << "'\n";
+    PrintHelp(std::cerr);
+    return 2;
+  }
+  try {
+    return it->second.run(std::vector<std::string>(args.begin() + 1, args.end()));
+  } catch (const covis::InputError& e) {
+    std::cerr << "covis " << args[0] << ": error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "covis " << args[0] << ": failed: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,28 @@
+# Test labels (ctest -L): unit = fast checks, cosim = golden == HLS C-sim == RTL on real data,
+# slow = long suites left out of the default run.
+#
+# covis_add_gtest(<name> SOURCES <files...> LIBS <libs...> LABELS <labels...> [TIMEOUT s])
+function(covis_add_gtest name)
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} covis_test_support GTest::gtest GTest::gmock GTest::gtest_main)
+  covis_target_defaults(${name})
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 600)
+  endif()
+  gtest_discover_tests(${name}
+    DISCOVERY_MODE PRE_TEST
+    PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
+               SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]"
+               ENVIRONMENT "COVIS_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endfunction()
+
+add_library(covis_test_support STATIC support/test_data.cc)
+target_link_libraries(covis_test_support PUBLIC covis_core GTest::gtest)
+covis_target_defaults(covis_test_support)
+
+add_subdirectory(unit)
+add_subdirectory(cosim)
+if(COVIS_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,1 @@
+# Cosimulation suites (golden == HLS C-sim == RTL) are added by the kernels' folders.

@@ -1,0 +1,34 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+
+namespace covis::test {
+
+// A real image of ../shared/data (or $COVIS_DATA_DIR) by a short name.
+struct NamedImage {
+  std::string name;                // e.g. "graf1", "kitti07/000042", "rgbd/1"
+  std::filesystem::path path;
+};
+
+// Every grey-convertible 8-bit image of the real data set the issues list for the kernels: graf1–6, box,
+// box_in_scene, the 160 KITTI frames and the RGB-D pair's colour frames. Empty when the data is missing.
+std::vector<NamedImage> AllRealImages();
+
+// A subset: the first `count` KITTI frames, evenly spaced over the sequence.
+std::vector<NamedImage> KittiFrames(int count);
+
+// The grey image, or an empty Mat when it cannot be read (callers skip then).
+cv::Mat LoadGrayOrEmpty(const std::filesystem::path& path);
+
+}  // namespace covis::test
+
+// Skips the current test with a message when the real data is not there (never a silent pass).
+#define COVIS_REQUIRE_DATA(images)                                                          \
+  do {                                                                                      \
+    if ((images).empty()) GTEST_SKIP() << "real data not found under " << covis::DataDir(); \
+  } while (0)

@@ -11,6 +11,7 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(CovisCompilerOptions)
+include(CovisModules)
 
 # Real test data lives outside the repository (DEVELOPERS.md); tests read it through this path.
 set(COVIS_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH
@@ -35,12 +36,13 @@ if(COVIS_BUILD_TESTS)
   include(GoogleTest)
 endif()
 
+# The covis executable comes first so that every module can add its subcommand to it.
+add_subdirectory(sw/cli)
 add_subdirectory(hw)
 add_subdirectory(hls)
 add_subdirectory(sw)
-add_subdirectory(sim)
 add_subdirectory(drivers)
-add_subdirectory(sw/cli)
+add_subdirectory(sim)
 if(COVIS_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

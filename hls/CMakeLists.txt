@@ -1,1 +1,2 @@
-# hls: see the subfolders.
+# HLS C++ kernels, built natively as C-simulation.
+covis_add_module_dirs(common fast orb match)

@@ -1,1 +1,2 @@
-# sim: see the subfolders.
+# The Verilator twin: harnesses that drive the RTL through its AXI ports.
+covis_add_module_dirs(common fast orb match pl)

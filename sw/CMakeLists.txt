@@ -1,3 +1,2 @@
 # The ARM-side vision library: one folder per concept (COLMAP style), one static library per folder.
-add_subdirectory(core)
-add_subdirectory(fast)
+covis_add_module_dirs(core fast orb match features geometry sfm rgbd recognize eval synth pipeline)

@@ -6,3 +6,6 @@ function(covis_add_benchmark name)
   target_link_libraries(${name} PRIVATE ${B_LIBS} covis_test_support benchmark::benchmark)
   covis_target_defaults(${name})
 endfunction()
+
+# Each module registers its benchmarks in tests/bench/<module>.cmake.
+covis_include_module_files()

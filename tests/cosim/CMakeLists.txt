@@ -1,1 +1,2 @@
-# Cosimulation suites (golden == HLS C-sim == RTL) are added by the kernels' folders.
+# Cosimulation suites (golden == HLS C-sim == RTL); each kernel registers its own in tests/cosim/<kernel>.cmake.
+covis_include_module_files()

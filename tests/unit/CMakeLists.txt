@@ -1,1 +1,2 @@
-covis_add_gtest(fast9_test SOURCES fast9_test.cc LIBS covis_fast LABELS unit)
+# Each module registers its unit tests in tests/unit/<module>.cmake.
+covis_include_module_files()

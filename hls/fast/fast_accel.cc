@@ -1,0 +1,199 @@
+#include "hls/fast/fast_accel.h"
+
+#include "hls/fast/fast_window.h"
+
+// Theory of operation (docs/kernels/fast.md has the full story).
+//
+// The kernel is one II=1 loop over the raster plus a flush of width + 1 cycles. It is a linear-raster delay
+// design: every structure advances by exactly one pixel per cycle, with line wrap ignored, so that "one line
+// earlier" is always "width cycles earlier" and a single column counter addresses every line buffer.
+//
+//   cycle t, pixel (x, y) of the raster     -> 7x7 window whose bottom-right pixel is (x, y)
+//   FAST score of centre (x-3, y-3)          (forced to 0 unless 3 <= x-3 and 3 <= y-3 <= height-4: this also
+//                                             zeroes the windows that straddle a line wrap)
+//   3x3 score window whose centre is the score produced width + 1 cycles earlier, i.e. image centre t - 4w - 4
+//
+// The last possible corner, (w-4, h-4), is decided at cycle (h+1)*w, hence the flush. Stale line-buffer
+// contents from an earlier frame never reach an output: windows touching them belong to centres with y < 6
+// (score forced to 0), and a valid NMS centre's neighbours were all scored in this frame.
+//
+// For width < 7 or height < 7 no centre is valid, so nothing is emitted; the kernel still consumes the frame.
+
+namespace {
+
+using Pixel = ap_uint<8>;
+using Score = ap_uint<8>;
+using Diff = ap_int<10>;  // ring - centre, -255..255
+
+constexpr int kRingDx[16] = {0, 1, 2, 3, 3, 3, 2, 1, 0, -1, -2, -3, -3, -3, -2, -1};
+constexpr int kRingDy[16] = {3, 3, 2, 1, 0, -1, -2, -3, -3, -3, -2, -1, 0, 1, 2, 3};
+
+inline Diff Min(Diff a, Diff b) { return a < b ? a : b; }
+inline Diff Max(Diff a, Diff b) { return a > b ? a : b; }
+
+// max over the 16 circular arcs of 9 ring entries of the arc's minimum. The minima are built as a doubling
+// tree (2, 4, 8, then 9) so the logic depth is 4 comparators + a 16-input max instead of 8 chained ones.
+Diff MaxArcMin(const Diff d[16]) {
+#pragma HLS INLINE
+  Diff m2[16], m4[16], m8[16];
+#pragma HLS ARRAY_PARTITION variable = m2 complete
+#pragma HLS ARRAY_PARTITION variable = m4 complete
+#pragma HLS ARRAY_PARTITION variable = m8 complete
+  for (int k = 0; k < 16; ++k) {
+#pragma HLS UNROLL
+    m2[k] = Min(d[k], d[(k + 1) & 15]);
+  }
+  for (int k = 0; k < 16; ++k) {
+#pragma HLS UNROLL
+    m4[k] = Min(m2[k], m2[(k + 2) & 15]);
+  }
+  for (int k = 0; k < 16; ++k) {
+#pragma HLS UNROLL
+    m8[k] = Min(m4[k], m4[(k + 4) & 15]);
+  }
+  Diff best = Min(m8[0], d[8]);
+  for (int k = 1; k < 16; ++k) {
+#pragma HLS UNROLL
+    best = Max(best, Min(m8[k], d[(k + 8) & 15]));
+  }
+  return best;
+}
+
+// FAST-9 score of the window centre: the largest threshold at which it is still a corner, or 0 if it is not a
+// corner at `threshold` (NMS treats non-corners as score 0, exactly like cv::FAST).
+Score CentreScore(const Window<Pixel, 7>& win, ap_uint<8> threshold) {
+#pragma HLS INLINE
+  const int v = win.px[3][3].to_int();
+  Diff brighter[16], darker[16];
+#pragma HLS ARRAY_PARTITION variable = brighter complete
+#pragma HLS ARRAY_PARTITION variable = darker complete
+  for (int k = 0; k < 16; ++k) {
+#pragma HLS UNROLL
+    const int p = win.px[3 + kRingDy[k]][3 + kRingDx[k]].to_int();
+    brighter[k] = p - v;
+    darker[k] = v - p;
+  }
+  const Diff strongest = Max(MaxArcMin(brighter), MaxArcMin(darker));
+  if (strongest <= Diff(threshold.to_int())) return 0;
+  return Score(strongest.to_int() - 1);
+}
+
+// Strict 3x3 maximum of the centre of the score window.
+bool IsStrictMax(const Window<Score, 3>& sw) {
+#pragma HLS INLINE
+  const unsigned c = sw.px[1][1].to_uint();
+  bool keep = c != 0;
+  for (int r = 0; r < 3; ++r) {
+#pragma HLS UNROLL
+    for (int k = 0; k < 3; ++k) {
+#pragma HLS UNROLL
+      if ((r != 1 || k != 1) && sw.px[r][k].to_uint() >= c) keep = false;
+    }
+  }
+  return keep;
+}
+
+void WriteRecord(hls::stream<FastCornerBeat>& out, ap_uint<32> data, bool last) {
+#pragma HLS INLINE
+  FastCornerBeat beat;
+  beat.data = data;
+  beat.user = 0;
+  beat.last = last ? 1 : 0;
+  out.write(beat);
+}
+
+}  // namespace
+
+void fast_accel(hls::stream<FastPixelBeat>& src, hls::stream<FastCornerBeat>& corners, ap_uint<32> width,
+                ap_uint<32> height, ap_uint<32> threshold, ap_uint<32>& corner_count, ap_uint<32>& status) {
+#pragma HLS INTERFACE mode = axis port = src
+#pragma HLS INTERFACE mode = axis port = corners
+#pragma HLS INTERFACE mode = s_axilite port = width bundle = control
+#pragma HLS INTERFACE mode = s_axilite port = height bundle = control
+#pragma HLS INTERFACE mode = s_axilite port = threshold bundle = control
+#pragma HLS INTERFACE mode = s_axilite port = corner_count bundle = control
+#pragma HLS INTERFACE mode = s_axilite port = status bundle = control
+#pragma HLS INTERFACE mode = s_axilite port = return bundle = control
+
+  unsigned param_status = 0;
+  if (width == 0 || width > kFastMaxWidth) param_status |= kFastStatusBadWidth;
+  if (height == 0 || height > kFastMaxHeight) param_status |= kFastStatusBadHeight;
+  if (threshold > 255) param_status |= kFastStatusBadThreshold;
+  if (param_status != 0) {
+    WriteRecord(corners, kFastTerminatorRecord, true);
+    corner_count = 0;
+    status = param_status;
+    return;
+  }
+
+  const unsigned w = width.to_uint();
+  const unsigned h = height.to_uint();
+  const ap_uint<8> t8 = threshold.to_uint();
+  const unsigned pixels = w * h;
+  const unsigned total = pixels + w + 1;  // raster + flush up to the decision for the last centre
+  const unsigned nms_start = 4 * w + 4;   // first cycle whose NMS centre is a pixel of this frame
+
+  LineBuffer<Pixel, 6, kFastMaxWidth> pixel_lines;
+#pragma HLS ARRAY_PARTITION variable = pixel_lines.line complete dim = 1
+#pragma HLS BIND_STORAGE variable = pixel_lines.line type = ram_s2p impl = bram
+#pragma HLS DEPENDENCE variable = pixel_lines.line inter false
+  LineBuffer<Score, 2, kFastMaxWidth> score_lines;
+#pragma HLS ARRAY_PARTITION variable = score_lines.line complete dim = 1
+#pragma HLS BIND_STORAGE variable = score_lines.line type = ram_s2p impl = bram
+#pragma HLS DEPENDENCE variable = score_lines.line inter false
+  Window<Pixel, 7> win;
+#pragma HLS ARRAY_PARTITION variable = win.px complete dim = 0
+  Window<Score, 3> score_win;
+#pragma HLS ARRAY_PARTITION variable = score_win.px complete dim = 0
+
+  unsigned x = 0;  // raster position of the pixel entering this cycle (keeps counting through the flush)
+  unsigned y = 0;
+  unsigned count = 0;
+  bool framing_error = false;
+
+  for (unsigned t = 0; t < total; ++t) {
+#pragma HLS PIPELINE II = 1
+#pragma HLS LOOP_TRIPCOUNT min = 50 max = 8392705 avg = 307841
+    Pixel pixel = 0;
+    if (t < pixels) {
+      const FastPixelBeat beat = src.read();
+      pixel = beat.data;
+      const bool want_user = t == 0;
+      const bool want_last = x == w - 1;
+      if ((beat.user != 0) != want_user || (beat.last != 0) != want_last) framing_error = true;
+    }
+
+    Pixel col[7];
+#pragma HLS ARRAY_PARTITION variable = col complete
+    pixel_lines.ShiftColumn(x, pixel, col);
+    win.ShiftIn(col);
+
+    // Centre (x-3, y-3) lies in the scanned region [3, w-4] x [3, h-4] exactly when x >= 6, y >= 6, y < h.
+    const bool scored = x >= 6 && y >= 6 && y < h;
+    const Score score = scored ? CentreScore(win, t8) : Score(0);
+
+    Score score_col[3];
+#pragma HLS ARRAY_PARTITION variable = score_col complete
+    score_lines.ShiftColumn(x, score, score_col);
+    score_win.ShiftIn(score_col);
+
+    if (t >= nms_start && IsStrictMax(score_win)) {
+      // NMS centre = raster position t - 4w - 4 = (x - 4, y - 4), one line up when that wraps.
+      const unsigned cx = x >= 4 ? x - 4 : x + w - 4;
+      const unsigned cy = x >= 4 ? y - 4 : y - 5;
+      WriteRecord(corners, FastPackCorner(cx, cy, score_win.px[1][1].to_uint()), false);
+      ++count;
+    }
+
+    if (x == w - 1) {
+      x = 0;
+      ++y;
+    } else {
+      ++x;
+    }
+  }
+
+  WriteRecord(corners, kFastTerminatorRecord, true);
+  corner_count = count;
+  status = framing_error ? kFastStatusFraming : 0u;
+}

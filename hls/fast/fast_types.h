@@ -1,0 +1,56 @@
+#pragma once
+// Compile-time limits, stream beat types, record layout and status bits of the FAST accelerator. Shared by the
+// kernel (fast_accel.cc), its host wrapper (fast_csim.cc), the RTL twin's harness and the driver, so that all of
+// them agree on one layout.
+
+#include "hls/common/hls_compat.h"
+
+#ifndef COVIS_FAST_MAX_WIDTH
+#define COVIS_FAST_MAX_WIDTH 2048
+#endif
+
+// Widest line the line buffers hold; a -DCOVIS_FAST_MAX_WIDTH=1024 build halves the line-buffer memory.
+constexpr unsigned kFastMaxWidth = COVIS_FAST_MAX_WIDTH;
+// Coordinates travel in 12-bit fields, and 4095 is reserved for the terminator record.
+constexpr unsigned kFastMaxHeight = 4095;
+static_assert(kFastMaxWidth >= 7 && kFastMaxWidth <= 4095, "FAST max width must fit the 12-bit x field");
+
+// Input: one 8-bit grey pixel per beat, raster order. TUSER = 1 on the first pixel of the frame only,
+// TLAST = 1 on the last pixel of every line.
+using FastPixelBeat = ap_axiu<8, 1, 0, 0>;
+
+// Output: one corner per beat, record layout x[11:0], y[23:12], score[31:24], in raster order; the stream ends
+// with exactly one terminator record carrying TLAST = 1 (so an AXI DMA S2MM transfer completes even without
+// corners). Kept corners always have score >= 1 (a score-0 corner can never be a strict 3x3 maximum), so the
+// terminator (score 0) is unambiguous.
+using FastCornerBeat = ap_axiu<32, 1, 0, 0>;
+
+constexpr unsigned kFastTerminatorRecord = 0x00FFFFFFu;  // x = y = 4095, score 0
+
+// Bits of the status output.
+constexpr unsigned kFastStatusBadWidth = 1u << 0;      // width == 0 or width > kFastMaxWidth
+constexpr unsigned kFastStatusBadHeight = 1u << 1;     // height == 0 or height > kFastMaxHeight
+constexpr unsigned kFastStatusBadThreshold = 1u << 2;  // threshold > 255
+constexpr unsigned kFastStatusFraming = 1u << 3;       // TUSER/TLAST not where the raster says; frame still consumed
+
+constexpr unsigned kFastStatusParamMask = kFastStatusBadWidth | kFastStatusBadHeight | kFastStatusBadThreshold;
+
+inline ap_uint<32> FastPackCorner(unsigned x, unsigned y, unsigned score) {
+  ap_uint<32> r = 0;
+  r.set_range(11, 0, x);
+  r.set_range(23, 12, y);
+  r.set_range(31, 24, score);
+  return r;
+}
+
+struct FastRecord {
+  unsigned x;
+  unsigned y;
+  unsigned score;
+};
+
+inline FastRecord FastUnpackCorner(unsigned record) {
+  return FastRecord{record & 0xFFFu, (record >> 12) & 0xFFFu, (record >> 24) & 0xFFu};
+}
+
+inline bool FastIsTerminator(unsigned record) { return record == kFastTerminatorRecord; }

@@ -1,0 +1,246 @@
+// Cloud loading through PCL's PCD / PLY readers, read field by field so that float or double coordinates and
+// organised clouds with NaN holes all load the same way.
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <sstream>
+
+#include <pcl/PCLPointCloud2.h>
+#include <pcl/console/print.h>
+#include <pcl/io/pcd_io.h>
+#include <pcl/io/ply_io.h>
+
+#include "sw/core/error.h"
+#include "sw/recognize/cloud.h"
+
+namespace covis {
+namespace {
+
+std::string Lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+const pcl::PCLPointField* FindField(const pcl::PCLPointCloud2& blob, const std::string& name) {
+  for (const auto& f : blob.fields)
+    if (f.name == name) return &f;
+  return nullptr;
+}
+
+std::optional<double> ReadScalar(const std::uint8_t* p, std::uint8_t datatype) {
+  switch (datatype) {
+    case pcl::PCLPointField::FLOAT32: { float v; std::memcpy(&v, p, 4); return v; }
+    case pcl::PCLPointField::FLOAT64: { double v; std::memcpy(&v, p, 8); return v; }
+    case pcl::PCLPointField::INT8: { std::int8_t v; std::memcpy(&v, p, 1); return v; }
+    case pcl::PCLPointField::UINT8: return static_cast<double>(*p);
+    case pcl::PCLPointField::INT16: { std::int16_t v; std::memcpy(&v, p, 2); return v; }
+    case pcl::PCLPointField::UINT16: { std::uint16_t v; std::memcpy(&v, p, 2); return v; }
+    case pcl::PCLPointField::INT32: { std::int32_t v; std::memcpy(&v, p, 4); return v; }
+    case pcl::PCLPointField::UINT32: { std::uint32_t v; std::memcpy(&v, p, 4); return v; }
+    default: return std::nullopt;
+  }
+}
+
+std::size_t DatatypeSize(std::uint8_t datatype) {
+  switch (datatype) {
+    case pcl::PCLPointField::INT8: case pcl::PCLPointField::UINT8: return 1;
+    case pcl::PCLPointField::INT16: case pcl::PCLPointField::UINT16: return 2;
+    case pcl::PCLPointField::INT32: case pcl::PCLPointField::UINT32: case pcl::PCLPointField::FLOAT32: return 4;
+    case pcl::PCLPointField::FLOAT64: return 8;
+    default: return 0;
+  }
+}
+
+// PCL's readers report problems through its console; the pipeline reports them as InputError instead, so they are
+// kept quiet while a file is parsed.
+class QuietPcl {
+ public:
+  QuietPcl() : saved_(pcl::console::getVerbosityLevel()) { pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS); }
+  ~QuietPcl() { pcl::console::setVerbosityLevel(saved_); }
+  QuietPcl(const QuietPcl&) = delete;
+  QuietPcl& operator=(const QuietPcl&) = delete;
+
+ private:
+  pcl::console::VERBOSITY_LEVEL saved_;
+};
+
+// PCL 1.13's PCDReader dereferences header fields it never found (it crashes on a file that is not a PCD), so the
+// header is validated here first: every field list of one length, WIDTH x HEIGHT = POINTS, a known DATA kind, and for
+// binary data enough bytes behind the header.
+void CheckPcdHeader(const std::filesystem::path& path) {
+  const std::string name = path.string();
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("point cloud '" + name + "' cannot be opened");
+  std::map<std::string, std::vector<std::string>> keys;
+  std::string line, data_kind;
+  std::size_t header_bytes = 0;
+  for (int lines = 0; lines < 64 && std::getline(in, line); ++lines) {
+    header_bytes += line.size() + 1;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream words(line);
+    std::string key, word;
+    words >> key;
+    std::vector<std::string> values;
+    while (words >> word) values.push_back(word);
+    if (key == "DATA") {
+      data_kind = values.empty() ? "" : values[0];
+      break;
+    }
+    keys[key] = values;
+  }
+  auto fail = [&](const std::string& why) { throw InputError("point cloud '" + name + "' is not a valid PCD file: " + why); };
+  if (data_kind.empty()) fail("no DATA line in the header");
+  if (data_kind != "ascii" && data_kind != "binary" && data_kind != "binary_compressed") fail("unknown DATA '" + data_kind + "'");
+  for (const char* k : {"FIELDS", "SIZE", "TYPE", "WIDTH", "HEIGHT", "POINTS"})
+    if (keys[k].empty()) fail(std::string("no ") + k + " line");
+  const std::size_t nfields = keys["FIELDS"].size();
+  if (keys["SIZE"].size() != nfields || keys["TYPE"].size() != nfields ||
+      (!keys["COUNT"].empty() && keys["COUNT"].size() != nfields))
+    fail("FIELDS, SIZE, TYPE and COUNT list different numbers of entries");
+  auto number = [&](const std::string& key, std::size_t i) -> unsigned long long {
+    const std::string& w = keys[key][i];
+    if (w.empty() || w.find_first_not_of("0123456789") != std::string::npos) fail(key + " '" + w + "' is not a count");
+    if (w.size() > 12) fail(key + " '" + w + "' is implausibly large");
+    return std::stoull(w);
+  };
+  std::size_t point_bytes = 0;
+  for (std::size_t i = 0; i < nfields; ++i) {
+    const auto size = number("SIZE", i);
+    const auto count = keys["COUNT"].empty() ? 1ull : number("COUNT", i);
+    if (size != 1 && size != 2 && size != 4 && size != 8) fail("SIZE " + std::to_string(size) + " is not 1, 2, 4 or 8");
+    point_bytes += size * count;
+  }
+  const auto width = number("WIDTH", 0), height = number("HEIGHT", 0), points = number("POINTS", 0);
+  if (width * height != points) fail("WIDTH x HEIGHT != POINTS");
+  std::error_code ec;
+  const auto file_bytes = std::filesystem::file_size(path, ec);
+  if (data_kind == "binary" && file_bytes < header_bytes + points * point_bytes)
+    fail("truncated: " + std::to_string(file_bytes - std::min<std::uintmax_t>(file_bytes, header_bytes)) + " data bytes for " +
+         std::to_string(points) + " points of " + std::to_string(point_bytes) + " bytes");
+  if (data_kind == "binary_compressed") {
+    std::uint32_t sizes[2] = {0, 0};
+    if (points > 0 && !in.read(reinterpret_cast<char*>(sizes), sizeof(sizes))) fail("truncated compressed data");
+    if (points > 0 && (sizes[0] > file_bytes - header_bytes - 8 || sizes[1] != points * point_bytes))
+      fail("compressed block sizes do not match the file (truncated or corrupt)");
+  }
+}
+
+Cloud FromBlob(const pcl::PCLPointCloud2& blob, const std::string& name) {
+  const std::size_t n = static_cast<std::size_t>(blob.width) * blob.height;
+  if (n == 0) throw InputError("point cloud '" + name + "' has no points");
+  const pcl::PCLPointField* axes[3] = {FindField(blob, "x"), FindField(blob, "y"), FindField(blob, "z")};
+  for (int a = 0; a < 3; ++a) {
+    if (axes[a] == nullptr) throw InputError("point cloud '" + name + "' has no '" + "xyz"[a] + "' field");
+    if (DatatypeSize(axes[a]->datatype) == 0 || axes[a]->offset + DatatypeSize(axes[a]->datatype) > blob.point_step)
+      throw InputError("point cloud '" + name + "' has a malformed '" + "xyz"[a] + "' field");
+  }
+  if (blob.row_step < static_cast<std::size_t>(blob.width) * blob.point_step ||
+      blob.data.size() < static_cast<std::size_t>(blob.row_step) * blob.height)
+    throw InputError("point cloud '" + name + "' is truncated: " + std::to_string(blob.data.size()) + " bytes for " +
+                     std::to_string(n) + " points of " + std::to_string(blob.point_step) + " bytes");
+  // Packed colour: PCD "rgb" (float bits) / "rgba" (uint32), and PCL's PLY reader packs red/green/blue the same way.
+  const pcl::PCLPointField* rgb = FindField(blob, "rgba");
+  if (rgb == nullptr) rgb = FindField(blob, "rgb");
+  if (rgb != nullptr && (DatatypeSize(rgb->datatype) != 4 || rgb->offset + 4 > blob.point_step)) rgb = nullptr;
+
+  Cloud cloud;
+  cloud.source_width = static_cast<int>(blob.width);
+  cloud.source_height = static_cast<int>(blob.height);
+  cloud.source_points = n;
+  cloud.points.reserve(n);
+  if (rgb != nullptr) cloud.colors.reserve(n);
+  for (std::uint32_t r = 0; r < blob.height; ++r) {
+    for (std::uint32_t c = 0; c < blob.width; ++c) {
+      const std::uint8_t* p = blob.data.data() + static_cast<std::size_t>(r) * blob.row_step +
+                              static_cast<std::size_t>(c) * blob.point_step;
+      Eigen::Vector3f xyz;
+      for (int a = 0; a < 3; ++a) xyz[a] = static_cast<float>(*ReadScalar(p + axes[a]->offset, axes[a]->datatype));
+      if (!xyz.allFinite()) continue;
+      cloud.points.push_back(xyz);
+      if (rgb != nullptr) {
+        std::uint32_t packed;
+        std::memcpy(&packed, p + rgb->offset, 4);
+        cloud.colors.push_back({static_cast<std::uint8_t>(packed >> 16), static_cast<std::uint8_t>(packed >> 8),
+                                static_cast<std::uint8_t>(packed)});
+      }
+    }
+  }
+  if (cloud.points.empty())
+    throw InputError("point cloud '" + name + "' has no finite point (all " + std::to_string(n) + " are NaN/Inf)");
+  return cloud;
+}
+
+}  // namespace
+
+Cloud LoadCloud(const std::filesystem::path& path) {
+  const std::string name = path.string();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw InputError("point cloud '" + name + "' does not exist or is not a file");
+  if (std::filesystem::file_size(path, ec) == 0) throw InputError("point cloud '" + name + "' is an empty file");
+  const std::string ext = Lower(path.extension().string());
+  pcl::PCLPointCloud2 blob;
+  int status = -1;
+  {
+    QuietPcl quiet;
+    Eigen::Vector4f origin;
+    Eigen::Quaternionf orientation;
+    try {
+      if (ext == ".pcd") {
+        CheckPcdHeader(path);
+        pcl::PCDReader reader;
+        int version = 0;
+        status = reader.read(name, blob, origin, orientation, version);
+      } else if (ext == ".ply") {
+        pcl::PLYReader reader;
+        int version = 0;
+        status = reader.read(name, blob, origin, orientation, version);
+      } else {
+        throw InputError("point cloud '" + name + "': unknown extension '" + ext + "' (expected .pcd or .ply)");
+      }
+    } catch (const InputError&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw InputError("point cloud '" + name + "' could not be parsed: " + e.what());
+    }
+  }
+  if (status < 0) throw InputError("point cloud '" + name + "' could not be parsed (corrupt or not a " + ext.substr(1) + " file)");
+  return FromBlob(blob, name);
+}
+
+Cloud MakeCloud(const std::vector<Eigen::Vector3f>& points, const std::string& what) {
+  Cloud cloud;
+  cloud.source_width = static_cast<int>(points.size());
+  cloud.source_height = 1;
+  cloud.source_points = points.size();
+  for (const auto& p : points)
+    if (p.allFinite()) cloud.points.push_back(p);
+  if (points.empty()) throw InputError("point cloud '" + what + "' has no points");
+  if (cloud.points.empty()) throw InputError("point cloud '" + what + "' has no finite point (all " + std::to_string(points.size()) + " are NaN/Inf)");
+  return cloud;
+}
+
+void SaveColoredPly(const std::filesystem::path& path, const std::vector<Eigen::Vector3f>& points,
+                    const std::vector<std::array<std::uint8_t, 3>>& colors) {
+  if (!colors.empty() && colors.size() != points.size())
+    throw InputError("SaveColoredPly: " + std::to_string(colors.size()) + " colours for " + std::to_string(points.size()) + " points");
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw InputError("cannot write '" + path.string() + "'");
+  out << "ply\nformat binary_little_endian 1.0\ncomment covis recognize\nelement vertex " << points.size()
+      << "\nproperty float x\nproperty float y\nproperty float z\nproperty uchar red\nproperty uchar green\n"
+         "property uchar blue\nend_header\n";
+  std::vector<char> record(15);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    std::memcpy(record.data(), points[i].data(), 12);
+    const std::array<std::uint8_t, 3> c = colors.empty() ? std::array<std::uint8_t, 3>{160, 160, 160} : colors[i];
+    std::memcpy(record.data() + 12, c.data(), 3);
+    out.write(record.data(), static_cast<std::streamsize>(record.size()));
+  }
+  if (!out) throw InputError("failed writing '" + path.string() + "'");
+}
+
+}  // namespace covis

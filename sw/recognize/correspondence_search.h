@@ -1,0 +1,47 @@
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+namespace covis {
+
+// One scene descriptor and its nearest model descriptor.
+struct DescriptorMatch {
+  int scene_row = 0;
+  int model_row = 0;
+  float squared_distance = 0;  // squared L2 distance in float descriptor units (SHOT: unit-norm vectors)
+};
+
+// The correspondence search of correspondence grouping: the nearest model descriptor of every scene descriptor.
+// Backends: "flann" (PCL's KdTreeFLANN, as PCL's tutorial), "exact" and "accel" (covis::Matcher's exact software
+// and accelerator backends).
+class CorrespondenceSearch {
+ public:
+  virtual ~CorrespondenceSearch() = default;
+  virtual std::string Name() const = 0;
+
+  // `model` and `scene`: CV_32F, same column count, finite rows only. Returns one match per scene row, in row order
+  // (a backend that cannot find a neighbour for a row leaves it out).
+  virtual std::vector<DescriptorMatch> Nearest(const cv::Mat& model, const cv::Mat& scene) = 0;
+
+  // Simulated fabric time [ms] of the last Nearest() at the accelerator's configured clock, when the backend is an
+  // accelerator twin that counts cycles; nullopt for software backends.
+  virtual std::optional<double> LastFabricMs() const { return std::nullopt; }
+  // Clock [MHz] LastFabricMs() assumes; nullopt for software backends.
+  virtual std::optional<double> FabricClockMhz() const { return std::nullopt; }
+};
+
+// PCL's KdTreeFLANN (one randomised kd-tree, exact search as PCL configures it).
+std::unique_ptr<CorrespondenceSearch> CreateFlannSearch();
+
+// Backend by name; throws InputError listing the backends this build has for an unknown or unavailable one.
+std::unique_ptr<CorrespondenceSearch> CreateCorrespondenceSearch(const std::string& backend);
+
+// Names CreateCorrespondenceSearch accepts in this build.
+std::vector<std::string> CorrespondenceSearchBackends();
+
+}  // namespace covis

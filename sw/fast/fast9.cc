@@ -5,6 +5,7 @@
 
 #include "sw/core/error.h"
 #include "sw/core/image_io.h"
+#include "sw/fast/fast9_simd.h"
 
 namespace covis {
 namespace {
@@ -55,20 +56,21 @@ std::vector<FastCorner> DetectFast9Reference(const cv::Mat& image, const FastOpt
   const int cols = image.cols;
   std::vector<FastCorner> corners;
   if (rows < 7 || cols < 7) return corners;
-  cv::Mat scores(rows, cols, CV_16S, cv::Scalar(0));
+  // -1 marks a non-corner; NMS compares against max(0, neighbour) (non-corners and the border count as 0).
+  cv::Mat scores(rows, cols, CV_16S, cv::Scalar(-1));
   for (int y = 3; y < rows - 3; ++y) {
     for (int x = 3; x < cols - 3; ++x) {
-      scores.at<int16_t>(y, x) = static_cast<int16_t>(std::max(0, Fast9Score(image, x, y, options.threshold)));
+      scores.at<int16_t>(y, x) = static_cast<int16_t>(Fast9Score(image, x, y, options.threshold));
     }
   }
   for (int y = 3; y < rows - 3; ++y) {
     for (int x = 3; x < cols - 3; ++x) {
       const int s = scores.at<int16_t>(y, x);
-      if (Fast9Score(image, x, y, options.threshold) < 0) continue;
+      if (s < 0) continue;
       bool is_max = true;
       for (int dy = -1; dy <= 1 && is_max; ++dy) {
         for (int dx = -1; dx <= 1; ++dx) {
-          if ((dx != 0 || dy != 0) && scores.at<int16_t>(y + dy, x + dx) >= s) {
+          if ((dx != 0 || dy != 0) && std::max<int>(0, scores.at<int16_t>(y + dy, x + dx)) >= s) {
             is_max = false;
             break;
           }
@@ -81,7 +83,9 @@ std::vector<FastCorner> DetectFast9Reference(const cv::Mat& image, const FastOpt
 }
 
 std::vector<FastCorner> DetectFast9(const cv::Mat& image, const FastOptions& options) {
-  return DetectFast9Reference(image, options);
+  CheckGray8(image, "FAST input");
+  options.Check();
+  return internal::DetectFast9Simd(image, options.threshold);
 }
 
 }  // namespace covis

@@ -1,5 +1,9 @@
 add_library(covis_match STATIC
+  bf_engine.cc
+  engine_registry.cc
+  knn_filters.cc
   knn_golden.cc
+  matcher.cc
   quantize.cc
 )
 target_link_libraries(covis_match PUBLIC covis_core)

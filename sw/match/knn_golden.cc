@@ -1,6 +1,8 @@
 #include "sw/match/knn_golden.h"
 
+#include <bit>
 #include <cmath>
+#include <cstring>
 #include <sstream>
 #include <string>
 
@@ -44,13 +46,14 @@ DescriptorView ViewOf(const cv::Mat& descriptors, const char* what) {
 uint32_t GoldenDistance(Metric metric, const uint8_t* a, const uint8_t* b, int dims) {
   uint32_t d = 0;
   if (metric == Metric::kHamming) {
-    for (int i = 0; i < dims; ++i) {
-      unsigned x = static_cast<unsigned>(a[i] ^ b[i]);
-      while (x) {
-        d += x & 1u;
-        x >>= 1;
-      }
+    int i = 0;
+    for (; i + 8 <= dims; i += 8) {
+      uint64_t x, y;
+      std::memcpy(&x, a + i, 8);
+      std::memcpy(&y, b + i, 8);
+      d += static_cast<uint32_t>(std::popcount(x ^ y));
     }
+    for (; i < dims; ++i) d += static_cast<uint32_t>(std::popcount(static_cast<uint8_t>(a[i] ^ b[i])));
   } else {
     for (int i = 0; i < dims; ++i) {
       const int diff = static_cast<int>(a[i]) - static_cast<int>(b[i]);

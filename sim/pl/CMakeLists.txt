@@ -1,0 +1,31 @@
+# The PL twin: Verilated PL tops (hw/top/rtl) + the PS side in C++ (GP0 master, DDR model on HP0, IRQ_F2P).
+set(_pl_rtl ${PROJECT_SOURCE_DIR}/hw/top/rtl)
+set(_pl_vargs -Wall -O3 --x-assign fast --x-initial fast)
+
+# Our C++ (full warnings).
+add_library(covis_sim_pl STATIC ddr_model.cc pl_twin.cc)
+target_link_libraries(covis_sim_pl PUBLIC covis_core covis_sim_pl_models)
+covis_target_defaults(covis_sim_pl)
+
+# The Verilated models and the per-top harness instantiations. Verilator 5.006's generated code and runtime
+# headers trip -Wunused-parameter; that one warning is waived here, for this target only.
+add_library(covis_sim_pl_models STATIC pl_loopback_twin.cc)
+target_link_libraries(covis_sim_pl_models PUBLIC covis_core)
+covis_target_defaults(covis_sim_pl_models)
+target_compile_options(covis_sim_pl_models PRIVATE -Wno-unused-parameter)
+verilate(covis_sim_pl_models
+  SOURCES ${_pl_rtl}/axil_xbar.sv ${_pl_rtl}/axis_dma.sv ${_pl_rtl}/pl_loopback_top.sv
+  TOP_MODULE pl_loopback_top PREFIX Vpl_loopback_top
+  VERILATOR_ARGS ${_pl_vargs})
+
+# The FAST top needs the FAST IP (hw/ip/fast); without it the twin has the loopback top only.
+if(COVIS_FAST_RTL_SOURCES AND EXISTS ${PROJECT_SOURCE_DIR}/hw/ip/fast/rtl/fast_accel.sv AND
+   EXISTS ${_pl_rtl}/pl_fast_top.sv)
+  target_sources(covis_sim_pl_models PRIVATE pl_fast_twin.cc)
+  target_compile_definitions(covis_sim_pl_models PUBLIC COVIS_TWIN_HAS_FAST)
+  verilate(covis_sim_pl_models
+    SOURCES ${COVIS_FAST_RTL_SOURCES} ${_pl_rtl}/axil_xbar.sv ${_pl_rtl}/axis_dma.sv ${_pl_rtl}/axis_video_framer.sv
+            ${_pl_rtl}/pl_fast_top.sv
+    TOP_MODULE pl_fast_top PREFIX Vpl_fast_top
+    VERILATOR_ARGS ${_pl_vargs})
+endif()

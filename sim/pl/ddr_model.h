@@ -1,0 +1,114 @@
+#pragma once
+// The DDR behind one Zynq HP port, as the twin's AXI slave: a byte array at a bus address with a fixed access
+// latency and a bandwidth budget. Default: 64-bit port at 8 bytes per fabric cycle (1.2 GB/s at 150 MHz), read
+// data 24 cycles after the address (a PS7 HP read round trip is of that order). It is stepped once per cycle by
+// the harness and allocates nothing per cycle.
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace covis::sim {
+
+struct DdrOptions {
+  uint64_t base_address = 0x1000'0000;  // bus address of byte 0 (Zynq DDR starts at 0x0010_0000)
+  uint64_t size_bytes = 64ull << 20;
+  int read_latency_cycles = 24;         // AR accepted -> first R beat
+  int write_latency_cycles = 12;        // WLAST accepted -> B
+  double bytes_per_cycle = 8.0;         // shared by reads and writes; one 64-bit beat costs 8
+  int max_outstanding = 8;              // bursts per direction the port accepts before stalling AR / AW
+
+  // Throws InputError naming the field.
+  void Check() const;
+};
+
+// Fault injection for tests: the memory controller stops answering, or answers an address range with SLVERR.
+struct DdrFaults {
+  bool hang_reads = false;   // no R beat is ever returned
+  bool hang_writes = false;  // no B response is ever returned
+  uint64_t slverr_begin = 0, slverr_end = 0;  // [begin, end) answers SLVERR
+};
+
+// Signals of the HP port as the PL drives them (sampled before the clock edge).
+struct AxiMasterOut {
+  uint32_t araddr = 0;
+  uint8_t arlen = 0;
+  bool arvalid = false;
+  bool rready = false;
+  uint32_t awaddr = 0;
+  uint8_t awlen = 0;
+  bool awvalid = false;
+  uint64_t wdata = 0;
+  uint8_t wstrb = 0;
+  bool wlast = false;
+  bool wvalid = false;
+  bool bready = false;
+};
+
+// Signals the DDR model drives back.
+struct AxiSlaveOut {
+  bool arready = false;
+  uint64_t rdata = 0;
+  uint8_t rresp = 0;
+  bool rlast = false;
+  bool rvalid = false;
+  bool awready = false;
+  bool wready = false;
+  uint8_t bresp = 0;
+  bool bvalid = false;
+};
+
+class DdrModel {
+ public:
+  explicit DdrModel(const DdrOptions& options);
+
+  // One clock edge: completes the handshakes visible in `in` against the current outputs, then computes the
+  // outputs for the next cycle.
+  void Step(const AxiMasterOut& in);
+  const AxiSlaveOut& out() const { return out_; }
+
+  // Drops every burst in flight (PL reset). Memory contents and faults are kept.
+  void Reset();
+
+  DdrFaults& faults() { return faults_; }
+  const DdrOptions& options() const { return options_; }
+
+  // CPU-side access (the cache sync of a DMA buffer); InputError outside the memory.
+  void Write(uint64_t address, const uint8_t* data, size_t bytes);
+  void Read(uint64_t address, uint8_t* data, size_t bytes) const;
+
+  uint64_t bytes_read() const { return bytes_read_; }
+  uint64_t bytes_written() const { return bytes_written_; }
+
+ private:
+  struct Burst {
+    uint64_t address = 0;
+    int beats_left = 0;
+    uint64_t ready_cycle = 0;
+    uint8_t resp = 0;
+  };
+  // A fixed ring so that the per-cycle path never allocates.
+  struct Ring {
+    std::vector<Burst> slots;
+    size_t head = 0, count = 0;
+    bool full() const { return count == slots.size(); }
+    Burst& front() { return slots[head]; }
+    void push(const Burst& b) { slots[(head + count++) % slots.size()] = b; }
+    void pop() { head = (head + 1) % slots.size(); --count; }
+    void clear() { head = count = 0; }
+  };
+
+  uint8_t ResponseFor(uint64_t address, int beats) const;
+
+  DdrOptions options_;
+  DdrFaults faults_;
+  std::vector<uint8_t> memory_;
+  AxiSlaveOut out_;
+  uint64_t cycle_ = 0;
+  double tokens_ = 0.0;
+  Ring reads_, writes_, responses_;
+  uint64_t bytes_read_ = 0, bytes_written_ = 0;
+};
+
+}  // namespace covis::sim

@@ -1,0 +1,16 @@
+#pragma once
+// One factory per compiled PL top (each in its own translation unit, so that each Verilated model is only
+// included once).
+
+#include <memory>
+
+#include "sim/pl/pl_twin.h"
+
+namespace covis::sim {
+
+std::unique_ptr<PlTwin> CreateLoopbackTwin(const TwinOptions& options);
+#ifdef COVIS_TWIN_HAS_FAST
+std::unique_ptr<PlTwin> CreateFastTwin(const TwinOptions& options);
+#endif
+
+}  // namespace covis::sim

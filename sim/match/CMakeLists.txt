@@ -1,0 +1,24 @@
+# The Verilator twin of match_accel: the RTL of hw/ip/match driven through its AXI4-Lite and AXI4-Stream ports.
+# The build parameters are those of the default IP (LANES 32, TRAIN_WORDS 4096, SQ_DSP 6); the twin reads them
+# back from the LANES / TRAIN_WORDS registers, so a rebuild with other values needs no code change.
+set(COVIS_MATCH_TWIN_PARAMS "-GLANES=32;-GTRAIN_WORDS=4096;-GSQ_DSP=6" CACHE STRING
+    "Verilator -G overrides for the match_accel twin")
+
+# The verilated model in a library of its own: generated code gets no -Wall -Wextra.
+add_library(covis_sim_match_rtl STATIC)
+verilate(covis_sim_match_rtl
+  SOURCES ${COVIS_MATCH_LINT_WAIVERS} ${COVIS_MATCH_RTL_SOURCES}
+  TOP_MODULE match_accel
+  PREFIX Vmatch_accel
+  VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast ${COVIS_MATCH_TWIN_PARAMS})
+
+add_library(covis_sim_match STATIC match_twin.cc)
+target_link_libraries(covis_sim_match PUBLIC covis_core covis_match_regs covis_hls_common PRIVATE covis_sim_match_rtl)
+target_include_directories(covis_sim_match PRIVATE
+  ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/covis_sim_match_rtl.dir/Vmatch_accel.dir)
+covis_target_defaults(covis_sim_match)
+
+# `covis cosim match` and the matcher's "sim" backend live in the executable (the registration must not be
+# dropped by the linker, see sw/match/engine_registry.h).
+target_sources(covis PRIVATE match_sim_registration.cc)
+target_link_libraries(covis PRIVATE covis_sim_match covis_match)

@@ -8,7 +8,7 @@ if(COVIS_BUILD_TESTS)
   set_tests_properties(hw_top_lint_loopback PROPERTIES LABELS unit)
   if(COVIS_FAST_RTL_SOURCES AND EXISTS ${_top_rtl}/pl_fast_top.sv)
     add_test(NAME hw_top_lint_fast
-             COMMAND verilator --lint-only -Wall ${COVIS_FAST_RTL_SOURCES} ${_top_rtl}/axil_xbar.sv
+             COMMAND verilator --lint-only -Wall ${CMAKE_CURRENT_SOURCE_DIR}/lint/pl_fast_top.vlt ${COVIS_FAST_RTL_SOURCES} ${_top_rtl}/axil_xbar.sv
                      ${_top_rtl}/axis_dma.sv ${_top_rtl}/axis_video_framer.sv ${_top_rtl}/pl_fast_top.sv
                      --top-module pl_fast_top)
     set_tests_properties(hw_top_lint_fast PROPERTIES LABELS unit)

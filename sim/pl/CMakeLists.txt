@@ -24,7 +24,7 @@ if(COVIS_FAST_RTL_SOURCES AND EXISTS ${PROJECT_SOURCE_DIR}/hw/ip/fast/rtl/fast_a
   target_sources(covis_sim_pl_models PRIVATE pl_fast_twin.cc)
   target_compile_definitions(covis_sim_pl_models PUBLIC COVIS_TWIN_HAS_FAST)
   verilate(covis_sim_pl_models
-    SOURCES ${COVIS_FAST_RTL_SOURCES} ${_pl_rtl}/axil_xbar.sv ${_pl_rtl}/axis_dma.sv ${_pl_rtl}/axis_video_framer.sv
+    SOURCES ${PROJECT_SOURCE_DIR}/hw/top/lint/pl_fast_top.vlt ${COVIS_FAST_RTL_SOURCES} ${_pl_rtl}/axil_xbar.sv ${_pl_rtl}/axis_dma.sv ${_pl_rtl}/axis_video_framer.sv
             ${_pl_rtl}/pl_fast_top.sv
     TOP_MODULE pl_fast_top PREFIX Vpl_fast_top
     VERILATOR_ARGS ${_pl_vargs})

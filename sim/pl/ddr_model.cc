@@ -85,8 +85,9 @@ void DdrModel::Step(const AxiMasterOut& in) {
     Burst& b = writes_.front();
     if (b.resp == kOkay) {
       uint8_t* p = &memory_[b.address - options_.base_address];
+      const uint64_t data = in.wdata ^ faults_.write_xor;
       for (int i = 0; i < 8; ++i) {
-        if (in.wstrb & (1u << i)) p[i] = static_cast<uint8_t>(in.wdata >> (8 * i));
+        if (in.wstrb & (1u << i)) p[i] = static_cast<uint8_t>(data >> (8 * i));
       }
     }
     b.address += 8;

@@ -28,6 +28,7 @@ struct DdrFaults {
   bool hang_reads = false;   // no R beat is ever returned
   bool hang_writes = false;  // no B response is ever returned
   uint64_t slverr_begin = 0, slverr_end = 0;  // [begin, end) answers SLVERR
+  uint64_t write_xor = 0;    // every written word is XORed with this (silent data corruption)
 };
 
 // Signals of the HP port as the PL drives them (sampled before the clock edge).

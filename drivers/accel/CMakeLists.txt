@@ -1,0 +1,4 @@
+# Backend selection (--accel auto|board|sim|off) shared by the accelerated APIs.
+add_library(covis_accel STATIC accel.cc)
+target_link_libraries(covis_accel PUBLIC covis_device)
+covis_target_defaults(covis_accel)

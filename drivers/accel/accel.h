@@ -1,0 +1,46 @@
+#pragma once
+// Backend selection shared by every accelerated API (FAST now, ORB and the matcher as they land):
+//   auto  - the board when its accelerator is present under /sys/class/uio, otherwise software;
+//   board - the board (DeviceError when it is absent: the caller falls back with a warning);
+//   sim   - the Verilator twin of the PL (cycle counts, fabric time);
+//   off   - software only.
+// The CLI spells it --accel auto|board|sim|off (sw/cli/accel_option.h).
+
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "drivers/device/device.h"
+#include "drivers/device/sim_platform.h"
+#include "drivers/device/uio_platform.h"
+
+namespace covis::drivers {
+
+enum class AccelBackend { kAuto, kBoard, kSim, kOff };
+
+// "auto", "board", "sim", "off"; InputError listing the choices otherwise.
+AccelBackend ParseAccelBackend(const std::string& text);
+const char* AccelBackendName(AccelBackend backend);
+
+struct AccelOptions {
+  AccelBackend backend = AccelBackend::kAuto;
+  UioOptions board;
+  SimOptions sim;
+  // Optional hardware reset of the PL (e.g. a GPIO line wired to the IPs' reset, gpio/gpio_reset.h). Called after a
+  // device fault; returns false when it could not reset. Without it the platform's own reset, then the IPs' soft
+  // resets are used.
+  std::function<bool()> reset_line;
+  std::chrono::microseconds timeout{200'000};  // per accelerator call (board: wall time; twin: fabric time)
+  bool log = true;                             // the one line saying which backend ran, and fault warnings
+
+  void Check() const;
+};
+
+// The platform `options` selects for an accelerator whose control device is named `device_name`; nullptr means
+// software. `why` receives a short reason for the log line ("no UIO device fast_accel", ...). DeviceError when
+// board was asked for explicitly and cannot be opened.
+std::unique_ptr<Platform> OpenAccelPlatform(const AccelOptions& options, const std::string& device_name,
+                                            std::string* why);
+
+}  // namespace covis::drivers

@@ -1,0 +1,170 @@
+#include "drivers/fast/fast_driver.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+
+#include "hls/fast/fast_types.h"
+#include "regs/fast_regs.h"
+#include "sw/core/error.h"
+
+namespace covis::drivers {
+
+namespace regs = covis::regs::fast;
+
+namespace {
+std::string Hex(uint64_t v) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "0x%08llx", static_cast<unsigned long long>(v));
+  return text;
+}
+
+std::string Where(const Device& d) { return d.info().name + " at " + Hex(d.info().base_address); }
+}  // namespace
+
+void FastDriverOptions::Check() const {
+  if (accel_device.empty() || dma_device.empty() || framer_device.empty()) {
+    throw InputError("FAST driver: device names must not be empty");
+  }
+  if (timeout.count() <= 0) throw InputError("FAST driver: timeout must be positive");
+  dma.Check();
+}
+
+FastDriver::FastDriver(Platform& platform, const FastDriverOptions& options) : platform_(platform), options_(options) {
+  options_.Check();
+  accel_ = platform_.Open(options_.accel_device);
+  dma_device_ = platform_.Open(options_.dma_device);
+  framer_ = platform_.Open(options_.framer_device);
+
+  const uint32_t id = accel_->Read32(regs::kId);
+  version_ = accel_->Read32(regs::kVersion);
+  if (id != regs::kIdValue) {
+    throw DeviceError(Where(*accel_) + ": ID register reads " + Hex(id) + ", expected " + Hex(regs::kIdValue) +
+                      " (FAST): wrong bitstream or wrong device-tree node");
+  }
+  if ((version_ >> 16) != regs::kVersionMajor) {
+    throw DeviceError(Where(*accel_) + ": register map version " + Hex(version_) + " has major " +
+                      std::to_string(version_ >> 16) + ", this driver speaks major " +
+                      std::to_string(regs::kVersionMajor));
+  }
+  max_width_ = accel_->Read32(regs::kMaxWidth);
+  const uint32_t framer_id = framer_->Read32(framer::kId);
+  const uint32_t framer_version = framer_->Read32(framer::kVersion);
+  if (framer_id != framer::kIdValue || (framer_version >> 16) != framer::kVersionMajor) {
+    throw DeviceError(Where(*framer_) + ": ID/VERSION " + Hex(framer_id) + "/" + Hex(framer_version) +
+                      " is not a version-1 video framer (" + Hex(framer::kIdValue) + ")");
+  }
+  dma_ = std::make_unique<AxiDma>(*dma_device_, options_.dma, platform_.dma_region());
+  dma_->Reset();
+  // The driver waits on the DMA's S2MM interrupt; the IP's done interrupt stays enabled at the IP (ISR shows it)
+  // and is acknowledged after every run.
+  accel_->Write32(regs::kGie, 1);
+  accel_->Write32(regs::kIer, regs::kIrqDone);
+}
+
+void FastDriver::SoftReset() {
+  dma_->Reset();
+  accel_->Write32(regs::kIsr, accel_->Read32(regs::kIsr));
+  accel_->EnableInterrupt();
+}
+
+std::vector<FastCorner> FastDriver::Detect(const cv::Mat& image, const FastOptions& options) {
+  if (image.empty() || image.type() != CV_8UC1) {
+    throw InputError("FAST accelerator needs a non-empty 8-bit single-channel image");
+  }
+  options.Check();
+  const auto width = static_cast<uint32_t>(image.cols);
+  const auto height = static_cast<uint32_t>(image.rows);
+  if (width > max_width_ || height > regs::kMaxHeight) {
+    throw DeviceError(Where(*accel_) + ": image " + std::to_string(width) + "x" + std::to_string(height) +
+                      " exceeds the IP's limits (MAX_WIDTH " + std::to_string(max_width_) + ", max height " +
+                      std::to_string(regs::kMaxHeight) + ")");
+  }
+  const size_t pixels = static_cast<size_t>(width) * height;
+  // With 3x3 suppression no two corners touch, so at most one pixel in four is kept; +1 for the terminator.
+  const size_t max_records = (static_cast<size_t>(width) + 1) / 2 * ((height + 1) / 2) + 1;
+  const size_t record_bytes = ((max_records * 4 + 7) / 8) * 8;
+
+  auto pixels_buffer = platform_.Allocate(pixels, 64);
+  auto records_buffer = platform_.Allocate(record_bytes, 64);
+  // Every limit is checked before the first register write.
+  dma_->CheckTransfer(*pixels_buffer, pixels, "FAST pixel");
+  dma_->CheckTransfer(*records_buffer, record_bytes, "FAST record");
+
+  for (uint32_t y = 0; y < height; ++y) std::memcpy(pixels_buffer->data() + y * width, image.ptr<uint8_t>(y), width);
+  pixels_buffer->SyncForDevice();
+
+  const auto counters_before = platform_.Counters();
+  const auto wall_before = std::chrono::steady_clock::now();
+
+  framer_->Write32(framer::kLineBeats, width);
+  accel_->Write32(regs::kWidth, width);
+  accel_->Write32(regs::kHeight, height);
+  accel_->Write32(regs::kThreshold, static_cast<uint32_t>(options.threshold));
+  dma_->StartS2mm(*records_buffer, record_bytes);
+  accel_->Write32(regs::kCtrl, regs::kCtrlStart);
+  dma_->StartMm2s(*pixels_buffer, pixels);
+  const size_t received = dma_->WaitS2mm(options_.timeout);
+
+  // The records are in memory; the IP signals done right after its last beat.
+  if (!accel_->WaitInterrupt(options_.timeout)) {
+    throw DeviceError(Where(*accel_) + ": records arrived but the IP did not signal done (CTRL " +
+                      Hex(accel_->Read32(regs::kCtrl)) + ")");
+  }
+  const uint32_t isr = accel_->Read32(regs::kIsr);
+  accel_->Write32(regs::kIsr, isr);  // toggle-on-write: clears what was set
+  accel_->EnableInterrupt();
+  const uint32_t status = accel_->Read32(regs::kStatus);
+  const uint32_t count = accel_->Read32(regs::kCornerCount);
+  if (status != 0) {
+    throw DeviceError(Where(*accel_) + ": status register " + Hex(status) +
+                      ((status & regs::kStatusFraming) ? " (framing: TUSER/TLAST misplaced)" : "") +
+                      ((status & regs::kStatusBadWidth) ? " (bad width)" : "") +
+                      ((status & regs::kStatusBadHeight) ? " (bad height)" : "") +
+                      ((status & regs::kStatusBadThreshold) ? " (bad threshold)" : ""));
+  }
+
+  records_buffer->SyncForCpu();
+  if (received != (static_cast<size_t>(count) + 1) * 4) {
+    throw DeviceError(Where(*accel_) + ": DMA wrote " + std::to_string(received) + " bytes to " +
+                      Hex(records_buffer->bus_address()) + " but the IP reports " + std::to_string(count) +
+                      " corners (+1 terminator record of 4 bytes)");
+  }
+  std::vector<FastCorner> corners;
+  corners.reserve(count);
+  const uint8_t* p = records_buffer->data();
+  for (uint32_t i = 0; i <= count; ++i) {
+    uint32_t record;
+    std::memcpy(&record, p + 4 * i, 4);
+    const uint64_t address = records_buffer->bus_address() + 4 * i;
+    if (i == count) {
+      if (!FastIsTerminator(record)) {
+        throw DeviceError(Where(*accel_) + ": record " + std::to_string(i) + " at " + Hex(address) + " is " +
+                          Hex(record) + ", expected the terminator " + Hex(kFastTerminatorRecord));
+      }
+      break;
+    }
+    const FastRecord r = FastUnpackCorner(record);
+    const bool raster = corners.empty() || r.y > static_cast<unsigned>(corners.back().y) ||
+                        (r.y == static_cast<unsigned>(corners.back().y) && r.x > static_cast<unsigned>(corners.back().x));
+    if (r.x < 3 || r.y < 3 || r.x + 3 >= width || r.y + 3 >= height || r.score == 0 || !raster) {
+      throw DeviceError(Where(*accel_) + ": record " + std::to_string(i) + " at " + Hex(address) + " (" +
+                        Hex(record) + ": x " + std::to_string(r.x) + ", y " + std::to_string(r.y) + ", score " +
+                        std::to_string(r.score) + ") is not a valid corner of a " + std::to_string(width) + "x" +
+                        std::to_string(height) + " image in raster order");
+    }
+    corners.push_back(FastCorner{static_cast<int32_t>(r.x), static_cast<int32_t>(r.y), static_cast<uint8_t>(r.score)});
+  }
+
+  last_run_ = FastRunStats{};
+  last_run_.corners = corners.size();
+  last_run_.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_before).count();
+  if (const auto after = platform_.Counters(); after && counters_before) {
+    last_run_.cycles = after->cycles - counters_before->cycles;
+    last_run_.clock_hz = after->clock_hz;
+    last_run_.wall_seconds = after->wall_seconds - counters_before->wall_seconds;
+  }
+  return corners;
+}
+
+}  // namespace covis::drivers

@@ -196,7 +196,7 @@ class UioDevice final : public Device {
   bool WaitInterrupt(std::chrono::microseconds timeout) override {
     const int fd = irq_fd_.get() >= 0 ? irq_fd_.get() : dev_fd_.get();
     pollfd p{fd, POLLIN, 0};
-    const int ms = static_cast<int>(std::max<int64_t>(1, (timeout.count() + 999) / 1000));
+    const int ms = timeout.count() <= 0 ? 0 : static_cast<int>(std::max<int64_t>(1, (timeout.count() + 999) / 1000));
     int r;
     do {
       r = ::poll(&p, 1, ms);

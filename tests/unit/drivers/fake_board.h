@@ -1,0 +1,97 @@
+#pragma once
+// A fake Zynq user-space tree in a temporary folder: <root>/sys/class/uio/uioN/{name,maps/map0/...},
+// <root>/dev/uioN (a regular file standing in for the register map), <root>/irq/uioN (a FIFO standing in for the
+// interrupt) + uioN.enable, and a u-dma-buf (<root>/dev/udmabuf0 + its sysfs attributes).
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+
+#include "drivers/device/uio_platform.h"
+
+namespace covis::drivers::test {
+
+namespace fs = std::filesystem;
+
+inline void WriteFile(const fs::path& p, const std::string& text) {
+  fs::create_directories(p.parent_path());
+  std::ofstream(p) << text;
+}
+
+inline void SizedFile(const fs::path& p, size_t bytes) {
+  fs::create_directories(p.parent_path());
+  std::ofstream(p).close();
+  fs::resize_file(p, bytes);
+}
+
+inline std::string ReadFile(const fs::path& p) {
+  std::ifstream in(p);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+class FakeBoard {
+ public:
+  FakeBoard() {
+    std::random_device rd;
+    root_ = fs::temp_directory_path() / ("covis_fake_board_" + std::to_string(::getpid()) + "_" + std::to_string(rd()));
+    fs::create_directories(root_ / "dev");
+    fs::create_directories(root_ / "irq");
+    fs::create_directories(root_ / "sys" / "class" / "uio");
+  }
+  ~FakeBoard() {
+    std::error_code ec;
+    fs::remove_all(root_, ec);
+  }
+
+  // uioN named `name` with a register window at `addr` of `size` bytes.
+  void AddUio(int n, const std::string& name, uint64_t addr, uint64_t size) {
+    const fs::path sys = root_ / "sys" / "class" / "uio" / ("uio" + std::to_string(n));
+    WriteFile(sys / "name", name + "\n");
+    char text[32];
+    std::snprintf(text, sizeof(text), "0x%08llx\n", static_cast<unsigned long long>(addr));
+    WriteFile(sys / "maps" / "map0" / "addr", text);
+    std::snprintf(text, sizeof(text), "0x%08llx\n", static_cast<unsigned long long>(size));
+    WriteFile(sys / "maps" / "map0" / "size", text);
+    WriteFile(sys / "maps" / "map0" / "offset", "0x0\n");
+    SizedFile(dev(n), std::max<uint64_t>(size, 4096));
+    ::mkfifo(irq(n).c_str(), 0600);
+    SizedFile(irq(n).string() + ".enable", 0);
+  }
+
+  void AddUdmabuf(uint64_t phys, uint64_t size) {
+    const fs::path sys = udmabuf_sys();
+    WriteFile(sys / "phys_addr", "0x" + Hex(phys) + "\n");
+    WriteFile(sys / "size", std::to_string(size) + "\n");
+    for (const char* f : {"sync_offset", "sync_size", "sync_direction", "sync_for_cpu", "sync_for_device"}) {
+      WriteFile(sys / f, "");
+    }
+    SizedFile(root_ / "dev" / "udmabuf0", size);
+  }
+
+  UioOptions options() const {
+    UioOptions o;
+    o.sysfs_root = (root_ / "sys").string();
+    o.dev_root = (root_ / "dev").string();
+    o.fake_irq_dir = (root_ / "irq").string();
+    return o;
+  }
+
+  fs::path root() const { return root_; }
+  fs::path dev(int n) const { return root_ / "dev" / ("uio" + std::to_string(n)); }
+  fs::path irq(int n) const { return root_ / "irq" / ("uio" + std::to_string(n)); }
+  fs::path udmabuf_sys() const { return root_ / "sys" / "class" / "u-dma-buf" / "udmabuf0"; }
+
+ private:
+  static std::string Hex(uint64_t v) {
+    char text[32];
+    std::snprintf(text, sizeof(text), "%llx", static_cast<unsigned long long>(v));
+    return text;
+  }
+  fs::path root_;
+};
+
+}  // namespace covis::drivers::test

@@ -1,0 +1,25 @@
+# ORB: the integer golden model of the ORB accelerator (one file per phase) and covis::Orb, the cv::Feature2D the
+# rest of covis uses; the software backend runs the golden model itself.
+add_library(covis_orb STATIC
+  orb_options.cc
+  linear_exact_resize.cc
+  orb_pyramid.cc
+  gaussian_blur7.cc
+  harris_score.cc
+  retain_best.cc
+  orientation.cc
+  rbrief_pattern.cc
+  steered_brief.cc
+  orb_golden.cc
+  orb_backend.cc
+  orb.cc
+  orb_quality.cc
+)
+target_link_libraries(covis_orb PUBLIC covis_core covis_fast)
+# The pyramid and blur loops are written for the auto-vectoriser (plain integer loops over rows); -O3 lets GCC
+# vectorise loops whose trip count is only known at run time, which -O2's cheap cost model skips.
+target_compile_options(covis_orb PRIVATE $<$<CONFIG:Release>:-O3>)
+covis_target_defaults(covis_orb)
+
+target_sources(covis PRIVATE orb_command.cc)
+target_link_libraries(covis PRIVATE covis_orb)

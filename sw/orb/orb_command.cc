@@ -1,0 +1,114 @@
+// covis orb: ORB keypoints and descriptors of one image, optionally drawn and/or saved for OpenCV.
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+
+#include <opencv2/features2d.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "sw/cli/args.h"
+#include "sw/cli/command.h"
+#include "sw/core/error.h"
+#include "sw/core/image_io.h"
+#include "sw/orb/orb.h"
+
+namespace covis {
+namespace {
+
+constexpr const char* kUsage =
+    "usage: covis orb --image FILE [--nfeatures N] [--fast-threshold T] [--nlevels L]\n"
+    "                 [--backend auto|board|sim|sw] [--out overlay.png] [--save features.yml.gz] [--force]\n"
+    "\n"
+    "ORB keypoints and 256-bit descriptors of FILE (colour is converted to grey as cv::ORB does).\n"
+    "  --nfeatures N       features to keep over all levels (default 500)\n"
+    "  --fast-threshold T  FAST threshold 0..255 (default 20)\n"
+    "  --nlevels L         pyramid levels 1..8 (default 8; scale factor 1.2)\n"
+    "  --backend B         auto (accelerator if present, else software), board, sim or sw (default auto)\n"
+    "  --out F             draw the keypoints (size and angle) over the image into F\n"
+    "  --save F            write keypoints and descriptors with cv::FileStorage under the names 'keypoints' and\n"
+    "                      'descriptors' (.yml, .yml.gz, .xml, .json); read back with cv::read\n"
+    "  --force             overwrite existing --out / --save files\n";
+
+void RefuseOverwrite(const std::string& path, bool force) {
+  if (!force && std::filesystem::exists(path)) {
+    throw InputError("output file " + path + " exists (use --force to overwrite)");
+  }
+}
+
+int RunOrbCommand(const std::vector<std::string>& argv) {
+  for (const auto& a : argv) {
+    if (a == "--help" || a == "-h") {
+      std::cout << kUsage;
+      return 0;
+    }
+  }
+  const cli::Args args(argv, {"--image", "--nfeatures", "--fast-threshold", "--nlevels", "--backend", "--out", "--save"},
+                       {"--force"});
+  if (!args.Positional().empty()) throw InputError("unexpected argument '" + args.Positional()[0] + "'");
+  const std::string image_path = args.Require("--image");
+  OrbOptions options;
+  options.nfeatures = args.GetInt("--nfeatures", options.nfeatures);
+  options.fast_threshold = args.GetInt("--fast-threshold", options.fast_threshold);
+  options.nlevels = args.GetInt("--nlevels", options.nlevels);
+  options.backend = ParseOrbBackend(args.GetChoice("--backend", {"auto", "board", "sim", "sw"}, "auto"));
+  options.Check();
+  const bool force = args.Flag("--force");
+  const std::string out_path = args.Get("--out", "");
+  const std::string save_path = args.Get("--save", "");
+  if (!out_path.empty()) RefuseOverwrite(out_path, force);
+  if (!save_path.empty()) RefuseOverwrite(save_path, force);
+
+  const cv::Mat gray = LoadGray8(image_path);
+  cv::Ptr<Orb> orb;
+  try {
+    orb = Orb::create(options);
+  } catch (const DeviceError& e) {
+    throw InputError(e.what());
+  }
+  std::vector<cv::KeyPoint> keypoints;
+  cv::Mat descriptors;
+  const auto start = std::chrono::steady_clock::now();
+  orb->detectAndCompute(gray, cv::noArray(), keypoints, descriptors);
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+
+  std::vector<int> per_level(options.nlevels, 0);
+  for (const auto& kp : keypoints) per_level[kp.octave]++;
+  std::cout << image_path << ": " << gray.cols << "x" << gray.rows << ", " << keypoints.size() << " keypoints ("
+            << orb->backendName() << " backend, host CPU time " << ms << " ms)\n  per level:";
+  for (int n : per_level) std::cout << " " << n;
+  std::cout << "\n";
+
+  if (!save_path.empty()) {
+    cv::FileStorage fs;
+    try {
+      fs.open(save_path, cv::FileStorage::WRITE);
+    } catch (const cv::Exception& e) {
+      throw InputError("cannot write " + save_path + ": " + e.what());
+    }
+    if (!fs.isOpened()) throw InputError("cannot write " + save_path + " (use .yml, .yml.gz, .xml or .json)");
+    cv::write(fs, "keypoints", keypoints);
+    cv::write(fs, "descriptors", descriptors);
+    fs.release();
+    std::cout << "  saved keypoints and descriptors to " << save_path << "\n";
+  }
+  if (!out_path.empty()) {
+    cv::Mat overlay;
+    cv::drawKeypoints(gray, keypoints, overlay, cv::Scalar(0, 255, 0), cv::DrawMatchesFlags::DRAW_RICH_KEYPOINTS);
+    bool ok = false;
+    try {
+      ok = cv::imwrite(out_path, overlay);
+    } catch (const cv::Exception& e) {
+      throw InputError("cannot write " + out_path + ": " + e.what());
+    }
+    if (!ok) throw InputError("cannot write " + out_path + " (unknown image extension or unwritable folder)");
+    std::cout << "  drew the overlay into " << out_path << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+}  // namespace covis
+
+COVIS_CLI_COMMAND("orb", "ORB keypoints and descriptors of an image (overlay, OpenCV FileStorage output)",
+                  covis::RunOrbCommand);

@@ -1,0 +1,147 @@
+#include "sw/orb/orb_quality.h"
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include <opencv2/calib3d.hpp>
+
+#include "sw/core/error.h"
+
+namespace covis {
+namespace {
+
+cv::Point2d Apply(const cv::Matx33d& h, cv::Point2d p) {
+  const cv::Vec3d q = h * cv::Vec3d(p.x, p.y, 1.0);
+  return {q[0] / q[2], q[1] / q[2]};
+}
+
+struct RatioMatches {
+  std::vector<cv::Point2f> p1, p2;
+};
+
+RatioMatches MatchWithRatio(cv::Feature2D& features, const cv::Mat& image1, const cv::Mat& image2, double ratio,
+                            int* n1, int* n2) {
+  std::vector<cv::KeyPoint> k1, k2;
+  cv::Mat d1, d2;
+  features.detectAndCompute(image1, cv::noArray(), k1, d1);
+  features.detectAndCompute(image2, cv::noArray(), k2, d2);
+  *n1 = static_cast<int>(k1.size());
+  *n2 = static_cast<int>(k2.size());
+  RatioMatches out;
+  if (d1.empty() || d2.rows < 2) return out;
+  cv::BFMatcher matcher(cv::NORM_HAMMING);
+  std::vector<std::vector<cv::DMatch>> knn;
+  matcher.knnMatch(d1, d2, knn, 2);
+  for (const auto& m : knn) {
+    if (m.size() < 2 || !(m[0].distance < ratio * m[1].distance)) continue;
+    out.p1.push_back(k1[m[0].queryIdx].pt);
+    out.p2.push_back(k2[m[0].trainIdx].pt);
+  }
+  return out;
+}
+
+double RotationAngleDeg(const cv::Matx33d& r) {
+  const double c = std::clamp((cv::trace(r) - 1.0) / 2.0, -1.0, 1.0);
+  return std::acos(c) * 180.0 / M_PI;
+}
+
+}  // namespace
+
+HomographyPairQuality EvaluateHomographyPair(cv::Feature2D& features, const cv::Mat& image1, const cv::Mat& image2,
+                                             const cv::Matx33d& h_true, double ratio, double tolerance_px) {
+  HomographyPairQuality q;
+  const RatioMatches m = MatchWithRatio(features, image1, image2, ratio, &q.keypoints1, &q.keypoints2);
+  q.matches = static_cast<int>(m.p1.size());
+  for (size_t i = 0; i < m.p1.size(); ++i) {
+    const cv::Point2d mapped = Apply(h_true, cv::Point2d(m.p1[i]));
+    if (cv::norm(mapped - cv::Point2d(m.p2[i])) < tolerance_px) ++q.correct;
+  }
+  q.homography_error_px = std::numeric_limits<double>::infinity();
+  if (m.p1.size() >= 4) {
+    const cv::Mat h = cv::findHomography(m.p1, m.p2, cv::RANSAC, 3.0);
+    if (!h.empty()) {
+      const cv::Matx33d h_est(h);
+      const double w = image1.cols, ht = image1.rows;
+      double sum = 0;
+      for (const cv::Point2d c : {cv::Point2d(0, 0), cv::Point2d(w, 0), cv::Point2d(w, ht), cv::Point2d(0, ht)}) {
+        sum += cv::norm(Apply(h_est, c) - Apply(h_true, c));
+      }
+      q.homography_error_px = sum / 4;
+    }
+  }
+  return q;
+}
+
+cv::Matx33d LoadHomography(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError("cannot open homography file " + path.string());
+  cv::Matx33d h;
+  for (int i = 0; i < 9; ++i) {
+    if (!(in >> h.val[i])) throw InputError("homography file " + path.string() + " does not hold 9 numbers");
+  }
+  return h;
+}
+
+RelativePoseQuality EvaluateRelativePose(cv::Feature2D& features, const cv::Mat& image1, const cv::Mat& image2,
+                                         const cv::Matx33d& K, const cv::Matx33d& r_true, double ratio) {
+  RelativePoseQuality q;
+  int n1 = 0, n2 = 0;
+  const RatioMatches m = MatchWithRatio(features, image1, image2, ratio, &n1, &n2);
+  q.matches = static_cast<int>(m.p1.size());
+  q.rotation_error_deg = std::numeric_limits<double>::infinity();
+  if (m.p1.size() < 5) return q;
+  cv::Mat inlier_mask;
+  const cv::Mat e = cv::findEssentialMat(m.p1, m.p2, cv::Mat(K), cv::RANSAC, 0.999, 1.0, inlier_mask);
+  if (e.rows != 3 || e.cols != 3) return q;
+  cv::Mat r, t;
+  q.inliers = cv::recoverPose(e, m.p1, m.p2, cv::Mat(K), r, t, inlier_mask);
+  q.rotation_error_deg = RotationAngleDeg(cv::Matx33d(r).t() * r_true);
+  return q;
+}
+
+std::vector<cv::Matx34d> LoadKittiPoses(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError("cannot open KITTI pose file " + path.string());
+  std::vector<cv::Matx34d> poses;
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    std::istringstream words(line);
+    cv::Matx34d p;
+    for (int i = 0; i < 12; ++i) {
+      if (!(words >> p.val[i])) {
+        throw InputError("KITTI pose file " + path.string() + " line " + std::to_string(number) +
+                         " does not hold 12 numbers");
+      }
+    }
+    poses.push_back(p);
+  }
+  return poses;
+}
+
+cv::Matx33d KittiRelativeRotation(const cv::Matx34d& pose_i, const cv::Matx34d& pose_j) {
+  cv::Matx33d ri, rj;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) {
+      ri(r, c) = pose_i(r, c);
+      rj(r, c) = pose_j(r, c);
+    }
+  return rj.t() * ri;
+}
+
+std::vector<int> RowHammingHistogram(const cv::Mat& a, const cv::Mat& b) {
+  if (a.rows != b.rows || a.cols != 32 || b.cols != 32 || a.type() != CV_8U || b.type() != CV_8U) {
+    throw InputError("Hamming histogram: descriptor matrices must both be N x 32 CV_8U");
+  }
+  std::vector<int> histogram(257, 0);
+  for (int i = 0; i < a.rows; ++i) {
+    histogram[static_cast<int>(cv::norm(a.row(i), b.row(i), cv::NORM_HAMMING))]++;
+  }
+  return histogram;
+}
+
+}  // namespace covis

@@ -1,0 +1,47 @@
+#pragma once
+
+#include <filesystem>
+#include <vector>
+
+#include <opencv2/core.hpp>
+#include <opencv2/features2d.hpp>
+
+namespace covis {
+
+// Matching quality of a Feature2D on one image pair with a known homography (Oxford affine protocol): 2-NN brute
+// force Hamming matching img1 -> img2 with Lowe's ratio test; a match is correct when H maps its img1 point within
+// `tolerance_px` of its img2 point. The estimated homography is findHomography(RANSAC, 3 px) on the ratio matches;
+// its error is the mean distance between H_est and H_true images of img1's four corners (+inf if it fails).
+struct HomographyPairQuality {
+  int keypoints1 = 0;
+  int keypoints2 = 0;
+  int matches = 0;
+  int correct = 0;
+  double homography_error_px = 0;
+};
+HomographyPairQuality EvaluateHomographyPair(cv::Feature2D& features, const cv::Mat& image1, const cv::Mat& image2,
+                                             const cv::Matx33d& h_true, double ratio = 0.8, double tolerance_px = 3.0);
+
+// A 3x3 row-major homography as the Oxford data stores it (H1toNp); InputError naming the file if unreadable.
+cv::Matx33d LoadHomography(const std::filesystem::path& path);
+
+// Relative rotation error of E-RANSAC + recoverPose on a frame pair: findEssentialMat(RANSAC, 0.999, 1 px) and
+// recoverPose on the ratio-test matches, error = angle of R_est^T R_true in degrees (+inf if E fails).
+struct RelativePoseQuality {
+  int matches = 0;
+  int inliers = 0;
+  double rotation_error_deg = 0;
+};
+RelativePoseQuality EvaluateRelativePose(cv::Feature2D& features, const cv::Mat& image1, const cv::Mat& image2,
+                                         const cv::Matx33d& K, const cv::Matx33d& r_true, double ratio = 0.8);
+
+// KITTI poses.txt: one 3x4 row-major camera-to-world matrix per line; InputError naming the file/line if malformed.
+std::vector<cv::Matx34d> LoadKittiPoses(const std::filesystem::path& path);
+// Rotation taking camera-i coordinates to camera-j coordinates: R_j^T R_i.
+cv::Matx33d KittiRelativeRotation(const cv::Matx34d& pose_i, const cv::Matx34d& pose_j);
+
+// Histogram of Hamming distances between row i of `a` and row i of `b` (both N x 32 CV_8U): entry d counts the rows
+// at distance d, d = 0..256.
+std::vector<int> RowHammingHistogram(const cv::Mat& a, const cv::Mat& b);
+
+}  // namespace covis

@@ -1,8 +1,9 @@
 # The Verilator twin of match_accel: the RTL of hw/ip/match driven through its AXI4-Lite and AXI4-Stream ports.
-# The build parameters are those of the default IP (LANES 32, TRAIN_WORDS 4096, SQ_DSP 6); the twin reads them
+# The build parameters are those of the default IP (LANES 32, TRAIN_WORDS 4096); the twin reads them
 # back from the LANES / TRAIN_WORDS registers, so a rebuild with other values needs no code change.
-set(COVIS_MATCH_TWIN_PARAMS "-GLANES=32;-GTRAIN_WORDS=4096;-GSQ_DSP=6" CACHE STRING
-    "Verilator -G overrides for the match_accel twin")
+set(COVIS_MATCH_TWIN_LANES 32 CACHE STRING "LANES of the verilated match_accel (even, >= 2)")
+set(COVIS_MATCH_TWIN_TRAIN_WORDS 4096 CACHE STRING "TRAIN_WORDS of the verilated match_accel")
+set(COVIS_MATCH_TWIN_PARAMS -GLANES=${COVIS_MATCH_TWIN_LANES} -GTRAIN_WORDS=${COVIS_MATCH_TWIN_TRAIN_WORDS})
 
 # The verilated model in a library of its own: generated code gets no -Wall -Wextra.
 add_library(covis_sim_match_rtl STATIC)

@@ -215,7 +215,6 @@ MatchTwin::MatchTwin(const MatchTwinOptions& options) {
   }
   i.lanes = impl_->Read(regs::kLanes);
   i.train_words = impl_->Read(regs::kTrainWords);
-  i.sq_dsp = impl_->Read(regs::kSqDsp);
 }
 
 MatchTwin::~MatchTwin() = default;

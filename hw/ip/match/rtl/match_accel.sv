@@ -7,8 +7,7 @@
 // of hls/match/match_accel.cc so that one driver serves both.
 module match_accel #(
   parameter int unsigned LANES       = 32,
-  parameter int unsigned TRAIN_WORDS = 4096,
-  parameter int unsigned SQ_DSP      = 6
+  parameter int unsigned TRAIN_WORDS = 4096
 ) (
   input  logic        ap_clk,
   input  logic        ap_rst_n,
@@ -51,8 +50,7 @@ module match_accel #(
 
   match_reg_top #(
     .LANES      (LANES),
-    .TRAIN_WORDS(TRAIN_WORDS),
-    .SQ_DSP     (SQ_DSP)
+    .TRAIN_WORDS(TRAIN_WORDS)
   ) u_reg (
     .clk_i           (ap_clk),
     .rst_i           (!ap_rst_n),
@@ -93,8 +91,7 @@ module match_accel #(
 
   match_core #(
     .Lanes     (LANES),
-    .TrainWords(TRAIN_WORDS),
-    .SqDsp     (SQ_DSP)
+    .TrainWords(TRAIN_WORDS)
   ) u_core (
     .clk_i        (ap_clk),
     .rst_ni       (ap_rst_n),

@@ -3,8 +3,7 @@
 // out k {distance, train index} beats per query. See docs/kernels/match.md for the stream format and cycle model.
 module match_core #(
   parameter int unsigned Lanes      = 32,
-  parameter int unsigned TrainWords = 4096,  // 256-bit words of train memory (= Hamming descriptors)
-  parameter int unsigned SqDsp      = 8
+  parameter int unsigned TrainWords = 4096   // 256-bit words of train memory (= Hamming descriptors)
 ) (
   input  logic        clk_i,
   input  logic        rst_ni,
@@ -42,7 +41,6 @@ module match_core #(
   localparam int unsigned DistW  = 26;
   localparam int unsigned LaneSelW = $clog2(Lanes);
   localparam int unsigned LaneW  = LaneSelW + 1;
-  localparam int unsigned QDepth = 16;                        // 11 words of 256 bits cover 352 bytes
   localparam int unsigned MaxL2Dims = 352;
   localparam int unsigned Pipe   = 4;                          // cycles from read issue to a settled k-best list
 
@@ -174,31 +172,104 @@ module match_core #(
   end
 
   // ----------------------------------------------------------------------------------------------------------
-  // Lanes.
+  // Shared L2 datapath: the train word of cycle 1, the byte products of lane pairs, and the norm unit.
+  logic [63:0] t_l2;
+  assign t_l2 = mem_rdata[64*s1_tsel_q +: 64];
+
   logic                 q_we;
   logic                 kb_init;
+  logic [63:0]          lane_q_l2 [Lanes];
+  logic [8*16-1:0]      lane_prod [Lanes];
   logic [4*DistW-1:0]   lane_dist [Lanes];
   logic [4*IdxW-1:0]    lane_idx  [Lanes];
 
+  // Two lanes share one DSP48 per byte: (qb * 2^17 + qa) * t = qa*t + (qb*t) * 2^17, and qa*t < 2^16 keeps the
+  // two products apart.
+  for (genvar p = 0; p < Lanes / 2; p++) begin : g_pair
+    for (genvar i = 0; i < 8; i++) begin : g_byte
+      logic [24:0] packed_q;
+      logic [32:0] prod_q;
+      assign packed_q = {lane_q_l2[2*p+1][8*i +: 8], 9'd0, lane_q_l2[2*p][8*i +: 8]};
+      always_ff @(posedge clk_i) begin
+        prod_q <= 33'(packed_q) * 33'(t_l2[8*i +: 8]);
+      end
+      assign lane_prod[2*p][16*i +: 16]   = prod_q[15:0];
+      assign lane_prod[2*p+1][16*i +: 16] = prod_q[32:17];
+      logic unused_prod;
+      assign unused_prod = prod_q[16];
+    end
+  end
+
+  // Norm unit: sum of squared bytes of one row, word by word. Queries pass it while they load (giving |q|^2,
+  // written into their lane), train rows while they are scanned (giving |t|^2 for all lanes at once).
+  logic             ld_valid_q [3];
+  logic             ld_first_q [3];
+  logic             ld_last_q  [3];
+  logic [LaneW-1:0] ld_lane_q  [3];
+  logic [63:0]      ld_word_q;
+  logic [63:0]      nu_in;
+  logic [15:0]      nu_sq_q [8];
+  logic [18:0]      nu_sum_q;
+  logic [24:0]      nu_acc_q, nu_row;
+  logic             nu_first3, nu_valid3;
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      for (int i = 0; i < 3; i++) begin
+        ld_valid_q[i] <= 1'b0;
+        ld_first_q[i] <= 1'b0;
+        ld_last_q[i]  <= 1'b0;
+        ld_lane_q[i]  <= '0;
+      end
+    end else begin
+      ld_valid_q[0] <= q_we;
+      ld_first_q[0] <= qword_q == 6'd0;
+      ld_last_q[0]  <= qword_q == words_q - 6'd1;
+      ld_lane_q[0]  <= lane_q;
+      for (int i = 1; i < 3; i++) begin
+        ld_valid_q[i] <= ld_valid_q[i-1];
+        ld_first_q[i] <= ld_first_q[i-1];
+        ld_last_q[i]  <= ld_last_q[i-1];
+        ld_lane_q[i]  <= ld_lane_q[i-1];
+      end
+    end
+  end
+
+  assign nu_in = ld_valid_q[0] ? ld_word_q : t_l2;
+  always_ff @(posedge clk_i) begin
+    ld_word_q <= in_tdata_i;
+    for (int i = 0; i < 8; i++) nu_sq_q[i] <= 16'(nu_in[8*i +: 8]) * 16'(nu_in[8*i +: 8]);
+    nu_sum_q <= ((19'(nu_sq_q[0]) + 19'(nu_sq_q[1])) + (19'(nu_sq_q[2]) + 19'(nu_sq_q[3]))) +
+                ((19'(nu_sq_q[4]) + 19'(nu_sq_q[5])) + (19'(nu_sq_q[6]) + 19'(nu_sq_q[7])));
+    if (nu_valid3) nu_acc_q <= nu_row;
+  end
+  assign nu_valid3 = ld_valid_q[2] || s_valid_q[2];
+  assign nu_first3 = ld_valid_q[2] ? ld_first_q[2] : s_first_q[2];
+  assign nu_row    = (nu_first3 ? 25'd0 : nu_acc_q) + 25'(nu_sum_q);
+
+  // ----------------------------------------------------------------------------------------------------------
+  // Lanes.
   for (genvar l = 0; l < Lanes; l++) begin : g_lane
     match_lane #(
-      .QDepth(QDepth),
       .IdxW  (IdxW),
-      .DistW (DistW),
-      .SqDsp (SqDsp)
+      .DistW (DistW)
     ) u_lane (
       .clk_i,
       .q_we_i    (q_we && lane_q == LaneW'(l)),
       .q_waddr_i (qword_q),
       .q_wdata_i (in_tdata_i),
+      .qn_we_i   (ld_valid_q[2] && ld_last_q[2] && ld_lane_q[2] == LaneW'(l)),
+      .qn_i      (nu_row),
       .l2_i      (l2_q),
       .t_word_i  (mem_rdata),
-      .t_sel_i   (s1_tsel_q),
       .q_word_i  (s1_qword_q),
+      .q_l2_o    (lane_q_l2[l]),
+      .prod_i    (lane_prod[l]),
       .c_valid_i (s_valid_q[2]),
       .c_first_i (s_first_q[2]),
       .c_last_i  (s_last_q[2]),
       .c_idx_i   (s_idx_q[2]),
+      .c_tn_i    (nu_row),
       .kb_init_i (kb_init),
       .k_i       (k_q),
       .kb_dist_o (lane_dist[l]),

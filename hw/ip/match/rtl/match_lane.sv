@@ -2,78 +2,69 @@
 // train set past every lane (query-stationary, train-broadcast). A lane never stalls: the core feeds it one
 // train word per cycle and the lane pipeline has a fixed depth, so lanes need no handshakes of their own.
 //
-// Pipeline (all lanes in lockstep, control sideband in match_core):
-//   A: XOR (Hamming, 256 bits) / absolute byte differences (L2, one 64-bit word = 8 bytes), registered
-//   B: popcount / sum of 8 squared differences, registered
-//   C: accumulate over the words of one train descriptor (L2 only), registered candidate
-//   D: sorted insertion into the k-best list (ties keep the earlier, i.e. lower, train index)
+// Squared L2 is computed as |q|^2 + |t|^2 - 2 q.t: the lane only accumulates the dot product, whose byte
+// products the core computes two lanes per DSP48 (the train byte is the shared multiplicand), and |t|^2 comes
+// from one shared unit in the core. |q|^2 is computed by that unit while the query streams in. All integer, so
+// the identity is exact and the result equals the golden sum of squared differences bit for bit.
+//
+// Timing (cycle 0 = the core issues a train-memory read):
+//   1: train word and query word valid; popcount of q XOR t (Hamming), registered
+//   2: eight byte products (from the core, registered there) summed, registered as `part`
+//   3: accumulate over the words of one train row; candidate distance registered
+//   4: sorted insertion into the k-best list (ties keep the earlier, i.e. lower, train index)
 module match_lane #(
-  parameter int unsigned QDepth = 16,  // 256-bit query words per lane (352 bytes need 11)
-  parameter int unsigned IdxW   = 15,  // train index width
-  parameter int unsigned DistW  = 26,  // distance width; all-ones is the "no neighbour" sentinel
-  parameter int unsigned SqDsp  = 8    // squarers per lane written as multiplications (DSP48); the rest are
-                                       // shift-and-add in LUTs, so the DSP count of the whole IP can be capped
+  parameter int unsigned IdxW  = 15,  // train index width
+  parameter int unsigned DistW = 26   // distance width; all-ones is the "no neighbour" sentinel
 ) (
-  input  logic                     clk_i,
+  input  logic                 clk_i,
   // Query store write port (LOAD_Q): 64-bit word `q_waddr_i` of this lane's query.
-  input  logic                     q_we_i,
-  input  logic [5:0]               q_waddr_i,
-  input  logic [63:0]              q_wdata_i,
-  // Stage A inputs: the train word read from the train memory and which query word it meets.
-  input  logic                     l2_i,        // 1: squared L2 on bytes, 0: Hamming on 256 bits
-  input  logic [255:0]             t_word_i,    // Hamming: whole descriptor; L2: word t_sel_i is used
-  input  logic [1:0]               t_sel_i,
-  input  logic [5:0]               q_word_i,    // L2: index of the 64-bit query word (Hamming: 0)
-  // Stage C control (delayed by the core to line up with this lane's stage B output).
-  input  logic                     c_valid_i,
-  input  logic                     c_first_i,
-  input  logic                     c_last_i,
-  input  logic [IdxW-1:0]          c_idx_i,
+  input  logic                 q_we_i,
+  input  logic [5:0]           q_waddr_i,
+  input  logic [63:0]          q_wdata_i,
+  // |q|^2, written by the core once the whole query has passed its norm unit.
+  input  logic                 qn_we_i,
+  input  logic [24:0]          qn_i,
+  // Cycle 1 of the scan.
+  input  logic                 l2_i,        // 1: squared L2 on bytes, 0: Hamming on 256 bits
+  input  logic [255:0]         t_word_i,    // Hamming: the whole train descriptor
+  input  logic [5:0]           q_word_i,    // L2: index of the 64-bit query word the train word meets
+  output logic [63:0]          q_l2_o,      // L2: that query word, to the core's multipliers
+  // Cycle 2: the byte products q_i * t_i of the current word.
+  input  logic [8*16-1:0]      prod_i,
+  // Cycle 3: control and |t|^2 of the current train row (valid on its last word).
+  input  logic                 c_valid_i,
+  input  logic                 c_first_i,
+  input  logic                 c_last_i,
+  input  logic [IdxW-1:0]      c_idx_i,
+  input  logic [24:0]          c_tn_i,
   // k-best list control.
-  input  logic                     kb_init_i,   // clear the list for a new batch
-  input  logic [2:0]               k_i,         // 1..4
+  input  logic                 kb_init_i,   // clear the list for a new batch
+  input  logic [2:0]           k_i,         // 1..4
   // Read-out for EMIT.
-  output logic [4*DistW-1:0]       kb_dist_o,
-  output logic [4*IdxW-1:0]        kb_idx_o
+  output logic [4*DistW-1:0]   kb_dist_o,
+  output logic [4*IdxW-1:0]    kb_idx_o
 );
 
-  localparam int unsigned QAw = $clog2(QDepth);
-
   // ---------------------------------------------------------------------------------------------------------
-  // Query store: four 64-bit banks (bank b holds query words 4a+b at address a) so that Hamming reads the
-  // whole 256-bit descriptor at once and L2 reads any single word. Asynchronous read: distributed RAM.
-  logic [63:0] q_rd [4];
-  for (genvar b = 0; b < 4; b++) begin : g_qbank
-    logic [63:0] mem [QDepth];
-    always_ff @(posedge clk_i) begin
-      if (q_we_i && q_waddr_i[1:0] == 2'(b)) mem[q_waddr_i[QAw+1:2]] <= q_wdata_i;
-    end
-    assign q_rd[b] = mem[q_word_i[QAw+1:2]];
-  end
-
-  // ---------------------------------------------------------------------------------------------------------
-  // Stage A.
-  logic [255:0] x_q;          // q XOR t (Hamming)
-  logic [63:0]  d_q;          // |q_i - t_i| per byte (L2)
-  logic [63:0]  q_l2, t_l2;
-  assign q_l2 = q_rd[q_word_i[1:0]];
-  assign t_l2 = t_word_i[64*t_sel_i +: 64];
-
-  logic [63:0] d_d;
-  always_comb begin
-    for (int i = 0; i < 8; i++) begin
-      d_d[8*i +: 8] = (q_l2[8*i +: 8] > t_l2[8*i +: 8]) ? q_l2[8*i +: 8] - t_l2[8*i +: 8]
-                                                         : t_l2[8*i +: 8] - q_l2[8*i +: 8];
-    end
-  end
-
+  // Query store: the first 256 bits in flip-flops for Hamming (read all at once), every word in a 64 x 64
+  // distributed RAM for L2 (read one word per cycle).
+  logic [255:0] ham_q;
+  logic [63:0]  l2_mem [64];
   always_ff @(posedge clk_i) begin
-    x_q <= {q_rd[3], q_rd[2], q_rd[1], q_rd[0]} ^ t_word_i;
-    d_q <= d_d;
+    if (q_we_i) l2_mem[q_waddr_i] <= q_wdata_i;
+    if (q_we_i && q_waddr_i[5:2] == 4'd0) ham_q[64*q_waddr_i[1:0] +: 64] <= q_wdata_i;
+  end
+  assign q_l2_o = l2_mem[q_word_i];
+
+  logic [24:0] qn_q;
+  always_ff @(posedge clk_i) begin
+    if (qn_we_i) qn_q <= qn_i;
   end
 
   // ---------------------------------------------------------------------------------------------------------
-  // Stage B: popcount as an explicit adder tree (a linear sum would synthesise to a 256-deep chain).
+  // Cycle 1: popcount of q XOR t as an explicit adder tree (a linear sum would synthesise to a long chain).
+  logic [255:0] x;
+  logic [1:0] pc2 [128];
   logic [2:0] pc4 [64];
   logic [3:0] pc8 [32];
   logic [4:0] pc16 [16];
@@ -81,10 +72,10 @@ module match_lane #(
   logic [6:0] pc64 [4];
   logic [7:0] pc128 [2];
   logic [8:0] popcount;
+  assign x = ham_q ^ t_word_i;
   always_comb begin
-    for (int i = 0; i < 64; i++) begin
-      pc4[i] = 3'(x_q[4*i]) + 3'(x_q[4*i+1]) + 3'(x_q[4*i+2]) + 3'(x_q[4*i+3]);
-    end
+    for (int i = 0; i < 128; i++) pc2[i] = 2'(x[2*i]) + 2'(x[2*i+1]);
+    for (int i = 0; i < 64; i++) pc4[i] = 3'(pc2[2*i]) + 3'(pc2[2*i+1]);
     for (int i = 0; i < 32; i++) pc8[i] = 4'(pc4[2*i]) + 4'(pc4[2*i+1]);
     for (int i = 0; i < 16; i++) pc16[i] = 5'(pc8[2*i]) + 5'(pc8[2*i+1]);
     for (int i = 0; i < 8; i++) pc32[i] = 6'(pc16[2*i]) + 6'(pc16[2*i+1]);
@@ -93,52 +84,47 @@ module match_lane #(
     popcount = 9'(pc128[0]) + 9'(pc128[1]);
   end
 
-  logic [15:0] sq [8];
-  for (genvar i = 0; i < 8; i++) begin : g_sq
-    logic [7:0] d;
-    assign d = d_q[8*i +: 8];
-    if (i < SqDsp) begin : g_dsp
-      assign sq[i] = 16'(d) * 16'(d);
-    end else begin : g_lut
-      // Shift-and-add keeps this squarer out of the DSP columns.
-      always_comb begin
-        sq[i] = '0;
-        for (int b = 0; b < 8; b++) begin
-          if (d[b]) sq[i] = sq[i] + (16'(d) << b);
-        end
-      end
-    end
+  logic [8:0] pc_q;
+  always_ff @(posedge clk_i) begin
+    pc_q <= popcount;
   end
-  logic [16:0] sq2 [4];
-  logic [17:0] sq4 [2];
-  logic [18:0] sqsum;
+
+  // ---------------------------------------------------------------------------------------------------------
+  // Cycle 2: sum of the eight byte products.
+  logic [16:0] p2 [4];
+  logic [17:0] p4 [2];
+  logic [18:0] psum;
   always_comb begin
-    for (int i = 0; i < 4; i++) sq2[i] = 17'(sq[2*i]) + 17'(sq[2*i+1]);
-    for (int i = 0; i < 2; i++) sq4[i] = 18'(sq2[2*i]) + 18'(sq2[2*i+1]);
-    sqsum = 19'(sq4[0]) + 19'(sq4[1]);
+    for (int i = 0; i < 4; i++) p2[i] = 17'(prod_i[32*i +: 16]) + 17'(prod_i[32*i+16 +: 16]);
+    for (int i = 0; i < 2; i++) p4[i] = 18'(p2[2*i]) + 18'(p2[2*i+1]);
+    psum = 19'(p4[0]) + 19'(p4[1]);
   end
 
   logic [18:0] part_q;
   always_ff @(posedge clk_i) begin
-    part_q <= l2_i ? sqsum : 19'(popcount);
+    part_q <= l2_i ? psum : 19'(pc_q);
   end
 
   // ---------------------------------------------------------------------------------------------------------
-  // Stage C: accumulate the partial sums of one train descriptor into a candidate distance.
-  logic [DistW-1:0] acc_q, acc_d;
+  // Cycle 3: accumulate one train row; L2 distance = |q|^2 + |t|^2 - 2 q.t (never negative).
+  logic [24:0]      acc_q, acc_d;
+  logic [26:0]      l2_dist;
   logic             cand_valid_q;
   logic [DistW-1:0] cand_dist_q;
   logic [IdxW-1:0]  cand_idx_q;
-  assign acc_d = (c_first_i ? '0 : acc_q) + DistW'(part_q);
+  assign acc_d   = (c_first_i ? 25'd0 : acc_q) + 25'(part_q);
+  assign l2_dist = 27'(qn_q) + 27'(c_tn_i) - {1'b0, acc_d, 1'b0};
   always_ff @(posedge clk_i) begin
     if (c_valid_i) acc_q <= acc_d;
     cand_valid_q <= c_valid_i && c_last_i;
-    cand_dist_q  <= acc_d;
+    cand_dist_q  <= l2_i ? DistW'(l2_dist) : DistW'(acc_d);
     cand_idx_q   <= c_idx_i;
   end
+  logic unused_dist_msb;
+  assign unused_dist_msb = l2_dist[26];  // the true distance is < 2^25
 
   // ---------------------------------------------------------------------------------------------------------
-  // Stage D: insertion into the sorted list. Slots at or beyond k hold distance 0, so they compare as "not
+  // Cycle 4: insertion into the sorted list. Slots at or beyond k hold distance 0, so they compare as "not
   // greater" and never move; a candidate equal to a slot goes behind it, which is cv::BFMatcher's tie rule
   // because train indices arrive in ascending order.
   logic [DistW-1:0] kb_dist_q [4];

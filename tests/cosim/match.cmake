@@ -1,0 +1,8 @@
+# Matcher cosimulation: golden == HLS C-sim == RTL twin on real ORB and SHOT352 descriptors (sim/match, hls/match).
+if(TARGET covis_sim_match)
+  covis_add_gtest(match_cosim_test
+    SOURCES match/match_cosim_test.cc match/shot_descriptors.cc ../unit/match/real_descriptors.cc
+    LIBS covis_sim_match covis_hls_match covis_match covis_recognize
+    LABELS cosim
+    TIMEOUT 900)
+endif()

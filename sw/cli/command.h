@@ -25,6 +25,16 @@ struct CommandRegistration {
   }
 };
 
+// `covis bench <name>` entries. Several modules each own one benchmark, so they register here instead of each
+// registering a "bench" command (main dispatches `covis bench <name>` to this table first).
+std::map<std::string, Command>& BenchCommands();
+
+struct BenchRegistration {
+  BenchRegistration(const std::string& name, const std::string& summary, CommandFn run) {
+    BenchCommands()[name] = Command{summary, std::move(run)};
+  }
+};
+
 }  // namespace covis::cli
 
 #define COVIS_CLI_CONCAT2(a, b) a##b
@@ -32,3 +42,6 @@ struct CommandRegistration {
 // COVIS_CLI_COMMAND("fast", "one-line summary", RunFastCommand);
 #define COVIS_CLI_COMMAND(name, summary, fn) \
   static const ::covis::cli::CommandRegistration COVIS_CLI_CONCAT(covis_cli_command_, __LINE__)(name, summary, fn)
+// COVIS_CLI_BENCH("recognize", "one-line summary", RunBenchRecognize);  ->  `covis bench recognize ...`
+#define COVIS_CLI_BENCH(name, summary, fn) \
+  static const ::covis::cli::BenchRegistration COVIS_CLI_CONCAT(covis_cli_bench_, __LINE__)(name, summary, fn)

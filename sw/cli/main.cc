@@ -14,11 +14,20 @@ std::map<std::string, Command>& Commands() {
   return commands;
 }
 
+std::map<std::string, Command>& BenchCommands() {
+  static std::map<std::string, Command> commands;
+  return commands;
+}
+
 namespace {
 
 int PrintHelp(std::ostream& out) {
   out << "usage: covis <command> [options]\n\ncommands:\n";
   for (const auto& [name, command] : Commands()) out << "  " << name << std::string(12 - std::min<size_t>(name.size(), 11), ' ') << command.summary << "\n";
+  if (!BenchCommands().empty()) {
+    out << "\nbenchmarks (covis bench <name>):\n";
+    for (const auto& [name, command] : BenchCommands()) out << "  " << name << std::string(12 - std::min<size_t>(name.size(), 11), ' ') << command.summary << "\n";
+  }
   out << "\n`covis <command> --help` describes a command's options.\n";
   return 0;
 }
@@ -32,6 +41,18 @@ int main(int argc, char** argv) {
   if (args.empty() || args[0] == "help" || args[0] == "--help" || args[0] == "-h") {
     PrintHelp(args.empty() ? std::cerr : std::cout);
     return args.empty() ? 2 : 0;
+  }
+  // `covis bench <name>` goes to the bench table when <name> is registered there.
+  if (args[0] == "bench" && args.size() > 1 && BenchCommands().count(args[1]) != 0) {
+    try {
+      return BenchCommands()[args[1]].run(std::vector<std::string>(args.begin() + 2, args.end()));
+    } catch (const covis::InputError& e) {
+      std::cerr << "covis bench " << args[1] << ": error: " << e.what() << "\n";
+      return 2;
+    } catch (const std::exception& e) {
+      std::cerr << "covis bench " << args[1] << ": failed: " << e.what() << "\n";
+      return 1;
+    }
   }
   auto it = Commands().find(args[0]);
   if (it == Commands().end()) {

@@ -6,8 +6,10 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 add_library(covis_recognize STATIC
   cloud_io.cc
+  cloud_ops.cc
   correspondence_search.cc
   icp_refine.cc
+  recognition_report.cc
   recognizer.cc
   shot_features.cc
 )
@@ -16,3 +18,25 @@ target_link_libraries(covis_recognize
   PRIVATE pcl_common pcl_io pcl_features pcl_filters pcl_kdtree pcl_search pcl_recognition pcl_registration
           OpenMP::OpenMP_CXX)
 covis_target_defaults(covis_recognize)
+
+# "exact" search through covis::Matcher (sw/match is added before this folder).
+if(TARGET covis_match)
+  target_sources(covis_recognize PRIVATE matcher_search.cc)
+  target_link_libraries(covis_recognize PUBLIC covis_match)
+  target_compile_definitions(covis_recognize PRIVATE COVIS_RECOGNIZE_HAVE_MATCHER=1)
+endif()
+
+target_sources(covis PRIVATE recognize_command.cc)
+target_link_libraries(covis PRIVATE covis_recognize)
+
+# "accel" search on the match_accel twin: sim/ is added after sw/, so the twin is attached to the executable at the
+# end of the configure, when covis_sim_match exists (twin_search.cc registers itself, so it is compiled into the
+# executable rather than a static library the linker could drop it from).
+set(COVIS_RECOGNIZE_TWIN_SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/twin_search.cc CACHE INTERNAL "")
+function(covis_recognize_attach_twin)
+  if(TARGET covis_sim_match AND TARGET covis_match)
+    target_sources(covis PRIVATE ${COVIS_RECOGNIZE_TWIN_SOURCE})
+    target_link_libraries(covis PRIVATE covis_sim_match)
+  endif()
+endfunction()
+cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL covis_recognize_attach_twin)

@@ -39,6 +39,10 @@ Cloud LoadCloud(const std::filesystem::path& path);
 // Builds a Cloud from points in memory, dropping non-finite ones; throws InputError (naming `what`) when none is left.
 Cloud MakeCloud(const std::vector<Eigen::Vector3f>& points, const std::string& what);
 
+// `cloud` without the points closer than `radius` to any point of `region` (e.g. a scene with an object cut out).
+// Keeps colours; throws InputError if nothing is left.
+Cloud RemovePointsNear(const Cloud& cloud, const Cloud& region, double radius);
+
 // Writes points with colours as a binary little-endian PLY (x y z float, red green blue uchar). `colors` must be empty
 // (then every point is written grey) or the same size as `points`. Throws InputError if the file cannot be written.
 void SaveColoredPly(const std::filesystem::path& path, const std::vector<Eigen::Vector3f>& points,

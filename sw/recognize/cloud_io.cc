@@ -16,6 +16,7 @@
 
 #include "sw/core/error.h"
 #include "sw/recognize/cloud.h"
+#include "sw/recognize/pcl_stages.h"
 
 namespace covis {
 namespace {
@@ -55,18 +56,6 @@ std::size_t DatatypeSize(std::uint8_t datatype) {
   }
 }
 
-// PCL's readers report problems through its console; the pipeline reports them as InputError instead, so they are
-// kept quiet while a file is parsed.
-class QuietPcl {
- public:
-  QuietPcl() : saved_(pcl::console::getVerbosityLevel()) { pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS); }
-  ~QuietPcl() { pcl::console::setVerbosityLevel(saved_); }
-  QuietPcl(const QuietPcl&) = delete;
-  QuietPcl& operator=(const QuietPcl&) = delete;
-
- private:
-  pcl::console::VERBOSITY_LEVEL saved_;
-};
 
 // PCL 1.13's PCDReader dereferences header fields it never found (it crashes on a file that is not a PCD), so the
 // header is validated here first: every field list of one length, WIDTH x HEIGHT = POINTS, a known DATA kind, and for
@@ -186,7 +175,7 @@ Cloud LoadCloud(const std::filesystem::path& path) {
   pcl::PCLPointCloud2 blob;
   int status = -1;
   {
-    QuietPcl quiet;
+    recognize_detail::QuietPcl quiet;
     Eigen::Vector4f origin;
     Eigen::Quaternionf orientation;
     try {

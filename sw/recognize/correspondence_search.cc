@@ -1,6 +1,7 @@
 // The FLANN backend exactly as PCL's correspondence-grouping tutorial runs it, and the backend factory.
 #include <algorithm>
 #include <cstring>
+#include <map>
 
 #include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/point_types.h>
@@ -48,10 +49,39 @@ class FlannSearch final : public CorrespondenceSearch {
 
 std::unique_ptr<CorrespondenceSearch> CreateFlannSearch() { return std::make_unique<FlannSearch>(); }
 
-std::vector<std::string> CorrespondenceSearchBackends() { return {"flann"}; }
+namespace {
+std::map<std::string, CorrespondenceSearchFactory>& Registry() {
+  static std::map<std::string, CorrespondenceSearchFactory> registry;
+  return registry;
+}
+}  // namespace
+
+CorrespondenceSearchRegistration::CorrespondenceSearchRegistration(const std::string& name,
+                                                                   CorrespondenceSearchFactory factory) {
+  Registry()[name] = std::move(factory);
+}
+
+#ifndef COVIS_RECOGNIZE_HAVE_MATCHER
+std::unique_ptr<CorrespondenceSearch> CreateExactMatcherSearch() {
+  throw InputError("correspondence search 'exact' needs covis::Matcher (sw/match), which this build does not have");
+}
+#endif
+
+std::vector<std::string> CorrespondenceSearchBackends() {
+  std::vector<std::string> names = {"flann"};
+#ifdef COVIS_RECOGNIZE_HAVE_MATCHER
+  names.push_back("exact");
+#endif
+  for (const auto& [name, factory] : Registry()) names.push_back(name);
+  return names;
+}
 
 std::unique_ptr<CorrespondenceSearch> CreateCorrespondenceSearch(const std::string& backend) {
   if (backend == "flann") return CreateFlannSearch();
+#ifdef COVIS_RECOGNIZE_HAVE_MATCHER
+  if (backend == "exact") return CreateExactMatcherSearch();
+#endif
+  if (auto it = Registry().find(backend); it != Registry().end()) return it->second();
   std::string names;
   for (const auto& n : CorrespondenceSearchBackends()) names += (names.empty() ? "" : ", ") + n;
   throw InputError("unknown or unavailable correspondence search backend '" + backend + "' (this build has: " + names + ")");

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -37,6 +38,18 @@ class CorrespondenceSearch {
 
 // PCL's KdTreeFLANN (one randomised kd-tree, exact search as PCL configures it).
 std::unique_ptr<CorrespondenceSearch> CreateFlannSearch();
+
+// covis::Matcher, exact software engine (bf) on u8-quantised descriptors; throws InputError when this build has no
+// covis_match.
+std::unique_ptr<CorrespondenceSearch> CreateExactMatcherSearch();
+
+// Backends that live outside covis_recognize (the accelerator twin in the executables that link covis_sim_match)
+// register a factory under their name; register from a source compiled into the executable itself, so the linker
+// keeps it. A factory throws DeviceError when its device is not reachable.
+using CorrespondenceSearchFactory = std::function<std::unique_ptr<CorrespondenceSearch>()>;
+struct CorrespondenceSearchRegistration {
+  CorrespondenceSearchRegistration(const std::string& name, CorrespondenceSearchFactory factory);
+};
 
 // Backend by name; throws InputError listing the backends this build has for an unknown or unavailable one.
 std::unique_ptr<CorrespondenceSearch> CreateCorrespondenceSearch(const std::string& backend);

@@ -2,6 +2,7 @@
 // Internal to sw/recognize: the PCL side of the descriptor front end, shared by ComputeShotFeatures and the
 // recognition pipeline so both run the very same stages. Not for use outside this folder (it pulls in PCL).
 
+#include <pcl/console/print.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <pcl/search/kdtree.h>
@@ -10,6 +11,19 @@
 #include "sw/recognize/shot_features.h"
 
 namespace covis::recognize_detail {
+
+// PCL reports per-point conditions (a keypoint without a valid SHOT frame, a corrupt file) on its console; covis
+// reports them through results (non-finite descriptor rows) and InputError, so PCL is kept quiet meanwhile.
+class QuietPcl {
+ public:
+  QuietPcl() : saved_(pcl::console::getVerbosityLevel()) { pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS); }
+  ~QuietPcl() { pcl::console::setVerbosityLevel(saved_); }
+  QuietPcl(const QuietPcl&) = delete;
+  QuietPcl& operator=(const QuietPcl&) = delete;
+
+ private:
+  pcl::console::VERBOSITY_LEVEL saved_;
+};
 
 using PointT = pcl::PointXYZ;
 using PclCloud = pcl::PointCloud<PointT>;

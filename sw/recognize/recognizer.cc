@@ -136,6 +136,7 @@ double RotationAngle(const Eigen::Matrix3d& R) {
 RecognitionResult Recognize(const Cloud& model, const Cloud& scene, const RecognizerOptions& options_in,
                             CorrespondenceSearch* search) {
   options_in.Check();
+  recognize_detail::QuietPcl quiet;
   if (model.empty()) throw InputError("recognize: the model cloud has no finite point");
   if (scene.empty()) throw InputError("recognize: the scene cloud has no finite point");
   std::unique_ptr<CorrespondenceSearch> own_search;

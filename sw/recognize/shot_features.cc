@@ -69,6 +69,7 @@ PclCloud::Ptr ToPcl(const Cloud& cloud) {
 FrontEnd RunFrontEnd(PclCloud::Ptr cloud, const ShotOptions& options) {
   options.Check();
   if (!cloud || cloud->empty()) throw InputError("recognition front end: empty cloud");
+  QuietPcl quiet;
   FrontEnd f;
   f.cloud = cloud;
 

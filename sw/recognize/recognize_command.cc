@@ -1,0 +1,233 @@
+// covis recognize / covis bench recognize: correspondence grouping of a model in a scene, and its per-stage table
+// for the software (FLANN) and accelerated (twin) search.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <set>
+#include <sstream>
+
+#include "sw/cli/args.h"
+#include "sw/cli/command.h"
+#include "sw/core/data_dir.h"
+#include "sw/core/error.h"
+#include "sw/recognize/recognition_report.h"
+#include "sw/recognize/recognizer.h"
+
+namespace covis {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool WantsHelp(const std::vector<std::string>& argv) {
+  for (const auto& a : argv)
+    if (a == "--help" || a == "-h") return true;
+  return false;
+}
+
+const char* kPipelineHelp =
+    "  --params tutorial|pcl-test  parameter set (default tutorial: sampling 0.01 / 0.03, SHOT 0.02, RF 0.015,\n"
+    "                        Hough bin 0.01 threshold 5; pcl-test: PCL's unit test, 0.005 / 0.02, SHOT 0.015,\n"
+    "                        Hough 0.03 / 10 or GC 0.001 / 25)\n"
+    "  --grouping hough|gc   Hough 3-D voting on BOARD frames (default) or geometric consistency\n"
+    "  --search flann|exact|accel  correspondence search: PCL KdTreeFLANN (default), covis::Matcher exact\n"
+    "                        software on u8-quantised SHOT, or the match accelerator (Verilator twin here)\n"
+    "  --accel none|sim      shorthand: sim = --search accel\n"
+    "  --model-ss R --scene-ss R --descr-rad R --rf-rad R --cg-size R --cg-thresh N   override one parameter\n"
+    "  --resolution          radii in units of the model's resolution instead of metres\n"
+    "  --icp                 refine each instance with ICP (5 iterations, 5 mm)\n"
+    "  --threads N           OpenMP threads for normals / SHOT / reference frames (default 0 = one per core)\n";
+
+const std::set<std::string> kPipelineOptions = {"--params", "--grouping", "--search", "--accel", "--model-ss",
+                                                "--scene-ss", "--descr-rad", "--rf-rad", "--cg-size", "--cg-thresh",
+                                                "--threads"};
+
+RecognizerOptions ParsePipeline(const cli::Args& args) {
+  const Grouping grouping = args.GetChoice("--grouping", {"hough", "gc"}, "hough") == "hough" ? Grouping::kHough
+                                                                                               : Grouping::kGeometricConsistency;
+  RecognizerOptions o = args.GetChoice("--params", {"tutorial", "pcl-test"}, "tutorial") == "tutorial"
+                            ? RecognizerOptions::Tutorial()
+                            : RecognizerOptions::PclUnitTest(grouping);
+  o.grouping = grouping;
+  if (grouping == Grouping::kGeometricConsistency && args.Get("--params", "tutorial") == "tutorial") {
+    o.cg_size = 0.01;  // the tutorial's GC settings are its Hough ones
+    o.cg_threshold = 5;
+  }
+  o.search = args.GetChoice("--search", {"flann", "exact", "accel"}, "flann");
+  if (args.GetChoice("--accel", {"none", "sim"}, "none") == "sim") {
+    if (args.Has("--search") && o.search != "accel") throw InputError("--accel sim contradicts --search " + o.search);
+    o.search = "accel";
+  }
+  o.model.sampling_radius = args.GetDouble("--model-ss", o.model.sampling_radius);
+  o.scene.sampling_radius = args.GetDouble("--scene-ss", o.scene.sampling_radius);
+  o.model.shot_radius = o.scene.shot_radius = args.GetDouble("--descr-rad", o.model.shot_radius);
+  o.rf_radius = args.GetDouble("--rf-rad", o.rf_radius);
+  o.cg_size = args.GetDouble("--cg-size", o.cg_size);
+  o.cg_threshold = args.GetDouble("--cg-thresh", o.cg_threshold);
+  o.model.threads = o.scene.threads = args.GetInt("--threads", 0);
+  o.use_cloud_resolution = args.Flag("--resolution");
+  o.icp = args.Flag("--icp");
+  o.Check();
+  return o;
+}
+
+void RefuseOverwrite(const fs::path& path, bool force) {
+  if (!path.empty() && fs::exists(path) && !force)
+    throw InputError("'" + path.string() + "' exists; pass --force to overwrite it");
+}
+
+void WriteText(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  if (!out) throw InputError("cannot write '" + path.string() + "'");
+}
+
+std::string Summary(const RecognitionResult& r) {
+  std::ostringstream o;
+  o << "model " << r.model_points << " points -> " << r.model_keypoints << " keypoints; scene " << r.scene_points
+    << " points -> " << r.scene_keypoints << " keypoints; " << r.correspondences << " correspondences (search "
+    << r.search_backend << "); " << r.instances.size() << " instance(s)\n";
+  for (std::size_t i = 0; i < r.instances.size(); ++i) {
+    const auto& in = r.instances[i];
+    o << "instance " << i << ": " << in.correspondences << " correspondences, rms " << in.rms << " m, rotation "
+      << RotationAngle(in.R) * 180.0 / 3.14159265358979323846 << " deg and translation " << in.t.norm()
+      << " m from the identity\n  R = [" << in.R.row(0) << "; " << in.R.row(1) << "; " << in.R.row(2)
+      << "]\n  t = [" << in.t.transpose() << "]\n";
+  }
+  const StageTimes& t = r.times;
+  o << "host CPU ms: model normals " << t.model_normals << ", scene normals " << t.scene_normals << ", model sampling "
+    << t.model_sampling << ", scene sampling " << t.scene_sampling << ", model SHOT " << t.model_descriptors
+    << ", scene SHOT " << t.scene_descriptors << ", search " << t.search << ", clustering " << t.clustering
+    << " (reference frames " << t.reference_frames << "), icp " << t.icp << ", total " << t.total << "\n";
+  if (t.search_fabric_ms)
+    o << "search fabric time (simulated, twin cycles @ " << t.fabric_clock_mhz.value_or(0) << " MHz): " << *t.search_fabric_ms << " ms\n";
+  return o.str();
+}
+
+int RunRecognize(const std::vector<std::string>& argv) {
+  if (WantsHelp(argv)) {
+    std::cout << "usage: covis recognize --model M --scene S [options]\n"
+                 "  finds the model (PCD / PLY cloud) in the scene by correspondence grouping and prints each\n"
+                 "  instance's pose (model -> scene), correspondences, RMS error and the host CPU time per stage\n"
+                 "  --model M --scene S   clouds (.pcd or .ply; organised or not; NaN points skipped)\n"
+              << kPipelineHelp
+              << "  --out FILE.ply        scene (own colours or grey) + the model placed at each instance (red, green, ...)\n"
+                 "  --json FILE.json      instances (R row-major 3x3, t, correspondences, rms) and stage times\n"
+                 "  --force               overwrite existing --out / --json files\n"
+                 "exit status: 0 with at least one instance, 3 when none was found, 2 on bad input\n";
+    return 0;
+  }
+  std::set<std::string> options = kPipelineOptions;
+  options.insert({"--model", "--scene", "--out", "--json"});
+  cli::Args args(argv, options, {"--force", "--resolution", "--icp"});
+  if (!args.Positional().empty()) throw InputError("unexpected argument '" + args.Positional()[0] + "'");
+  const RecognizerOptions o = ParsePipeline(args);
+  const fs::path model_file = args.Require("--model"), scene_file = args.Require("--scene");
+  const fs::path out = args.Get("--out", ""), json = args.Get("--json", "");
+  RefuseOverwrite(out, args.Flag("--force"));
+  RefuseOverwrite(json, args.Flag("--force"));
+  const Cloud model = LoadCloud(model_file), scene = LoadCloud(scene_file);
+  const RecognitionResult r = Recognize(model, scene, o);
+  std::cout << Summary(r);
+  if (!out.empty()) {
+    SaveRecognitionPly(out, model, scene, r);
+    std::cout << "wrote " << out.string() << "\n";
+  }
+  if (!json.empty()) {
+    WriteText(json, RecognitionJson(r, model_file.string(), scene_file.string()));
+    std::cout << "wrote " << json.string() << "\n";
+  }
+  return r.instances.empty() ? 3 : 0;
+}
+
+int RunBenchRecognize(const std::vector<std::string>& argv) {
+  if (WantsHelp(argv)) {
+    std::cout << "usage: covis bench recognize [--model M --scene S] [--runs N] [--out DIR [--force]] [options]\n"
+                 "  runs the pipeline N times (default 3) per path and prints the per-stage table (medians):\n"
+                 "  software = FLANN search, host CPU time; accelerated = the same pipeline with the search on the\n"
+                 "  match accelerator's twin (its search column is simulated fabric time at 150 MHz; every other\n"
+                 "  stage is host CPU time of that run); also the exact software search (covis::Matcher bf)\n"
+                 "  --model M --scene S   default: <data>/pcl/milk.pcd in <data>/pcl/milk_cartoon_all_small_clorox.pcd\n"
+                 "  --paths LIST          comma-separated subset of flann,exact,accel (default: those this build has)\n"
+              << kPipelineHelp
+              << "  --out DIR             write DIR/recognize_stages.{md,csv,json,png} (refuses existing files without --force)\n";
+    return 0;
+  }
+  std::set<std::string> options = kPipelineOptions;
+  options.insert({"--model", "--scene", "--runs", "--out", "--paths"});
+  cli::Args args(argv, options, {"--force", "--resolution", "--icp"});
+  if (!args.Positional().empty()) throw InputError("unexpected argument '" + args.Positional()[0] + "'");
+  if (args.Has("--search") || args.Has("--accel")) throw InputError("bench recognize runs every path; use --paths");
+  RecognizerOptions o = ParsePipeline(args);
+  const fs::path model_file = args.Get("--model", (DataDir() / "pcl/milk.pcd").string());
+  const fs::path scene_file = args.Get("--scene", (DataDir() / "pcl/milk_cartoon_all_small_clorox.pcd").string());
+  const int runs = args.GetInt("--runs", 3);
+  if (runs < 1 || runs > 100) throw InputError("--runs must be in 1..100");
+  std::vector<std::string> paths;
+  if (args.Has("--paths")) {
+    std::stringstream ss(args.Get("--paths", ""));
+    for (std::string p; std::getline(ss, p, ',');) {
+      if (p != "flann" && p != "exact" && p != "accel") throw InputError("--paths: unknown path '" + p + "'");
+      paths.push_back(p);
+    }
+  } else {
+    for (const auto& b : CorrespondenceSearchBackends())
+      if (b == "flann" || b == "exact" || b == "accel") paths.push_back(b);
+  }
+  if (paths.empty() || paths[0] != "flann") paths.insert(paths.begin(), "flann");  // the reference column
+  const fs::path out = args.Get("--out", "");
+  if (!out.empty()) {
+    fs::create_directories(out);
+    for (const char* f : {"recognize_stages.md", "recognize_stages.csv", "recognize_stages.json", "recognize_stages.png"})
+      RefuseOverwrite(out / f, args.Flag("--force"));
+  }
+  const Cloud model = LoadCloud(model_file), scene = LoadCloud(scene_file);
+  std::vector<StageColumn> columns;
+  std::ostringstream extra;
+  extra << "  \"model\": \"" << model_file.string() << "\", \"scene\": \"" << scene_file.string() << "\", \"runs\": " << runs
+        << ", \"threads\": " << o.model.threads << ",\n  \"results\": {";
+  for (std::size_t p = 0; p < paths.size(); ++p) {
+    std::unique_ptr<CorrespondenceSearch> search = CreateCorrespondenceSearch(paths[p]);
+    const bool fabric = search->LastFabricMs().has_value();
+    std::vector<std::vector<double>> stage_runs;
+    RecognitionResult last;
+    for (int i = 0; i < runs; ++i) {
+      last = Recognize(model, scene, o, search.get());
+      stage_runs.push_back(StageValues(last, fabric));
+    }
+    char label[96];
+    if (last.times.search_fabric_ms)
+      std::snprintf(label, sizeof(label), "fabric @%.0f MHz (simulated)", last.times.fabric_clock_mhz.value_or(0));
+    else
+      std::snprintf(label, sizeof(label), "host CPU");
+    const std::string name = paths[p] == "flann" ? "software (flann)" : paths[p] == "exact" ? "software (exact bf)" : "accelerated (twin)";
+    columns.push_back({name, label, MedianStages(stage_runs)});
+    std::cerr << name << ": " << last.model_keypoints << " / " << last.scene_keypoints << " keypoints, "
+              << last.correspondences << " correspondences, " << last.instances.size() << " instance(s)";
+    for (const auto& in : last.instances) std::cerr << " [" << in.correspondences << " corr, rms " << in.rms << "]";
+    std::cerr << "\n";
+    extra << (p ? ", " : "") << "\"" << paths[p] << "\": {\"keypoints\": [" << last.model_keypoints << ", "
+          << last.scene_keypoints << "], \"correspondences\": " << last.correspondences << ", \"instances\": "
+          << last.instances.size() << ", \"instance_correspondences\": "
+          << (last.instances.empty() ? 0 : last.instances[0].correspondences) << ", \"host_search_ms_median_run\": "
+          << columns.back().ms[6] << "}";
+  }
+  extra << "},\n";
+  const std::string table = StageTableMarkdown(columns);
+  std::cout << "median of " << runs << " runs; every stage is host CPU time of this machine except a search column\n"
+               "labelled fabric (the twin's counted cycles at the stated clock)\n\n" << table;
+  if (!out.empty()) {
+    WriteText(out / "recognize_stages.md", table);
+    WriteText(out / "recognize_stages.csv", StageTableCsv(columns));
+    WriteText(out / "recognize_stages.json", StageTableJson(columns, extra.str()));
+    SaveStageChart(out / "recognize_stages.png", columns, "correspondence grouping, milk in clorox scene: per-stage time [ms], median of " + std::to_string(runs));
+    std::cout << "\nwrote " << (out / "recognize_stages.{md,csv,json,png}").string() << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+COVIS_CLI_COMMAND("recognize", "3-D object recognition by correspondence grouping (PCL): pose of a model in a scene", RunRecognize);
+COVIS_CLI_BENCH("recognize", "per-stage table of correspondence grouping, software vs accelerated search", RunBenchRecognize);
+
+}  // namespace covis

@@ -14,8 +14,8 @@ struct QuantizeOptions {
   // q = clamp(floor(v * scale + 0.5), 0, 255), evaluated in double (v * scale is exact in double). SHOT
   // descriptors have unit L2 norm, so their components lie in [0, 1]; a scale above 255 trades saturation of
   // the rare large components for resolution of the many small ones (see docs/kernels/match.md for the
-  // measured recall per scale).
-  double scale = 512.0;
+  // measured recall per scale: 384 is the best measured on the PCL tutorial pair).
+  double scale = 384.0;
 
   // Throws covis::InputError unless 0 < scale <= 2^20 and finite.
   void Check() const;

@@ -9,3 +9,10 @@ covis_add_gtest(match_test
   LIBS covis_match
   LABELS unit
   TIMEOUT 300)
+
+# The same on real SHOT352 descriptors (needs covis_recognize for SHOT; PCL's tutorial pair).
+covis_add_gtest(match_shot_test
+  SOURCES match/quantize_shot_test.cc
+  LIBS covis_match covis_recognize
+  LABELS unit
+  TIMEOUT 300)

@@ -182,7 +182,7 @@ TEST(Matcher, FloatDescriptorsAreQuantisedAndReportedInFloatUnits) {
   int same_top1 = 0;
   for (int q = 0; q < query.rows; ++q) {
     ASSERT_EQ(got[q][0].trainIdx, exact.At(q, 0).train);
-    EXPECT_FLOAT_EQ(got[q][0].distance, static_cast<float>(exact.At(q, 0).distance / (512.0 * 512.0)));
+    EXPECT_FLOAT_EQ(got[q][0].distance, static_cast<float>(exact.At(q, 0).distance / (o.quantize.scale * o.quantize.scale)));
     EXPECT_NEAR(got[q][0].distance, cv::norm(query.row(q), train.row(got[q][0].trainIdx), cv::NORM_L2SQR), 0.02);
     same_top1 += got[q][0].trainIdx == ref[q][0].trainIdx;
   }

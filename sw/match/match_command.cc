@@ -1,0 +1,230 @@
+// covis match: k-NN descriptor matching of two images or two saved feature files, on any matcher backend.
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <opencv2/features2d.hpp>
+
+#include "sw/cli/args.h"
+#include "sw/cli/command.h"
+#include "sw/core/error.h"
+#include "sw/core/image_io.h"
+#include "sw/match/knn_filters.h"
+#include "sw/match/knn_golden.h"
+#include "sw/match/matcher.h"
+
+namespace covis {
+namespace {
+
+constexpr const char* kUsage =
+    "usage: covis match --query A --train B [--backend auto|board|sim|bf|flann] [--k 2] [--ratio R]\n"
+    "                   [--cross-check] [--csv matches.csv] [--force] [--nfeatures 1000] [--norm hamming|l2|l2sqr]\n"
+    "                   [--scale 384] [--checks 32] [--lsh T,K,P] [--trees 4]\n"
+    "\n"
+    "Exact (or, with --backend flann, approximate) k-nearest-neighbour matching of the descriptors of A against B.\n"
+    "A and B are images (ORB, 256-bit, is computed) or feature files written by `covis orb --save` (cv::FileStorage\n"
+    "with a 'descriptors' matrix and optionally 'keypoints'; .yml, .yml.gz, .xml, .json).\n"
+    "  --backend B     auto (board if present, else bf), board, sim (Verilator twin), bf (exact software), flann\n"
+    "  --k N           neighbours per query, 1..4 (default 2)\n"
+    "  --ratio R       Lowe's ratio test: keep a query's best match when d1 < R * d2 (needs k >= 2), R in (0, 1]\n"
+    "  --cross-check   keep only mutual best matches (A->B best is B->A best)\n"
+    "  --csv F         write the matches to F with header query,rank,train,distance (refuses to overwrite without\n"
+    "                  --force); with --ratio or --cross-check only the kept best matches (rank 0) are written\n"
+    "  --nfeatures N   ORB features per image when A or B is an image (default 1000)\n"
+    "  --norm N        hamming for CV_8U binary descriptors (default), l2sqr (default for CV_32F) or l2\n"
+    "  --scale S       quantisation scale for float descriptors on the exact backends (default 384)\n"
+    "  --checks N      FLANN leaves visited per query (default 32; -1 = unlimited)\n"
+    "  --lsh T,K,P     FLANN LSH table number, key size, multi-probe level (default 12,20,2)\n"
+    "  --trees N       FLANN randomized kd-trees for float descriptors (default 4)\n";
+
+struct Features {
+  std::vector<cv::KeyPoint> keypoints;
+  cv::Mat descriptors;
+};
+
+bool IsFeatureFile(const std::string& path) {
+  for (const char* ext : {".yml", ".yaml", ".yml.gz", ".yaml.gz", ".xml", ".xml.gz", ".json", ".json.gz"}) {
+    const std::string e(ext);
+    if (path.size() >= e.size() && path.compare(path.size() - e.size(), e.size(), e) == 0) return true;
+  }
+  return false;
+}
+
+// The one place that decides which ORB the command runs on images (cv::ORB until covis::Orb is the default).
+Features ComputeOrb(const cv::Mat& gray, int nfeatures) {
+  Features f;
+  cv::ORB::create(nfeatures)->detectAndCompute(gray, cv::noArray(), f.keypoints, f.descriptors);
+  return f;
+}
+
+Features LoadFeatures(const std::string& path, int nfeatures) {
+  if (!std::filesystem::exists(path)) throw InputError("file " + path + " does not exist");
+  if (!IsFeatureFile(path)) return ComputeOrb(LoadGray8(path), nfeatures);
+  Features f;
+  try {
+    cv::FileStorage fs(path, cv::FileStorage::READ);
+    if (!fs.isOpened()) throw InputError("cannot read feature file " + path);
+    const cv::FileNode desc = fs["descriptors"];
+    if (desc.empty() || desc.isNone()) throw InputError("feature file " + path + " has no 'descriptors' node");
+    cv::read(desc, f.descriptors);
+    const cv::FileNode kps = fs["keypoints"];
+    if (!kps.empty() && !kps.isNone()) cv::read(kps, f.keypoints);
+  } catch (const cv::Exception& e) {
+    throw InputError("feature file " + path + " is corrupt or not a cv::FileStorage file: " + e.what());
+  }
+  if (f.descriptors.empty()) throw InputError("feature file " + path + ": 'descriptors' is empty or not a matrix");
+  if (f.descriptors.type() != CV_8UC1 && f.descriptors.type() != CV_32FC1) {
+    throw InputError("feature file " + path + ": descriptors must be CV_8UC1 (binary) or CV_32FC1, got " +
+                     cv::typeToString(f.descriptors.type()));
+  }
+  if (!f.keypoints.empty() && static_cast<int>(f.keypoints.size()) != f.descriptors.rows) {
+    throw InputError("feature file " + path + ": " + std::to_string(f.keypoints.size()) + " keypoints but " +
+                     std::to_string(f.descriptors.rows) + " descriptor rows");
+  }
+  return f;
+}
+
+std::vector<int> ParseIntList(const std::string& text, size_t count, const std::string& option) {
+  std::vector<int> out;
+  size_t start = 0;
+  while (start <= text.size()) {
+    const size_t comma = text.find(',', start);
+    const std::string part = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    try {
+      size_t used = 0;
+      out.push_back(std::stoi(part, &used));
+      if (used != part.size()) throw std::invalid_argument(part);
+    } catch (const std::exception&) {
+      throw InputError(option + ": expected " + std::to_string(count) + " comma-separated integers, got '" + text + "'");
+    }
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  if (out.size() != count) {
+    throw InputError(option + ": expected " + std::to_string(count) + " comma-separated integers, got '" + text + "'");
+  }
+  return out;
+}
+
+int RunMatchCommand(const std::vector<std::string>& argv) {
+  for (const auto& a : argv) {
+    if (a == "--help" || a == "-h") {
+      std::cout << kUsage;
+      return 0;
+    }
+  }
+  const cli::Args args(argv,
+                       {"--query", "--train", "--backend", "--k", "--ratio", "--csv", "--nfeatures", "--norm",
+                        "--scale", "--checks", "--lsh", "--trees"},
+                       {"--cross-check", "--force"});
+  if (!args.Positional().empty()) throw InputError("unexpected argument '" + args.Positional()[0] + "'");
+  const std::string query_path = args.Require("--query");
+  const std::string train_path = args.Require("--train");
+  const int k = args.GetInt("--k", 2);
+  match::CheckK(k);
+  const bool has_ratio = args.Has("--ratio");
+  const double ratio = args.GetDouble("--ratio", 0.8);
+  if (has_ratio) {
+    match::Ratio::FromDouble(ratio);  // range check
+    if (k < 2) throw InputError("--ratio needs --k 2 or more");
+  }
+  const bool cross_check = args.Flag("--cross-check");
+  const std::string csv_path = args.Get("--csv", "");
+  if (!csv_path.empty() && !args.Flag("--force") && std::filesystem::exists(csv_path)) {
+    throw InputError("output file " + csv_path + " exists (use --force to overwrite)");
+  }
+  const int nfeatures = args.GetInt("--nfeatures", 1000);
+  if (nfeatures < 1 || nfeatures > 100000) throw InputError("--nfeatures must be in 1..100000, got " + std::to_string(nfeatures));
+
+  match::MatcherOptions options;
+  options.backend = match::ParseBackend(args.GetChoice("--backend", {"auto", "board", "sim", "bf", "flann"}, "auto"));
+  options.quantize.scale = args.GetDouble("--scale", options.quantize.scale);
+  options.flann.checks = args.GetInt("--checks", options.flann.checks);
+  options.flann.kdtree_trees = args.GetInt("--trees", options.flann.kdtree_trees);
+  if (args.Has("--lsh")) {
+    const std::vector<int> lsh = ParseIntList(args.Get("--lsh", ""), 3, "--lsh");
+    options.flann.lsh_table_number = lsh[0];
+    options.flann.lsh_key_size = lsh[1];
+    options.flann.lsh_multi_probe_level = lsh[2];
+  }
+
+  const Features query = LoadFeatures(query_path, nfeatures);
+  const Features train = LoadFeatures(train_path, nfeatures);
+  if (query.descriptors.type() != train.descriptors.type() || query.descriptors.cols != train.descriptors.cols) {
+    throw InputError("descriptors differ: " + query_path + " has " + cv::typeToString(query.descriptors.type()) + " x " +
+                     std::to_string(query.descriptors.cols) + ", " + train_path + " has " +
+                     cv::typeToString(train.descriptors.type()) + " x " + std::to_string(train.descriptors.cols));
+  }
+  const bool is_float = query.descriptors.type() == CV_32FC1;
+  const std::string norm = args.GetChoice("--norm", {"hamming", "l2", "l2sqr"}, is_float ? "l2sqr" : "hamming");
+  options.norm = norm == "hamming" ? cv::NORM_HAMMING : norm == "l2" ? cv::NORM_L2 : cv::NORM_L2SQR;
+  if (is_float && options.norm == cv::NORM_HAMMING) throw InputError("--norm hamming needs binary (CV_8UC1) descriptors");
+  options.Check();
+
+  const auto t0 = std::chrono::steady_clock::now();
+  auto forward = match::Matcher::Create(options);
+  forward->add(std::vector<cv::Mat>{train.descriptors});
+  forward->train();
+  std::vector<std::vector<cv::DMatch>> knn;
+  forward->knnMatch(query.descriptors, knn, k);
+  const auto t1 = std::chrono::steady_clock::now();
+
+  std::vector<cv::DMatch> kept;
+  const bool filtered = has_ratio || cross_check;
+  if (filtered) {
+    if (has_ratio) {
+      kept = match::RatioTest(knn, static_cast<float>(ratio));
+    } else {
+      for (const auto& list : knn) {
+        if (!list.empty()) kept.push_back(list[0]);
+      }
+    }
+    if (cross_check) {
+      auto backward = match::Matcher::Create(options);
+      std::vector<std::vector<cv::DMatch>> back;
+      backward->knnMatch(train.descriptors, query.descriptors, back, 1);
+      std::vector<std::vector<cv::DMatch>> best(knn.size());
+      for (const cv::DMatch& m : kept) best[m.queryIdx] = {m};
+      kept = match::CrossCheck(best, back);
+    }
+  }
+  const double ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+  size_t total = 0;
+  for (const auto& list : knn) total += list.size();
+  std::cout << "query " << query_path << ": " << query.descriptors.rows << " descriptors; train " << train_path << ": "
+            << train.descriptors.rows << " descriptors (" << cv::typeToString(query.descriptors.type()) << " x "
+            << query.descriptors.cols << ")\n"
+            << "backend " << forward->ActiveBackend() << ", k " << k << ": " << total << " neighbours in " << ms
+            << " ms (host wall time, train + search)\n";
+  if (filtered) {
+    std::cout << "kept " << kept.size() << " matches" << (has_ratio ? " (ratio " + std::to_string(ratio) + ")" : "")
+              << (cross_check ? " (cross-check)" : "") << "\n";
+  }
+
+  if (!csv_path.empty()) {
+    std::ofstream csv(csv_path);
+    if (!csv) throw InputError("cannot write " + csv_path);
+    csv << "query,rank,train,distance\n";
+    if (filtered) {
+      for (const cv::DMatch& m : kept) csv << m.queryIdx << ",0," << m.trainIdx << "," << m.distance << "\n";
+    } else {
+      for (const auto& list : knn) {
+        for (size_t r = 0; r < list.size(); ++r) {
+          csv << list[r].queryIdx << "," << r << "," << list[r].trainIdx << "," << list[r].distance << "\n";
+        }
+      }
+    }
+    if (!csv) throw InputError("error while writing " + csv_path);
+    std::cout << "wrote " << csv_path << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+}  // namespace covis
+
+COVIS_CLI_COMMAND("match", "k-NN descriptor matching of two images or feature files (bf, flann, fabric)",
+                  covis::RunMatchCommand);

@@ -133,18 +133,11 @@ void fast_accel(hls::stream<FastPixelBeat>& src, hls::stream<FastCornerBeat>& co
   const unsigned total = pixels + w + 1;  // raster + flush up to the decision for the last centre
   const unsigned nms_start = 4 * w + 4;   // first cycle whose NMS centre is a pixel of this frame
 
-  LineBuffer<Pixel, 6, kFastMaxWidth> pixel_lines;
-#pragma HLS ARRAY_PARTITION variable = pixel_lines.line complete dim = 1
-#pragma HLS BIND_STORAGE variable = pixel_lines.line type = ram_s2p impl = bram
-#pragma HLS DEPENDENCE variable = pixel_lines.line inter false
-  LineBuffer<Score, 2, kFastMaxWidth> score_lines;
-#pragma HLS ARRAY_PARTITION variable = score_lines.line complete dim = 1
-#pragma HLS BIND_STORAGE variable = score_lines.line type = ram_s2p impl = bram
-#pragma HLS DEPENDENCE variable = score_lines.line inter false
+  // Storage shapes and their pragmas (partitioning, BRAM binding): see fast_window.h.
+  LineBuffer<Pixel, 6, kFastMaxWidth> pixel_lines;  // 6 x kFastMaxWidth x 8 bit
+  LineBuffer<Score, 2, kFastMaxWidth> score_lines;  // 2 x kFastMaxWidth x 8 bit
   Window<Pixel, 7> win;
-#pragma HLS ARRAY_PARTITION variable = win.px complete dim = 0
   Window<Score, 3> score_win;
-#pragma HLS ARRAY_PARTITION variable = score_win.px complete dim = 0
 
   unsigned x = 0;  // raster position of the pixel entering this cycle (keeps counting through the flush)
   unsigned y = 0;

@@ -35,12 +35,9 @@ constexpr unsigned kFastStatusFraming = 1u << 3;       // TUSER/TLAST not where 
 
 constexpr unsigned kFastStatusParamMask = kFastStatusBadWidth | kFastStatusBadHeight | kFastStatusBadThreshold;
 
+// Plain integer arithmetic (not range assignment) so that the shim and the vendor ap_uint agree.
 inline ap_uint<32> FastPackCorner(unsigned x, unsigned y, unsigned score) {
-  ap_uint<32> r = 0;
-  r.set_range(11, 0, x);
-  r.set_range(23, 12, y);
-  r.set_range(31, 24, score);
-  return r;
+  return ap_uint<32>(((score & 0xFFu) << 24) | ((y & 0xFFFu) << 12) | (x & 0xFFFu));
 }
 
 struct FastRecord {

@@ -11,8 +11,17 @@ template <typename T, int ROWS, int COLS>
 struct LineBuffer {
   T line[ROWS][COLS];
 
+  // One RAM per line; every ShiftColumn touches a different column than the previous one (width >= 2), so the
+  // read-after-write across iterations is a false dependence. (Width 1 would make it real, but then no centre
+  // is valid and nothing reaches the output.)
+  LineBuffer() {
+#pragma HLS ARRAY_PARTITION variable = line complete dim = 1
+#pragma HLS BIND_STORAGE variable = line type = ram_s2p impl = bram
+  }
+
   void ShiftColumn(unsigned x, T value, T col[ROWS + 1]) {
 #pragma HLS INLINE
+#pragma HLS DEPENDENCE variable = line inter false
     for (int r = 0; r < ROWS; ++r) {
 #pragma HLS UNROLL
       col[r] = line[r][x];
@@ -30,6 +39,10 @@ struct LineBuffer {
 template <typename T, int N>
 struct Window {
   T px[N][N];
+
+  Window() {
+#pragma HLS ARRAY_PARTITION variable = px complete dim = 0
+  }
 
   void ShiftIn(const T col[N]) {
 #pragma HLS INLINE

@@ -24,3 +24,18 @@ set_tests_properties(hls_check_synthesizable hls_check_synthesizable_self_test h
                      PROPERTIES LABELS unit TIMEOUT 60)
 set_tests_properties(hls_check_synthesizable_fixture PROPERTIES
                      PASS_REGULAR_EXPRESSION "1 file\\(s\\), 8 violation\\(s\\)")
+covis_add_gtest(fast_csim_test SOURCES fast_csim_test.cc LIBS covis_hls_fast LABELS unit)
+
+# The Vitis-style testbench of hls/fast/script.tcl, built and run here too (exit status 0 = pass).
+add_executable(fast_accel_tb ${PROJECT_SOURCE_DIR}/hls/fast/fast_accel_tb.cc)
+target_link_libraries(fast_accel_tb PRIVATE covis_hls_fast_kernel covis_fast)
+covis_target_defaults(fast_accel_tb)
+add_test(NAME fast_accel_tb COMMAND fast_accel_tb)
+set_tests_properties(fast_accel_tb PROPERTIES LABELS unit TIMEOUT 120)
+covis_add_gtest(fast_output_test SOURCES fast_output_test.cc LIBS covis_fast LABELS unit)
+
+# `covis fast` end to end (exit codes, messages, CSV/overlay output, --force, sw == hls [== rtl]).
+add_test(NAME fast_command_test
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fast_command_test.py $<TARGET_FILE:covis>
+                 ${COVIS_DATA_DIR})
+set_tests_properties(fast_command_test PROPERTIES LABELS unit TIMEOUT 300)

@@ -1,0 +1,144 @@
+#!/usr/bin/env python3
+"""End-to-end checks of `covis fast` (sw/fast/fast_command.cc): exit codes, error messages, CSV and overlay output,
+--force, and sw == hls (== rtl when the twin is built) on the same image.
+
+usage: fast_command_test.py COVIS_BINARY [DATA_DIR]
+Images are generated here (PNG written with zlib) plus graf1 from DATA_DIR when it exists. Exit 0 = all pass.
+"""
+
+import os
+import random
+import struct
+import subprocess
+import sys
+import tempfile
+import zlib
+
+failures = []
+
+
+def png(path, width, height, pixels, bit_depth=8):
+    """Writes a grey PNG; pixels is a flat list of ints (row-major)."""
+    raw = bytearray()
+    bpp = 2 if bit_depth == 16 else 1
+    for y in range(height):
+        raw.append(0)
+        for x in range(width):
+            v = pixels[y * width + x]
+            raw += struct.pack(">H", v) if bpp == 2 else bytes([v])
+
+    def chunk(kind, data):
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF)
+
+    with open(path, "wb") as f:
+        f.write(b"\x89PNG\r\n\x1a\n")
+        f.write(chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, bit_depth, 0, 0, 0, 0)))
+        f.write(chunk(b"IDAT", zlib.compress(bytes(raw))))
+        f.write(chunk(b"IEND", b""))
+
+
+def run(covis, *args):
+    p = subprocess.run([covis, "fast", *args], capture_output=True, text=True, timeout=300)
+    return p.returncode, p.stdout + p.stderr
+
+
+def expect(name, cond, detail=""):
+    print(("PASS " if cond else "FAIL ") + name + ("" if cond else ": " + detail))
+    if not cond:
+        failures.append(name)
+
+
+def expect_error(covis, name, args, needle, code=2):
+    rc, out = run(covis, *args)
+    expect(name, rc == code and needle in out, "exit %d, output: %s" % (rc, out.strip()))
+
+
+def read_csv(path):
+    with open(path) as f:
+        lines = f.read().splitlines()
+    return lines
+
+
+def main():
+    covis = sys.argv[1]
+    data_dir = sys.argv[2] if len(sys.argv) > 2 else ""
+    with tempfile.TemporaryDirectory(prefix="covis_fast_cli_") as tmp:
+        rng = random.Random(11)
+        noise = os.path.join(tmp, "noise.png")
+        png(noise, 160, 120, [rng.randrange(256) for _ in range(160 * 120)])
+        wide = os.path.join(tmp, "wide.png")
+        png(wide, 4100, 8, [rng.randrange(256) for _ in range(4100 * 8)])
+        deep = os.path.join(tmp, "deep.png")
+        png(deep, 16, 16, [rng.randrange(65536) for _ in range(256)], bit_depth=16)
+        text = os.path.join(tmp, "text.png")
+        with open(text, "w") as f:
+            f.write("this is not an image\n")
+        empty = os.path.join(tmp, "empty.png")
+        open(empty, "wb").close()
+
+        rc, out = run(covis, "--help")
+        expect("help", rc == 0 and "usage: covis fast" in out and "--backend" in out, out)
+        expect_error(covis, "missing --image", [], "missing required option --image")
+        expect_error(covis, "missing file", ["--image", os.path.join(tmp, "nope.png")], "not found")
+        expect_error(covis, "not an image", ["--image", text], "image")
+        expect_error(covis, "empty file", ["--image", empty], "image")
+        expect_error(covis, "16-bit image", ["--image", deep], "8-bit")
+        expect_error(covis, "threshold 256", ["--image", noise, "--threshold", "256"], "0..255")
+        expect_error(covis, "threshold not a number", ["--image", noise, "--threshold", "x"], "integer")
+        expect_error(covis, "bad backend", ["--image", noise, "--backend", "gpu"], "gpu")
+        expect_error(covis, "unknown option", ["--image", noise, "--bogus"], "unknown option --bogus")
+        expect_error(covis, "too wide for hls", ["--image", wide, "--backend", "hls"], "maximum")
+        expect_error(covis, "too wide for rtl", ["--image", wide, "--backend", "rtl"], "maximum")
+        rc, out = run(covis, "--image", wide, "--backend", "sw")
+        expect("too wide is fine for sw", rc == 0, out)
+
+        csv = {}
+        for backend in ("sw", "hls", "rtl"):
+            path = os.path.join(tmp, "noise_%s.csv" % backend)
+            rc, out = run(covis, "--image", noise, "--threshold", "30", "--backend", backend, "--csv", path)
+            if backend == "rtl" and rc == 2 and "not built" in out:
+                print("SKIP rtl backend: " + out.strip())
+                continue
+            expect("noise " + backend + " runs", rc == 0 and os.path.exists(path), out)
+            if rc == 0:
+                lines = read_csv(path)
+                csv[backend] = lines
+                expect("noise %s csv header" % backend, lines[0] == "x,y,score", lines[0])
+                expect("noise %s count in summary" % backend, (" %d corners" % (len(lines) - 1)) in out, out)
+        expect("noise has corners", len(csv.get("sw", [])) > 10, str(len(csv.get("sw", []))))
+        for backend in ("hls", "rtl"):
+            if backend in csv:
+                expect("noise sw == " + backend, csv[backend] == csv["sw"])
+
+        overlay = os.path.join(tmp, "overlay.png")
+        rc, out = run(covis, "--image", noise, "--out", overlay)
+        magic = b""
+        if os.path.exists(overlay):
+            with open(overlay, "rb") as f:
+                magic = f.read(8)
+        expect("overlay written as PNG", rc == 0 and magic == b"\x89PNG\r\n\x1a\n", out)
+        expect_error(covis, "no overwrite without --force", ["--image", noise, "--out", overlay], "--force")
+        rc, out = run(covis, "--image", noise, "--out", overlay, "--force")
+        expect("overwrite with --force", rc == 0, out)
+        expect_error(covis, "existing csv refused", ["--image", noise, "--csv", os.path.join(tmp, "noise_sw.csv")],
+                     "exists")
+        expect_error(covis, "bad overlay extension", ["--image", noise, "--out", os.path.join(tmp, "x.txt")],
+                     "extension")
+        expect_error(covis, "missing output folder", ["--image", noise, "--csv", os.path.join(tmp, "no", "x.csv")],
+                     "does not exist")
+
+        graf = os.path.join(data_dir, "oxford-graf", "graf1.png") if data_dir else ""
+        if graf and os.path.exists(graf):
+            a, b = os.path.join(tmp, "g_sw.csv"), os.path.join(tmp, "g_hls.csv")
+            rc1, out1 = run(covis, "--image", graf, "--csv", a)
+            rc2, out2 = run(covis, "--image", graf, "--backend", "hls", "--csv", b)
+            expect("graf1 sw == hls", rc1 == 0 and rc2 == 0 and read_csv(a) == read_csv(b), out1 + out2)
+        else:
+            print("SKIP graf1: real data not found under " + (data_dir or "(no data dir given)"))
+
+    print("fast_command_test: %d failure(s)" % len(failures))
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,86 @@
+# Vivado block design for the covis PL on a Zynq-7000 (NOT run here: needs Vivado; open tools cannot build a
+# bitstream). Usage, from this folder:
+#   vivado -mode batch -source covis_bd.tcl -tclargs <part> <path to exported fast_accel IP repo>
+# e.g. xc7z020clg400-1 (PYNQ-Z2 / Zybo Z7-20). It builds what hw/top/rtl/pl_fast_top.sv models in the twin:
+#   PS7: M_AXI_GP0 (control, 0x4000_0000 + n*0x1_0000), S_AXI_HP0 (64-bit, DDR), IRQ_F2P, FCLK_CLK0 = 150 MHz
+#   slot 0 fast_accel   (HLS export of hls/fast, or the RTL of hw/ip/fast packaged as IP)
+#   slot 1 fast_dma     (AXI DMA, simple mode, length register 23 bits, MM2S 8-bit, S2MM 32-bit)
+#   slot 2 fast_framer  (hw/top/rtl/axis_video_framer.sv packaged as IP)
+# IRQ_F2P[0] = fast_accel interrupt, IRQ_F2P[1] = fast_dma s2mm_introut (the device-tree overlay matches).
+
+set part [lindex $argv 0]
+set ip_repo [lindex $argv 1]
+if {$part eq "" || $ip_repo eq ""} {
+  puts "usage: vivado -mode batch -source covis_bd.tcl -tclargs <part> <ip repo>"
+  exit 2
+}
+
+create_project covis_pl ./covis_pl -part $part -force
+set_property ip_repo_paths [list $ip_repo] [current_project]
+update_ip_catalog
+create_bd_design covis_pl
+
+# Processing system: one GP master, one HP slave, fabric interrupts, FCLK0 at 150 MHz.
+set ps [create_bd_cell -type ip -vlnv xilinx.com:ip:processing_system7 ps7]
+set_property -dict [list \
+  CONFIG.PCW_USE_M_AXI_GP0 {1} \
+  CONFIG.PCW_USE_S_AXI_HP0 {1} \
+  CONFIG.PCW_S_AXI_HP0_DATA_WIDTH {64} \
+  CONFIG.PCW_USE_FABRIC_INTERRUPT {1} \
+  CONFIG.PCW_IRQ_F2P_INTR {1} \
+  CONFIG.PCW_FPGA0_PERIPHERAL_FREQMHZ {150} \
+  CONFIG.PCW_EN_CLK0_PORT {1} \
+  CONFIG.PCW_EN_RST0_PORT {1} \
+  CONFIG.PCW_GPIO_EMIO_GPIO_ENABLE {1} \
+  CONFIG.PCW_GPIO_EMIO_GPIO_IO {1} \
+] $ps
+apply_bd_automation -rule xilinx.com:bd_rule:processing_system7 -config {make_external "FIXED_IO, DDR"} $ps
+
+set fast [create_bd_cell -type ip -vlnv covis:hls:fast_accel:1.0 fast_accel]
+set dma [create_bd_cell -type ip -vlnv xilinx.com:ip:axi_dma dma]
+set_property -dict [list \
+  CONFIG.c_include_sg {0} \
+  CONFIG.c_sg_length_width {23} \
+  CONFIG.c_m_axi_mm2s_data_width {64} \
+  CONFIG.c_m_axis_mm2s_tdata_width {8} \
+  CONFIG.c_m_axi_s2mm_data_width {64} \
+  CONFIG.c_s_axis_s2mm_tdata_width {32} \
+  CONFIG.c_mm2s_burst_size {16} \
+  CONFIG.c_s2mm_burst_size {16} \
+] $dma
+set framer [create_bd_cell -type ip -vlnv covis:user:axis_video_framer:1.0 fast_framer]
+
+# Control: GP0 -> interconnect -> the three register windows.
+apply_bd_automation -rule xilinx.com:bd_rule:axi4 -config {Master "/ps7/M_AXI_GP0" Clk "/ps7/FCLK_CLK0 (150 MHz)"} [get_bd_intf_pins fast_accel/s_axi_control]
+apply_bd_automation -rule xilinx.com:bd_rule:axi4 -config {Master "/ps7/M_AXI_GP0" Clk "/ps7/FCLK_CLK0 (150 MHz)"} [get_bd_intf_pins dma/S_AXI_LITE]
+apply_bd_automation -rule xilinx.com:bd_rule:axi4 -config {Master "/ps7/M_AXI_GP0" Clk "/ps7/FCLK_CLK0 (150 MHz)"} [get_bd_intf_pins fast_framer/s_axi]
+# Data: both DMA masters -> HP0.
+apply_bd_automation -rule xilinx.com:bd_rule:axi4 -config {Slave "/ps7/S_AXI_HP0" Clk "/ps7/FCLK_CLK0 (150 MHz)"} [get_bd_intf_pins dma/M_AXI_MM2S]
+apply_bd_automation -rule xilinx.com:bd_rule:axi4 -config {Slave "/ps7/S_AXI_HP0" Clk "/ps7/FCLK_CLK0 (150 MHz)"} [get_bd_intf_pins dma/M_AXI_S2MM]
+
+# Streams: DMA MM2S -> framer -> FAST src; FAST corners -> DMA S2MM.
+connect_bd_intf_net [get_bd_intf_pins dma/M_AXIS_MM2S] [get_bd_intf_pins fast_framer/in]
+connect_bd_intf_net [get_bd_intf_pins fast_framer/out] [get_bd_intf_pins fast_accel/src]
+connect_bd_intf_net [get_bd_intf_pins fast_accel/corners] [get_bd_intf_pins dma/S_AXIS_S2MM]
+
+# Interrupts: IRQ_F2P[0] = FAST done, [1] = DMA S2MM.
+set irq [create_bd_cell -type ip -vlnv xilinx.com:ip:xlconcat irq_concat]
+set_property CONFIG.NUM_PORTS {2} $irq
+connect_bd_net [get_bd_pins fast_accel/interrupt] [get_bd_pins irq_concat/In0]
+connect_bd_net [get_bd_pins dma/s2mm_introut] [get_bd_pins irq_concat/In1]
+connect_bd_net [get_bd_pins irq_concat/dout] [get_bd_pins ps7/IRQ_F2P]
+
+# Fixed addresses (the driver finds devices by name, but the overlay and docs list these).
+assign_bd_address -offset 0x40000000 -range 64K [get_bd_addr_segs fast_accel/s_axi_control/Reg]
+assign_bd_address -offset 0x40010000 -range 64K [get_bd_addr_segs dma/S_AXI_LITE/Reg]
+assign_bd_address -offset 0x40020000 -range 64K [get_bd_addr_segs fast_framer/s_axi/reg0]
+
+validate_bd_design
+save_bd_design
+make_wrapper -files [get_files covis_pl.bd] -top
+add_files -norecurse ./covis_pl/covis_pl.gen/sources_1/bd/covis_pl/hdl/covis_pl_wrapper.v
+launch_runs impl_1 -to_step write_bitstream -jobs 2
+wait_on_run impl_1
+# .bit -> .bit.bin for fpga_manager
+write_cfgmem -force -format bin -interface smapx32 -disablebitswap \
+  -loadbit "up 0 ./covis_pl/covis_pl.runs/impl_1/covis_pl_wrapper.bit" ./covis_pl.bit.bin

@@ -14,6 +14,7 @@ add_library(covis_orb STATIC
   orb_backend.cc
   orb.cc
   orb_quality.cc
+  orb_features_io.cc
 )
 target_link_libraries(covis_orb PUBLIC covis_core covis_fast)
 # The pyramid and blur loops are written for the auto-vectoriser (plain integer loops over rows); -O3 lets GCC

@@ -12,6 +12,7 @@
 #include "sw/core/error.h"
 #include "sw/core/image_io.h"
 #include "sw/orb/orb.h"
+#include "sw/orb/orb_features_io.h"
 
 namespace covis {
 namespace {
@@ -80,16 +81,7 @@ int RunOrbCommand(const std::vector<std::string>& argv) {
   std::cout << "\n";
 
   if (!save_path.empty()) {
-    cv::FileStorage fs;
-    try {
-      fs.open(save_path, cv::FileStorage::WRITE);
-    } catch (const cv::Exception& e) {
-      throw InputError("cannot write " + save_path + ": " + e.what());
-    }
-    if (!fs.isOpened()) throw InputError("cannot write " + save_path + " (use .yml, .yml.gz, .xml or .json)");
-    cv::write(fs, "keypoints", keypoints);
-    cv::write(fs, "descriptors", descriptors);
-    fs.release();
+    WriteOrbFeatures(save_path, keypoints, descriptors, force);
     std::cout << "  saved keypoints and descriptors to " << save_path << "\n";
   }
   if (!out_path.empty()) {

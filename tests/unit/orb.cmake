@@ -11,6 +11,7 @@ set(_orb_tests
   orb_golden_test
   orb_test
   orb_quality_test
+  orb_features_io_test
 )
 foreach(_t ${_orb_tests})
   covis_add_gtest(${_t} SOURCES orb/${_t}.cc LIBS covis_orb LABELS unit)

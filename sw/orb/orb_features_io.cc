@@ -1,0 +1,39 @@
+#include "sw/orb/orb_features_io.h"
+
+#include "sw/core/error.h"
+
+namespace covis {
+
+void WriteOrbFeatures(const std::filesystem::path& path, const std::vector<cv::KeyPoint>& keypoints,
+                      const cv::Mat& descriptors, bool overwrite) {
+  if (!overwrite && std::filesystem::exists(path)) {
+    throw InputError("output file " + path.string() + " exists (use --force to overwrite)");
+  }
+  cv::FileStorage fs;
+  try {
+    fs.open(path.string(), cv::FileStorage::WRITE);
+  } catch (const cv::Exception& e) {
+    throw InputError("cannot write " + path.string() + ": " + e.what());
+  }
+  if (!fs.isOpened()) throw InputError("cannot write " + path.string() + " (use .yml, .yml.gz, .xml or .json)");
+  cv::write(fs, "keypoints", keypoints);
+  cv::write(fs, "descriptors", descriptors);
+  fs.release();
+}
+
+void ReadOrbFeatures(const std::filesystem::path& path, std::vector<cv::KeyPoint>* keypoints, cv::Mat* descriptors) {
+  if (!std::filesystem::exists(path)) throw InputError("feature file not found: " + path.string());
+  cv::FileStorage fs;
+  try {
+    fs.open(path.string(), cv::FileStorage::READ);
+  } catch (const cv::Exception& e) {
+    throw InputError("cannot read " + path.string() + ": " + e.what());
+  }
+  if (!fs.isOpened()) throw InputError("cannot read " + path.string());
+  const cv::FileNode k = fs["keypoints"], d = fs["descriptors"];
+  if (k.empty() || d.empty()) throw InputError(path.string() + " has no 'keypoints' and 'descriptors' nodes");
+  cv::read(k, *keypoints);
+  cv::read(d, *descriptors);
+}
+
+}  // namespace covis

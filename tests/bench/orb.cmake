@@ -1,0 +1,8 @@
+# ORB: speed of covis::Orb (software golden model) against cv::ORB, per-phase profile, and the quality table.
+covis_add_benchmark(orb_bench SOURCES orb/orb_bench.cc LIBS covis_orb)
+
+# Prints the quality tables of docs/benchmarks.md (graf homography protocol, KITTI relative rotation, Hamming
+# histogram against cv::ORB). Not a test: it reads the real data and takes ~1 minute.
+add_executable(orb_quality orb/orb_quality_main.cc)
+target_link_libraries(orb_quality PRIVATE covis_orb)
+covis_target_defaults(orb_quality)

@@ -1,0 +1,58 @@
+#include "sw/orb/orb_features_io.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "sw/core/error.h"
+#include <opencv2/imgproc.hpp>
+
+#include "sw/orb/orb.h"
+
+namespace covis {
+namespace {
+
+TEST(OrbFeaturesIoTest, RoundTripThroughOpenCvReaderAndNoSilentOverwrite) {
+  cv::Mat image(240, 320, CV_8UC1);
+  cv::randu(image, 0, 256);
+  cv::GaussianBlur(image, image, cv::Size(5, 5), 1.5);
+  std::vector<cv::KeyPoint> kps;
+  cv::Mat desc;
+  Orb::create(300)->detectAndCompute(image, cv::noArray(), kps, desc);
+  ASSERT_FALSE(kps.empty());
+  const auto dir = std::filesystem::temp_directory_path() / ("covis_orb_io_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  for (const char* name : {"f.yml.gz", "f.xml", "f.json"}) {
+    const auto path = dir / name;
+    std::filesystem::remove(path);
+    WriteOrbFeatures(path, kps, desc, false);
+    // OpenCV's own reader, no covis code.
+    cv::FileStorage fs(path.string(), cv::FileStorage::READ);
+    ASSERT_TRUE(fs.isOpened()) << name;
+    std::vector<cv::KeyPoint> k2;
+    cv::Mat d2;
+    cv::read(fs["keypoints"], k2);
+    fs["descriptors"] >> d2;
+    ASSERT_EQ(k2.size(), kps.size()) << name;
+    for (size_t i = 0; i < kps.size(); ++i) {
+      EXPECT_EQ(k2[i].pt, kps[i].pt);
+      EXPECT_EQ(k2[i].octave, kps[i].octave);
+      EXPECT_EQ(k2[i].angle, kps[i].angle);
+    }
+    EXPECT_EQ(cv::norm(d2, desc, cv::NORM_HAMMING), 0) << name;
+    EXPECT_THROW(WriteOrbFeatures(path, kps, desc, false), InputError) << "must not overwrite";
+    EXPECT_NO_THROW(WriteOrbFeatures(path, kps, desc, true));
+    std::vector<cv::KeyPoint> k3;
+    cv::Mat d3;
+    ReadOrbFeatures(path, &k3, &d3);
+    EXPECT_EQ(k3.size(), kps.size());
+  }
+  EXPECT_THROW(WriteOrbFeatures("/nonexistent_dir/x.yml", kps, desc, true), InputError);
+  EXPECT_THROW(ReadOrbFeatures(dir / "missing.yml", &kps, &desc), InputError);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace covis

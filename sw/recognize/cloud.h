@@ -24,6 +24,9 @@ struct Cloud {
   int source_width = 0;
   int source_height = 0;
   std::size_t source_points = 0;
+  // For an organised source (source_height > 1): the pixel (row * source_width + column) each point came from, so
+  // neighbourhoods can be searched in the image grid; empty otherwise.
+  std::vector<std::int32_t> pixels;
 
   std::size_t size() const { return points.size(); }
   bool empty() const { return points.empty(); }

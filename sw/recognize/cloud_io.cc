@@ -151,6 +151,7 @@ Cloud FromBlob(const pcl::PCLPointCloud2& blob, const std::string& name) {
       for (int a = 0; a < 3; ++a) xyz[a] = static_cast<float>(*ReadScalar(p + axes[a]->offset, axes[a]->datatype));
       if (!xyz.allFinite()) continue;
       cloud.points.push_back(xyz);
+      if (blob.height > 1) cloud.pixels.push_back(static_cast<std::int32_t>(r * blob.width + c));
       if (rgb != nullptr) {
         std::uint32_t packed;
         std::memcpy(&packed, p + rgb->offset, 4);

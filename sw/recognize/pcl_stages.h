@@ -46,8 +46,14 @@ PclCloud::Ptr ToPcl(const Cloud& cloud);
 // Normals, keypoints and descriptors of `cloud` with `options` (radii in the cloud's units).
 FrontEnd RunFrontEnd(const Cloud& cloud, const ShotOptions& options);
 
-// Same, on a PCL cloud already converted.
-FrontEnd RunFrontEnd(PclCloud::Ptr cloud, const ShotOptions& options);
+// Same, on a PCL cloud already converted. With `organized` (the source's grid: width, height, pixel of every point)
+// and options.organized_normals, the normals are searched in the image grid.
+struct OrganizedGrid {
+  int width = 0, height = 0;
+  const std::vector<std::int32_t>* pixels = nullptr;
+};
+FrontEnd RunFrontEnd(PclCloud::Ptr cloud, const ShotOptions& options, const OrganizedGrid& organized = {});
+OrganizedGrid GridOf(const Cloud& cloud);
 
 // Mean distance of each point to its nearest other point (PCL tutorial's computeCloudResolution).
 double CloudResolution(const PclCloud::ConstPtr& cloud);

@@ -148,12 +148,14 @@ int RunBenchRecognize(const std::vector<std::string>& argv) {
                  "  stage is host CPU time of that run); also the exact software search (covis::Matcher bf)\n"
                  "  --model M --scene S   default: <data>/pcl/milk.pcd in <data>/pcl/milk_cartoon_all_small_clorox.pcd\n"
                  "  --paths LIST          comma-separated subset of flann,exact,accel (default: those this build has)\n"
+                 "  --accel-runs N        runs of the accelerated path (default 1: the twin simulates slowly on the\n"
+                 "                        host and its cycle count does not vary between runs)\n"
               << kPipelineHelp
               << "  --out DIR             write DIR/recognize_stages.{md,csv,json,png} (refuses existing files without --force)\n";
     return 0;
   }
   std::set<std::string> options = kPipelineOptions;
-  options.insert({"--model", "--scene", "--runs", "--out", "--paths"});
+  options.insert({"--model", "--scene", "--runs", "--accel-runs", "--out", "--paths"});
   cli::Args args(argv, options, {"--force", "--resolution", "--icp"});
   if (!args.Positional().empty()) throw InputError("unexpected argument '" + args.Positional()[0] + "'");
   if (args.Has("--search") || args.Has("--accel")) throw InputError("bench recognize runs every path; use --paths");
@@ -162,6 +164,8 @@ int RunBenchRecognize(const std::vector<std::string>& argv) {
   const fs::path scene_file = args.Get("--scene", (DataDir() / "pcl/milk_cartoon_all_small_clorox.pcd").string());
   const int runs = args.GetInt("--runs", 3);
   if (runs < 1 || runs > 100) throw InputError("--runs must be in 1..100");
+  const int accel_runs = args.GetInt("--accel-runs", 1);
+  if (accel_runs < 1 || accel_runs > 100) throw InputError("--accel-runs must be in 1..100");
   std::vector<std::string> paths;
   if (args.Has("--paths")) {
     std::stringstream ss(args.Get("--paths", ""));
@@ -183,14 +187,15 @@ int RunBenchRecognize(const std::vector<std::string>& argv) {
   const Cloud model = LoadCloud(model_file), scene = LoadCloud(scene_file);
   std::vector<StageColumn> columns;
   std::ostringstream extra;
-  extra << "  \"model\": \"" << model_file.string() << "\", \"scene\": \"" << scene_file.string() << "\", \"runs\": " << runs
+  extra << "  \"model\": \"" << model_file.string() << "\", \"scene\": \"" << scene_file.string() << "\", \"runs\": " << runs << ", \"accel_runs\": " << accel_runs
         << ", \"threads\": " << o.model.threads << ",\n  \"results\": {";
   for (std::size_t p = 0; p < paths.size(); ++p) {
     std::unique_ptr<CorrespondenceSearch> search = CreateCorrespondenceSearch(paths[p]);
     const bool fabric = search->LastFabricMs().has_value();
     std::vector<std::vector<double>> stage_runs;
     RecognitionResult last;
-    for (int i = 0; i < runs; ++i) {
+    const int path_runs = paths[p] == "accel" ? accel_runs : runs;
+    for (int i = 0; i < path_runs; ++i) {
       last = Recognize(model, scene, o, search.get());
       stage_runs.push_back(StageValues(last, fabric));
     }
@@ -213,13 +218,13 @@ int RunBenchRecognize(const std::vector<std::string>& argv) {
   }
   extra << "},\n";
   const std::string table = StageTableMarkdown(columns);
-  std::cout << "median of " << runs << " runs; every stage is host CPU time of this machine except a search column\n"
+  std::cout << "median of " << runs << " runs (accelerated path: " << accel_runs << "); every stage is host CPU time of this machine except a search column\n"
                "labelled fabric (the twin's counted cycles at the stated clock)\n\n" << table;
   if (!out.empty()) {
     WriteText(out / "recognize_stages.md", table);
     WriteText(out / "recognize_stages.csv", StageTableCsv(columns));
     WriteText(out / "recognize_stages.json", StageTableJson(columns, extra.str()));
-    SaveStageChart(out / "recognize_stages.png", columns, "correspondence grouping, milk in clorox scene: per-stage time [ms], median of " + std::to_string(runs));
+    SaveStageChart(out / "recognize_stages.png", columns, "correspondence grouping: per-stage time [ms], median of " + std::to_string(runs) + " runs");
     std::cout << "\nwrote " << (out / "recognize_stages.{md,csv,json,png}").string() << "\n";
   }
   return 0;

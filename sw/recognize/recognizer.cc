@@ -165,8 +165,8 @@ RecognitionResult Recognize(const Cloud& model, const Cloud& scene, const Recogn
     o.cg_size *= r.model_resolution;
   }
 
-  const FrontEnd m = recognize_detail::RunFrontEnd(model_pcl, o.model);
-  const FrontEnd s = recognize_detail::RunFrontEnd(scene_pcl, o.scene);
+  const FrontEnd m = recognize_detail::RunFrontEnd(model_pcl, o.model, recognize_detail::GridOf(model));
+  const FrontEnd s = recognize_detail::RunFrontEnd(scene_pcl, o.scene, recognize_detail::GridOf(scene));
   t.model_normals = m.normals_ms;
   t.model_sampling = m.sampling_ms;
   t.model_descriptors = m.descriptors_ms;

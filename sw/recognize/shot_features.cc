@@ -2,12 +2,14 @@
 // SHOT352 (SHOTEstimationOMP), all searching one shared kd-tree of the cloud.
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include <pcl/features/normal_3d_omp.h>
 #include <pcl/features/shot_omp.h>
 #include <pcl/filters/uniform_sampling.h>
 #include <pcl/search/kdtree.h>
+#include <pcl/search/organized.h>
 
 #include "sw/core/error.h"
 #include "sw/recognize/pcl_stages.h"
@@ -24,8 +26,16 @@ void ShotOptions::Check() const {
   if (threads < 0) throw InputError("ShotOptions: threads must be >= 0 (got " + std::to_string(threads) + ")");
 }
 
-ShotOptions ShotOptions::TutorialModel() { return ShotOptions{10, 0.01, 0.02, 0}; }
-ShotOptions ShotOptions::TutorialScene() { return ShotOptions{10, 0.03, 0.02, 0}; }
+ShotOptions ShotOptions::TutorialModel() {
+  ShotOptions o;
+  o.sampling_radius = 0.01;
+  return o;
+}
+ShotOptions ShotOptions::TutorialScene() {
+  ShotOptions o;
+  o.sampling_radius = 0.03;
+  return o;
+}
 
 int ShotFeatures::FiniteCount() const {
   int n = 0;
@@ -66,7 +76,38 @@ PclCloud::Ptr ToPcl(const Cloud& cloud) {
   return out;
 }
 
-FrontEnd RunFrontEnd(PclCloud::Ptr cloud, const ShotOptions& options) {
+OrganizedGrid GridOf(const Cloud& cloud) {
+  if (cloud.source_height <= 1 || cloud.pixels.size() != cloud.size()) return {};
+  return OrganizedGrid{cloud.source_width, cloud.source_height, &cloud.pixels};
+}
+
+namespace {
+
+// Normals searched in the image grid: the points go back to their pixels (NaN elsewhere), PCL's organised-neighbour
+// search finds the k neighbours, and the normals are gathered back in point order.
+void OrganizedNormals(const PclCloud& cloud, const OrganizedGrid& grid, const ShotOptions& options,
+                      pcl::PointCloud<pcl::Normal>& normals) {
+  PclCloud::Ptr image(new PclCloud(static_cast<std::uint32_t>(grid.width), static_cast<std::uint32_t>(grid.height)));
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (auto& p : *image) p = PointT(nan, nan, nan);
+  image->is_dense = false;
+  for (std::size_t i = 0; i < cloud.size(); ++i) (*image)[(*grid.pixels)[i]] = cloud[i];
+  pcl::search::OrganizedNeighbor<PointT>::Ptr search(new pcl::search::OrganizedNeighbor<PointT>);
+  pcl::NormalEstimationOMP<PointT, pcl::Normal> est(static_cast<unsigned>(options.threads));
+  est.setKSearch(options.normal_k);
+  est.setSearchMethod(search);
+  est.setInputCloud(image);
+  pcl::PointCloud<pcl::Normal> image_normals;
+  est.compute(image_normals);
+  normals.resize(cloud.size());
+  for (std::size_t i = 0; i < cloud.size(); ++i) normals[i] = image_normals[(*grid.pixels)[i]];
+  normals.width = static_cast<std::uint32_t>(cloud.size());
+  normals.height = 1;
+}
+
+}  // namespace
+
+FrontEnd RunFrontEnd(PclCloud::Ptr cloud, const ShotOptions& options, const OrganizedGrid& grid) {
   options.Check();
   if (!cloud || cloud->empty()) throw InputError("recognition front end: empty cloud");
   QuietPcl quiet;
@@ -77,11 +118,15 @@ FrontEnd RunFrontEnd(PclCloud::Ptr cloud, const ShotOptions& options) {
   f.tree.reset(new pcl::search::KdTree<PointT>(false));
   f.tree->setInputCloud(cloud);
   f.normals.reset(new pcl::PointCloud<pcl::Normal>);
-  pcl::NormalEstimationOMP<PointT, pcl::Normal> normal_est(static_cast<unsigned>(options.threads));
-  normal_est.setKSearch(options.normal_k);
-  normal_est.setSearchMethod(f.tree);
-  normal_est.setInputCloud(cloud);
-  normal_est.compute(*f.normals);
+  if (options.organized_normals && grid.pixels != nullptr && grid.height > 1) {
+    OrganizedNormals(*cloud, grid, options, *f.normals);
+  } else {
+    pcl::NormalEstimationOMP<PointT, pcl::Normal> normal_est(static_cast<unsigned>(options.threads));
+    normal_est.setKSearch(options.normal_k);
+    normal_est.setSearchMethod(f.tree);
+    normal_est.setInputCloud(cloud);
+    normal_est.compute(*f.normals);
+  }
   f.normals_ms = MsSince(t0);
 
   t0 = Clock::now();
@@ -110,7 +155,7 @@ FrontEnd RunFrontEnd(PclCloud::Ptr cloud, const ShotOptions& options) {
 
 FrontEnd RunFrontEnd(const Cloud& cloud, const ShotOptions& options) {
   if (cloud.empty()) throw InputError("recognition front end: empty cloud");
-  return RunFrontEnd(ToPcl(cloud), options);
+  return RunFrontEnd(ToPcl(cloud), options, GridOf(cloud));
 }
 
 double CloudResolution(const PclCloud::ConstPtr& cloud) {

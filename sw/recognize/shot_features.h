@@ -18,6 +18,10 @@ struct ShotOptions {
   double sampling_radius = 0.01;  // uniform-sampling voxel size [m] (tutorial: model 0.01, scene 0.03)
   double shot_radius = 0.02;      // SHOT support radius [m] (tutorial: 0.02)
   int threads = 0;                // OpenMP threads for normals and SHOT; 0 = one per core
+  // For a cloud loaded from an organised file (Cloud::pixels set): find the normals' k neighbours in the image grid
+  // (pcl::search::OrganizedNeighbor, what PCL's tutorial gets by loading the organised scene) instead of the kd-tree.
+  // Several times faster on a 640 x 480 frame; the neighbours can differ from the exact 3-D k-NN near depth edges.
+  bool organized_normals = true;
   void Check() const;             // throws InputError naming the bad value
 
   static ShotOptions TutorialModel();  // 10 / 0.01 / 0.02

@@ -111,6 +111,8 @@ TEST(CloudIo, RealOrganisedSceneSkipsNanPoints) {
   EXPECT_LT(cloud.size(), cloud.source_points);  // the scene has NaN holes
   EXPECT_GT(cloud.size(), 100000u);
   EXPECT_TRUE(cloud.has_colors());
+  ASSERT_EQ(cloud.pixels.size(), cloud.size());  // organised: every point keeps its pixel
+  EXPECT_LT(cloud.pixels.back(), 640 * 480);
   for (const auto& p : cloud.points) ASSERT_TRUE(p.allFinite());
 }
 

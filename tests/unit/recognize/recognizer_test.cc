@@ -5,6 +5,7 @@
 #include <iostream>
 #include <optional>
 #include <random>
+#include <string>
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
@@ -32,13 +33,22 @@ std::optional<RealClouds> LoadMilkInClorox() {
   const auto clouds = LoadMilkInClorox();                                                     \
   if (!clouds) GTEST_SKIP() << "pcl/milk.pcd or the clorox scene not found under " << DataDir()
 
+// PCL's float kd-tree search barely prunes in 352 dimensions; the runs with PCL's unit-test parameters (7756 scene
+// keypoints) use covis::Matcher's exact search when this build has it, to keep the suite fast.
+std::string FastSearch() {
+  for (const auto& b : CorrespondenceSearchBackends())
+    if (b == "exact") return b;
+  return "flann";
+}
+
 void Print(const char* what, const RecognitionResult& r) {
   std::cout << what << ": keypoints " << r.model_keypoints << " / " << r.scene_keypoints << ", correspondences "
             << r.correspondences << ", instances " << r.instances.size();
   for (const auto& i : r.instances)
     std::cout << " [" << i.correspondences << " corr, rot " << RotationAngle(i.R) * kDeg << " deg, trans "
               << i.t.norm() * 1000 << " mm, rms " << i.rms << ", keypoint rms " << i.keypoint_rms << "]";
-  std::cout << ", total " << r.times.total << " ms\n";
+  std::cout << ", host ms: scene normals " << r.times.scene_normals << ", scene SHOT " << r.times.scene_descriptors
+            << ", search " << r.times.search << ", total " << r.times.total << "\n";
 }
 
 TEST(Recognizer, OptionsCheckRejectsBadValues) {
@@ -98,7 +108,9 @@ TEST(Recognizer, MilkInCloroxTutorialFindsOneInstanceAtIdentity) {
 
 TEST(Recognizer, MilkInCloroxPclUnitTestHoughRmsBelow1em2) {
   REQUIRE_MILK(clouds);
-  const RecognitionResult r = Recognize(clouds->model, clouds->scene, RecognizerOptions::PclUnitTest(Grouping::kHough));
+  RecognizerOptions o = RecognizerOptions::PclUnitTest(Grouping::kHough);
+  o.search = FastSearch();
+  const RecognitionResult r = Recognize(clouds->model, clouds->scene, o);
   Print("pcl unit test, hough", r);
   ASSERT_GE(r.instances.size(), 1u);
   EXPECT_LT(r.instances[0].rms, 1e-2);
@@ -107,6 +119,7 @@ TEST(Recognizer, MilkInCloroxPclUnitTestHoughRmsBelow1em2) {
 TEST(Recognizer, MilkInCloroxPclUnitTestGcOneInstanceRmsBelow1em4AndIcpKeepsIt) {
   REQUIRE_MILK(clouds);
   RecognizerOptions o = RecognizerOptions::PclUnitTest(Grouping::kGeometricConsistency);
+  o.search = FastSearch();
   o.icp = true;
   const RecognitionResult r = Recognize(clouds->model, clouds->scene, o);
   Print("pcl unit test, gc + icp", r);

@@ -12,7 +12,7 @@
 namespace covis::drivers {
 
 struct SimOptions {
-  sim::TwinOptions twin;
+  sim::PlTwinOptions twin;
   uint64_t axi_timeout_cycles = 1000;  // a register access without a response within this is a DeviceError
 
   void Check() const { twin.Check(); }

@@ -4,7 +4,7 @@
 
 namespace covis::sim {
 
-std::unique_ptr<PlTwin> CreateFastTwin(const TwinOptions& options) {
+std::unique_ptr<PlTwin> CreateFastTwin(const PlTwinOptions& options) {
   return std::make_unique<PlTwinImpl<Vpl_fast_top>>(
       options, std::vector<TwinSlot>{{"fast_accel", 0x4000'0000u, 0x1'0000u, 0},
                                      {"fast_dma", 0x4001'0000u, 0x1'0000u, 1},

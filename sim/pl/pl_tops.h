@@ -8,9 +8,9 @@
 
 namespace covis::sim {
 
-std::unique_ptr<PlTwin> CreateLoopbackTwin(const TwinOptions& options);
+std::unique_ptr<PlTwin> CreateLoopbackTwin(const PlTwinOptions& options);
 #ifdef COVIS_TWIN_HAS_FAST
-std::unique_ptr<PlTwin> CreateFastTwin(const TwinOptions& options);
+std::unique_ptr<PlTwin> CreateFastTwin(const PlTwinOptions& options);
 #endif
 
 }  // namespace covis::sim

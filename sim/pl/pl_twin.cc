@@ -5,7 +5,7 @@
 
 namespace covis::sim {
 
-void TwinOptions::Check() const {
+void PlTwinOptions::Check() const {
   bool known = false;
   for (const auto& name : AvailableTwinTops()) known = known || name == top;
   if (!known) {
@@ -41,7 +41,7 @@ std::vector<std::string> AvailableTwinTops() {
 #endif
 }
 
-std::unique_ptr<PlTwin> CreatePlTwin(const TwinOptions& options) {
+std::unique_ptr<PlTwin> CreatePlTwin(const PlTwinOptions& options) {
   options.Check();
 #ifdef COVIS_TWIN_HAS_FAST
   if (options.top == "fast") return CreateFastTwin(options);

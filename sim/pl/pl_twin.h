@@ -20,7 +20,7 @@ struct TwinSlot {
   int irq = -1;          // IRQ_F2P bit, -1 = none
 };
 
-struct TwinOptions {
+struct PlTwinOptions {
   std::string top = "fast";      // which PL top: "fast" (FAST accelerator + DMA) or "loopback" (DMA only)
   double clock_hz = 150e6;       // FCLK_CLK0; only converts cycles to fabric time
   int dma_length_bits = 23;      // width of the DMA length registers (PG021 c_sg_length_width, 8..26)
@@ -35,7 +35,7 @@ const char* AxiRespName(AxiResp resp);
 class PlTwin {
  public:
   virtual ~PlTwin() = default;
-  virtual const TwinOptions& options() const = 0;
+  virtual const PlTwinOptions& options() const = 0;
   virtual const std::vector<TwinSlot>& slots() const = 0;
 
   // Holds ap_rst_n / rst_ni low for `cycles` and drops every DDR burst in flight.
@@ -64,6 +64,6 @@ class PlTwin {
 // The tops compiled into this build ("loopback" always; "fast" when the FAST RTL is present).
 std::vector<std::string> AvailableTwinTops();
 // InputError for an unknown top.
-std::unique_ptr<PlTwin> CreatePlTwin(const TwinOptions& options);
+std::unique_ptr<PlTwin> CreatePlTwin(const PlTwinOptions& options);
 
 }  // namespace covis::sim

@@ -14,7 +14,7 @@ namespace covis::sim {
 template <typename Top>
 class PlTwinImpl final : public PlTwin {
  public:
-  PlTwinImpl(const TwinOptions& options, std::vector<TwinSlot> slots)
+  PlTwinImpl(const PlTwinOptions& options, std::vector<TwinSlot> slots)
       : options_(options), slots_(std::move(slots)), ddr_(options.ddr) {
     context_ = std::make_unique<VerilatedContext>();
     top_ = std::make_unique<Top>(context_.get(), "pl");
@@ -24,7 +24,7 @@ class PlTwinImpl final : public PlTwin {
   }
   ~PlTwinImpl() override { top_->final(); }
 
-  const TwinOptions& options() const override { return options_; }
+  const PlTwinOptions& options() const override { return options_; }
   const std::vector<TwinSlot>& slots() const override { return slots_; }
   DdrModel& ddr() override { return ddr_; }
   void SetDropTlast(bool drop) override { top_->fault_drop_tlast_i = drop ? 1 : 0; }
@@ -168,7 +168,7 @@ class PlTwinImpl final : public PlTwin {
     ++cycles_;
   }
 
-  TwinOptions options_;
+  PlTwinOptions options_;
   std::vector<TwinSlot> slots_;
   DdrModel ddr_;
   std::unique_ptr<VerilatedContext> context_;

@@ -4,3 +4,31 @@ covis_add_gtest(uio_platform_test SOURCES drivers/uio_platform_test.cc LIBS covi
 covis_add_gtest(region_allocator_test SOURCES drivers/region_allocator_test.cc LIBS covis_device LABELS unit)
 covis_add_gtest(accel_test SOURCES drivers/accel_test.cc LIBS covis_fast_driver LABELS unit)
 covis_add_gtest(gpio_test SOURCES drivers/gpio_test.cc LIBS covis_gpio LABELS unit)
+
+# Deployment artefacts (not run against a board here): the overlay compiles with dtc, scripts/deploy --dry-run
+# prints every step, and refuses to run without a board.
+find_program(COVIS_DTC dtc)
+if(COVIS_DTC)
+  add_test(NAME deploy_overlay_dtc
+           COMMAND ${COVIS_DTC} -@ -q -I dts -O dtb -o ${CMAKE_CURRENT_BINARY_DIR}/covis-pl.dtbo
+                   ${PROJECT_SOURCE_DIR}/hw/top/deploy/covis-pl.dtso)
+  set_tests_properties(deploy_overlay_dtc PROPERTIES LABELS unit)
+endif()
+add_test(NAME deploy_dry_run COMMAND ${PROJECT_SOURCE_DIR}/scripts/deploy --board root@zynq.example --dry-run)
+set_tests_properties(deploy_dry_run PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION
+  "arm-linux-gnueabihf-g\\+\\+.*dtc -@.*scp .*covis root@zynq.example:/opt/covis/covis.*fpga_manager/fpga0/firmware.*device-tree/overlays/covis/dtbo.*covis info --accel board")
+add_test(NAME deploy_needs_board COMMAND ${PROJECT_SOURCE_DIR}/scripts/deploy --dry-run)
+set_tests_properties(deploy_needs_board PROPERTIES LABELS unit WILL_FAIL TRUE)
+
+# covis info on the twin and on a machine without a board.
+if(EXISTS ${PROJECT_SOURCE_DIR}/hw/top/rtl/pl_fast_top.sv AND TARGET covis_fast_regs)
+  add_test(NAME covis_info_sim COMMAND covis info --accel sim)
+  set_tests_properties(covis_info_sim PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION
+    "fast_accel +0x40000000.*fast_dma +0x40010000.*fast_framer +0x40020000.*ID 0x46415354 \\(FAST\\), version 0x0001[0-9a-f]+, MAX_WIDTH [0-9]+.*usable")
+endif()
+add_test(NAME covis_info_no_board COMMAND covis info --uio-root ${CMAKE_CURRENT_BINARY_DIR}/no-board)
+set_tests_properties(covis_info_no_board PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "auto -> software \\(no UIO devices")
+add_test(NAME covis_info_board_absent COMMAND covis info --accel board --uio-root ${CMAKE_CURRENT_BINARY_DIR}/no-board)
+set_tests_properties(covis_info_board_absent PROPERTIES LABELS unit WILL_FAIL TRUE)
+add_test(NAME covis_info_help COMMAND covis info --help)
+set_tests_properties(covis_info_help PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "--accel auto\\|board\\|sim\\|off")

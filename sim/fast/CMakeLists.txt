@@ -15,8 +15,12 @@ else()
 endif()
 set_target_properties(covis_fast_vmodel PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-add_library(covis_sim_fast STATIC fast_twin.cc)
+add_library(covis_sim_fast STATIC fast_twin.cc fast_report.cc demo_scene.cc)
 target_link_libraries(covis_sim_fast
   PUBLIC covis_core covis_fast covis_hls_fast
   PRIVATE covis_fast_vmodel covis_fast_regs)
 covis_target_defaults(covis_sim_fast)
+
+# `covis cosim fast` (handler for sim/common's dispatcher) and `covis demo`.
+target_sources(covis PRIVATE fast_cosim.cc demo_command.cc)
+target_link_libraries(covis PRIVATE covis_sim_fast)

@@ -1,0 +1,98 @@
+// `covis cosim fast`: golden == HLS C-sim == RTL twin on the real images of a data folder, as a table.
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "hls/fast/fast_csim.h"
+#include "sim/common/cosim_registry.h"
+#include "sim/fast/fast_report.h"
+#include "sim/fast/fast_twin.h"
+#include "sw/cli/args.h"
+#include "sw/core/data_dir.h"
+#include "sw/core/error.h"
+#include "sw/core/image_io.h"
+
+namespace covis::sim {
+namespace {
+
+constexpr const char* kUsage =
+    "usage: covis cosim fast [--data DIR] [--threshold T] [--backpressure SEED] [--limit N]\n"
+    "Runs FAST (golden sw/fast, HLS C-sim hls/fast, RTL hw/ip/fast on the Verilator twin) on every real image\n"
+    "under DIR (oxford-graf/graf1-6, opencv-box/box*, kitti07-mini/image_0/*, rgbd-pair/1-2) and prints:\n"
+    "image, size, corners, golden=HLS=RTL, cycles, cycles/pixel. Exit code 1 on any mismatch.\n"
+    "  --data DIR           data folder (default: $COVIS_DATA_DIR or the configured ../shared/data)\n"
+    "  --threshold T        FAST threshold 0..255 (default 20)\n"
+    "  --backpressure SEED  stream with seeded random TVALID gaps (30%) and TREADY back-pressure (50%)\n"
+    "  --limit N            only the first N images found\n";
+
+struct Entry {
+  std::string name;
+  std::filesystem::path path;
+};
+
+std::vector<Entry> ListImages(const std::filesystem::path& dir) {
+  std::vector<Entry> all;
+  for (int i = 1; i <= 6; ++i) all.push_back({"graf" + std::to_string(i), dir / "oxford-graf" / ("graf" + std::to_string(i) + ".png")});
+  all.push_back({"box", dir / "opencv-box" / "box.png"});
+  all.push_back({"box_in_scene", dir / "opencv-box" / "box_in_scene.png"});
+  for (int f = 0; f < 160; ++f) {
+    char name[16];
+    std::snprintf(name, sizeof(name), "%06d", f);
+    all.push_back({std::string("kitti07/") + name, dir / "kitti07-mini" / "image_0" / (std::string(name) + ".png")});
+  }
+  all.push_back({"rgbd/1", dir / "rgbd-pair" / "1.png"});
+  all.push_back({"rgbd/2", dir / "rgbd-pair" / "2.png"});
+  std::vector<Entry> found;
+  for (auto& e : all) {
+    if (std::filesystem::exists(e.path)) found.push_back(std::move(e));
+  }
+  return found;
+}
+
+int RunFastCosim(const std::vector<std::string>& argv) {
+  const cli::Args args(argv, {"--data", "--threshold", "--backpressure", "--limit"}, {"--help"});
+  if (args.Flag("--help")) {
+    std::cout << kUsage;
+    return 0;
+  }
+  if (!args.Positional().empty()) throw InputError("unexpected argument '" + args.Positional()[0] + "'\n" + kUsage);
+  const std::filesystem::path dir = args.Get("--data", DataDir().string());
+  if (!std::filesystem::is_directory(dir)) throw InputError("--data " + dir.string() + ": not a directory");
+  const int threshold = args.GetInt("--threshold", 20);
+  if (threshold < 0 || threshold > 255) throw InputError("--threshold " + std::to_string(threshold) + ": expected 0..255");
+  const int limit = args.GetInt("--limit", 0);
+  if (limit < 0) throw InputError("--limit " + std::to_string(limit) + ": expected >= 0");
+  TwinOptions options;
+  if (args.Has("--backpressure")) {
+    const int seed = args.GetInt("--backpressure", 1);
+    if (seed < 0) throw InputError("--backpressure " + std::to_string(seed) + ": expected a seed >= 0");
+    options.valid_gap = 0.3;
+    options.backpressure = 0.5;
+    options.seed = static_cast<uint64_t>(seed);
+  }
+
+  std::vector<Entry> images = ListImages(dir);
+  if (images.empty()) throw InputError("--data " + dir.string() + ": none of the FAST test images is there");
+  if (limit > 0 && static_cast<size_t>(limit) < images.size()) images.resize(limit);
+
+  std::cout << "FAST cosimulation, t = " << threshold << ", data " << dir.string()
+            << (args.Has("--backpressure") ? ", seeded TVALID gaps 30% + TREADY back-pressure 50% (seed " +
+                                                 std::to_string(options.seed) + ")"
+                                           : ", no stalls")
+            << "\n";
+  FastCheckTable table(std::cout);
+  FastTwin twin(options);
+  twin.CheckIdentity();
+  for (const auto& e : images) {
+    const cv::Mat gray = LoadGray8(e.path);
+    table.Add(e.name, CheckFastOnImage(gray, static_cast<uint32_t>(threshold), &twin));
+  }
+  return table.Finish();
+}
+
+}  // namespace
+}  // namespace covis::sim
+
+COVIS_COSIM_KERNEL("fast", "FAST-9 corners: golden == HLS == RTL on the real images", covis::sim::RunFastCosim);

@@ -34,7 +34,9 @@ std::string AxiDma::DescribeStatus(uint32_t sr) {
                                                     {dma::kSrErrIrq, "Err_Irq"}};
   std::string names;
   for (const auto& [bit, name] : bits) {
-    if (sr & bit) names += (names.empty() ? "" : " ") + std::string(name);
+    if (!(sr & bit)) continue;
+    if (!names.empty()) names += ' ';
+    names += name;
   }
   return text + (names.empty() ? " (busy)" : " (" + names + ")");
 }

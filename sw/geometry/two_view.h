@@ -1,0 +1,46 @@
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "sw/geometry/triangulation.h"
+
+namespace covis::geometry {
+
+enum class EssentialMethod {
+  kFivePoint,         // cv::findEssentialMat, Nistér five-point inside RANSAC
+  kFromFundamental,   // the seeds' route: 8-point RANSAC F on pixels, E = K^T F K
+};
+
+struct TwoViewOptions {
+  EssentialMethod essential = EssentialMethod::kFivePoint;
+  TriangulationMethod triangulation = TriangulationMethod::kOptimal;
+  double ransac_threshold_px = 1.0;  // on pixels; divided by the focal length for normalised coordinates
+  double ransac_confidence = 0.999;
+  int min_inliers = 60;              // below this the pair is treated as degenerate
+  double min_median_parallax_deg = 1.0;  // "too small a baseline" test on the triangulated inliers
+  void Check() const;
+};
+
+enum class TwoViewStatus { kOk, kTooFewMatches, kDegenerate, kSmallBaseline };
+const char* ToString(TwoViewStatus status);
+
+struct TwoViewResult {
+  TwoViewStatus status = TwoViewStatus::kTooFewMatches;
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();  // x_cam1 = R x_cam0 + t, |t| = 1
+  Eigen::Vector3d t = Eigen::Vector3d::Zero();
+  std::vector<char> inlier;              // per input pair: E inlier, in front of both cameras, finite depth
+  std::vector<Eigen::Vector3d> points;   // per input pair (camera-0 frame); meaningful where inlier
+  int inliers = 0;
+  double median_parallax_deg = 0;
+  double essential_seconds = 0, triangulation_seconds = 0;  // host CPU time of the two stages
+};
+
+// Relative pose of two calibrated views from normalised correspondences: E (five-point or F -> E), the four
+// (R, t) solutions decided by cheirality (cv::recoverPose), then triangulation of the inliers. `focal_px` turns
+// the pixel RANSAC threshold into normalised units; `K` is only used by the F route.
+TwoViewResult EstimateTwoView(const std::vector<Eigen::Vector2d>& x0, const std::vector<Eigen::Vector2d>& x1,
+                              double focal_px, const TwoViewOptions& options);
+
+}  // namespace covis::geometry

@@ -1,0 +1,17 @@
+find_package(Ceres REQUIRED)
+
+add_library(covis_sfm STATIC
+  camera.cc
+  sequence.cc
+  front_end.cc
+  stage_timing.cc
+  bundle_adjustment.cc
+  visual_odometry.cc
+  export.cc
+  run.cc
+)
+target_link_libraries(covis_sfm PUBLIC covis_core covis_geometry covis_eval Ceres::ceres)
+covis_target_defaults(covis_sfm)
+
+target_sources(covis PRIVATE sfm_command.cc)
+target_link_libraries(covis PRIVATE covis_sfm)

@@ -1,0 +1,179 @@
+#include "sw/sfm/run.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "sw/core/error.h"
+#include "sw/sfm/export.h"
+#include "sw/sfm/sequence.h"
+
+namespace covis::sfm {
+namespace fs = std::filesystem;
+
+void RunOptions::Check() const {
+  if (data.empty()) throw InputError("sfm: --data is required");
+  if (max_frames < 0) throw InputError("sfm: --frames must be >= 0");
+  vo.Check();
+}
+
+namespace {
+
+void PrepareOut(const RunOptions& options) {
+  if (options.out.empty()) return;
+  if (fs::exists(options.out)) {
+    if (!fs::is_directory(options.out)) throw InputError("--out " + options.out.string() + " exists and is not a folder");
+    if (!fs::is_empty(options.out) && !options.force) {
+      throw InputError("--out " + options.out.string() + " is not empty; pass --force to overwrite its files");
+    }
+  }
+  fs::create_directories(options.out);
+}
+
+std::string Json(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '"' || c == '\\') o += '\\';
+    o += c;
+  }
+  return o;
+}
+
+}  // namespace
+
+RunReport RunSfm(const RunOptions& options) {
+  options.Check();
+  PrepareOut(options);
+  std::unique_ptr<Sequence> sequence = OpenSequence(options.data, options.max_frames);
+  Camera camera;
+  if (!options.calibration.empty()) {
+    camera = ReadCalibration(options.calibration);
+  } else if (auto c = sequence->Calibration()) {
+    camera = *c;
+  } else {
+    throw InputError("no calibration for " + options.data + ": pass --calib FILE (KITTI calib.txt or OpenCV YAML)");
+  }
+  VisualOdometry vo(camera, options.vo);
+  RunReport report;
+  while (auto frame = sequence->Next()) {
+    vo.Process(*frame);
+    ++report.frames;
+    if (options.progress && report.frames % 20 == 0) {
+      std::cerr << "  frame " << report.frames << ": " << ToString(vo.frames().back().status) << ", "
+                << vo.map().keyframes.size() << " keyframes\n";
+    }
+  }
+  if (report.frames == 0) throw InputError("no frames in " + options.data);
+  vo.Finish();
+  for (const FrameResult& f : vo.frames()) {
+    report.tracked += f.status == FrameStatus::kTracked;
+    report.lost += f.status != FrameStatus::kTracked;
+  }
+  report.failed = vo.failed();
+  report.events = vo.events();
+  report.keyframes = static_cast<int>(vo.map().keyframes.size());
+  for (const MapPoint& p : vo.map().points) report.points += !p.bad && p.observations.size() >= 2;
+  report.trajectory = TrackedTrajectory(vo);
+  report.front_end = vo.front_end().detector_name + " + " + vo.front_end().matcher_name;
+
+  StageTable software;
+  software.path = "software";
+  software.stages = vo.timer().Table();
+  software.total_seconds = vo.timer().MeanTotal();
+  software.frames = vo.timer().frames();
+  software.wall_seconds = vo.timer().MeanWall();
+  report.tables = {software, AcceleratedPlaceholder(software)};
+
+  const eval::Trajectory* reference = nullptr;
+  eval::Trajectory gt;
+  if (!sequence->GroundTruth().empty() && report.trajectory.size() >= 3) {
+    gt = eval::ReadTrajectory(sequence->GroundTruth(), sequence->Times());
+    reference = &gt;
+    report.ground_truth_length = eval::PathLength(gt);
+    eval::AteOptions ate;
+    ate.align = eval::AlignmentKind::kSim3;
+    ate.max_time_difference = 0.02;
+    report.ate = eval::ComputeAte(report.trajectory, gt, ate);
+    std::vector<double> spacing;
+    for (size_t i = 1; i < gt.size(); ++i) spacing.push_back(gt[i].stamp - gt[i - 1].stamp);
+    std::nth_element(spacing.begin(), spacing.begin() + spacing.size() / 2, spacing.end());
+    eval::RpeOptions rpe;
+    rpe.delta = spacing[spacing.size() / 2];
+    rpe.scale = report.ate->alignment.scale;
+    report.rpe_frame = eval::ComputeRpe(report.trajectory, gt, rpe);
+  }
+
+  if (!options.out.empty()) {
+    eval::WriteTum(options.out / "trajectory.tum", report.trajectory);
+    eval::WriteKitti(options.out / "trajectory.kitti", report.trajectory);
+    WritePly(options.out / "map.ply", vo.map());
+    WriteStagesCsv(options.out / "stages.csv", report.tables);
+    std::ostringstream extra;
+    extra << "\"sequence\": \"" << Json(sequence->Describe()) << "\", \"front_end\": \"" << Json(report.front_end)
+          << "\", \"frames\": " << report.frames << ", \"tracked\": " << report.tracked << ", \"lost\": " << report.lost
+          << ", \"failed\": " << (report.failed ? "true" : "false") << ", \"keyframes\": " << report.keyframes;
+    if (report.ate) {
+      extra << ", \"ate_sim3_rmse_m\": " << report.ate->translation.rmse << ", \"ate_pairs\": " << report.ate->pairs
+            << ", \"rpe_frame_trans_rmse_m\": " << report.rpe_frame->translation.rmse
+            << ", \"rpe_frame_rot_rmse_deg\": " << report.rpe_frame->rotation.rmse;
+    }
+    WriteStagesJson(options.out / "stages.json", report.tables, extra.str());
+    DrawStagesChart(options.out / "stages.png", report.tables, "covis sfm: " + sequence->Describe());
+    if (reference) {
+      eval::Trajectory aligned = report.trajectory;
+      for (auto& p : aligned) {
+        const Eigen::Vector3d c = report.ate->alignment.Apply(p.pose.translation());
+        p.pose.translation() = c;
+      }
+      DrawTrajectories(options.out / "trajectory.png", aligned, reference);
+    } else {
+      DrawTrajectories(options.out / "trajectory.png", report.trajectory, nullptr);
+    }
+    {
+      std::ofstream frames(options.out / "frames.csv");
+      frames << "index,stamp,name,status,keyframe,matches,inliers\n";
+      for (const FrameResult& f : vo.frames()) {
+        frames << f.index << "," << std::fixed << std::setprecision(6) << f.stamp << "," << f.name << "," << ToString(f.status)
+               << "," << f.keyframe << "," << f.matches << "," << f.inliers << "\n";
+      }
+    }
+    if (options.colmap) WriteColmap(options.out / "colmap", vo.map(), camera, vo.frames());
+    std::ofstream(options.out / "report.txt") << FormatReport(report);
+  }
+  return report;
+}
+
+std::string FormatReport(const RunReport& r) {
+  std::ostringstream out;
+  out << "front end: " << r.front_end << "\n"
+      << "frames " << r.frames << ", tracked " << r.tracked << ", without pose " << r.lost << (r.failed ? " (RUN STOPPED)" : "")
+      << ", keyframes " << r.keyframes << ", map points " << r.points << "\n";
+  for (const std::string& e : r.events) {
+    if (e.find("lost") != std::string::npos || e.find("stopped") != std::string::npos || e.find("initialised") != std::string::npos ||
+        e.find("failed") != std::string::npos) {
+      out << "  " << e << "\n";
+    }
+  }
+  if (r.ate) {
+    char buf[256];
+    std::snprintf(buf, sizeof(buf),
+                  "ATE (Sim(3)-aligned) RMSE %.4f m over %d poses (ground-truth path %.1f m, scale %.4f)\n"
+                  "RPE one frame: trans RMSE %.4f m, rot RMSE %.4f deg (%d pairs)\n",
+                  r.ate->translation.rmse, r.ate->pairs, r.ground_truth_length, r.ate->alignment.scale,
+                  r.rpe_frame->translation.rmse, r.rpe_frame->rotation.rmse, r.rpe_frame->pairs);
+    out << buf;
+  }
+  out << "per-stage mean per frame (software = host CPU time of the process, all threads):\n" << FormatStagesTable(r.tables);
+  if (!r.tables.empty()) {
+    char buf[128];
+    std::snprintf(buf, sizeof(buf), "elapsed (wall) time per frame: %.3f ms (includes waiting for a loaded machine)\n",
+                  r.tables[0].wall_seconds * 1e3);
+    out << buf;
+  }
+  return out.str();
+}
+
+}  // namespace covis::sfm

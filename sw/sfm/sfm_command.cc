@@ -1,0 +1,93 @@
+// covis sfm / covis bench sfm: the monocular pipeline over a sequence, with its per-stage table.
+#include <iostream>
+
+#include "sw/cli/args.h"
+#include "sw/cli/command.h"
+#include "sw/core/error.h"
+#include "sw/sfm/run.h"
+
+namespace covis::sfm {
+namespace {
+
+constexpr const char* kOptionsHelp =
+    "  --data SRC            KITTI sequence folder (image_0/, calib.txt, times.txt, poses.txt), TUM folder with\n"
+    "                        rgb.txt, image folder, video file or camera:N\n"
+    "  --calib FILE          KITTI calib.txt or OpenCV YAML (camera_matrix, distortion_coefficients); default: found with the data\n"
+    "  --accel none          front-end backend (accelerated backends: not available yet)\n"
+    "  --frames N            stop after N frames\n"
+    "  --features N          ORB features per frame (default 2000)\n"
+    "  --essential five-point|fundamental   initial two-view route (default five-point)\n"
+    "  --triangulation optimal|linear       (default optimal: Hartley-Zisserman correction, then DLT)\n"
+    "  --ba-window N         keyframes in the sliding bundle-adjustment window (default 6)\n";
+
+RunOptions Parse(const cli::Args& args) {
+  RunOptions o;
+  o.data = args.Require("--data");
+  o.calibration = args.Get("--calib", "");
+  o.vo.front_end.backend = ParseBackend(args.Get("--accel", "none"));
+  o.max_frames = args.GetInt("--frames", 0);
+  o.vo.front_end.num_features = args.GetInt("--features", o.vo.front_end.num_features);
+  o.vo.two_view.essential = args.GetChoice("--essential", {"five-point", "fundamental"}, "five-point") == "five-point"
+                                ? geometry::EssentialMethod::kFivePoint
+                                : geometry::EssentialMethod::kFromFundamental;
+  o.vo.two_view.triangulation = args.GetChoice("--triangulation", {"optimal", "linear"}, "optimal") == "optimal"
+                                    ? geometry::TriangulationMethod::kOptimal
+                                    : geometry::TriangulationMethod::kLinear;
+  o.vo.window_keyframes = args.GetInt("--ba-window", o.vo.window_keyframes);
+  o.progress = !args.Flag("--quiet");
+  return o;
+}
+
+bool WantsHelp(const std::vector<std::string>& argv) {
+  for (const auto& a : argv) {
+    if (a == "--help" || a == "-h") return true;
+  }
+  return false;
+}
+
+const std::set<std::string> kOptions = {"--data", "--calib", "--accel", "--out", "--frames", "--features", "--essential",
+                                        "--triangulation", "--ba-window"};
+
+int RunSfmCommand(const std::vector<std::string>& argv) {
+  if (WantsHelp(argv)) {
+    std::cout << "usage: covis sfm --data SRC --out DIR [options]\n" << kOptionsHelp
+              << "  --out DIR             writes trajectory.tum, trajectory.kitti, map.ply, stages.csv, stages.json,\n"
+                 "                        stages.png, trajectory.png, report.txt (refuses a non-empty DIR without --force)\n"
+                 "  --force               overwrite files in a non-empty --out\n"
+                 "  --colmap              also write DIR/colmap/{cameras,images,points3D}.txt\n"
+                 "  --quiet               no progress lines\n"
+                 "exit status 3 when tracking was lost on any frame (the report says where)\n";
+    return 0;
+  }
+  cli::Args args(argv, kOptions, {"--force", "--colmap", "--quiet"});
+  if (!args.Positional().empty()) throw InputError("unexpected argument " + args.Positional()[0]);
+  RunOptions o = Parse(args);
+  o.out = args.Require("--out");
+  o.force = args.Flag("--force");
+  o.colmap = args.Flag("--colmap");
+  const RunReport report = RunSfm(o);
+  std::cout << FormatReport(report) << "outputs in " << o.out.string() << "\n";
+  return report.lost > 0 || report.failed ? 3 : 0;
+}
+
+int RunBenchCommand(const std::vector<std::string>& argv) {
+  if (WantsHelp(argv)) {
+    std::cout << "usage: covis bench sfm --data SRC [--out DIR [--force]] [options]\n"
+                 "  runs the pipeline and prints the per-stage table (mean per frame; software = host CPU time,\n"
+                 "  accelerated = fabric time from the twin once the ORB / matcher accelerators exist)\n"
+              << kOptionsHelp << "  --out DIR             also write stages.csv, stages.json, stages.png and the run outputs\n";
+    return 0;
+  }
+  cli::Args args(argv, kOptions, {"--force", "--quiet"});
+  RunOptions o = Parse(args);
+  o.out = args.Get("--out", "");
+  o.force = args.Flag("--force");
+  const RunReport report = RunSfm(o);
+  std::cout << FormatReport(report);
+  return report.lost > 0 || report.failed ? 3 : 0;
+}
+
+}  // namespace
+COVIS_CLI_COMMAND("sfm", "monocular SfM / visual odometry on a sequence (trajectory, map, per-stage table)", RunSfmCommand);
+COVIS_CLI_BENCH("sfm", "per-stage table of the SfM pipeline on a sequence (--data DIR)", RunBenchCommand);
+}  // namespace covis::sfm

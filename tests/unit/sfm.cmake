@@ -1,0 +1,6 @@
+covis_add_gtest(sfm_test
+  SOURCES sfm/camera_test.cc sfm/sequence_test.cc sfm/stage_timing_test.cc sfm/two_view_test.cc sfm/visual_odometry_test.cc
+  LIBS covis_sfm covis_synth LABELS unit)
+covis_add_gtest(sfm_depth_test SOURCES sfm/two_view_depth_test.cc LIBS covis_sfm LABELS unit)
+# The full kitti07-mini run (160 frames) takes minutes on a loaded 2-core machine: not in the default set.
+covis_add_gtest(sfm_kitti_test SOURCES sfm/kitti_accuracy_test.cc LIBS covis_sfm LABELS slow TIMEOUT 1800)

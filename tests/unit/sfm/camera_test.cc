@@ -1,0 +1,61 @@
+#include "sw/sfm/camera.h"
+
+#include <unistd.h>
+
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <opencv2/calib3d.hpp>
+
+#include "sw/core/data_dir.h"
+#include "sw/core/error.h"
+
+namespace covis::sfm {
+namespace {
+
+std::filesystem::path Temp(const std::string& name, const std::string& text) {
+  const auto p = std::filesystem::temp_directory_path() / ("covis_cam_" + std::to_string(::getpid()) + "_" + name);
+  std::ofstream(p) << text;
+  return p;
+}
+
+TEST(Camera, ReadsKittiCalib) {
+  const auto calib = FindDataFile("kitti07-mini/calib.txt");
+  if (!calib) GTEST_SKIP() << "kitti07-mini not found under " << DataDir();
+  const Camera cam = ReadCalibration(*calib);
+  EXPECT_DOUBLE_EQ(cam.fx, 707.0912);
+  EXPECT_DOUBLE_EQ(cam.fy, 707.0912);
+  EXPECT_DOUBLE_EQ(cam.cx, 601.8873);
+  EXPECT_DOUBLE_EQ(cam.cy, 183.1104);
+  EXPECT_FALSE(cam.HasDistortion());
+}
+
+TEST(Camera, ReadsOpenCvYamlAndUndistortsLikeOpenCv) {
+  const auto path = Temp("cam.yaml",
+                         "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\ncamera_matrix: !!opencv-matrix\n"
+                         "   rows: 3\n   cols: 3\n   dt: d\n   data: [ 500., 0., 320., 0., 510., 240., 0., 0., 1. ]\n"
+                         "distortion_coefficients: !!opencv-matrix\n   rows: 1\n   cols: 5\n   dt: d\n"
+                         "   data: [ -0.2, 0.05, 0.001, -0.001, 0. ]\n");
+  const Camera cam = ReadCalibration(path);
+  EXPECT_DOUBLE_EQ(cam.fy, 510.0);
+  EXPECT_EQ(cam.width, 640);
+  ASSERT_TRUE(cam.HasDistortion());
+  // Distort an ideal point with OpenCV's model, undistort it back.
+  const std::vector<cv::Point3d> ray = {{0.4, -0.3, 1.0}};
+  std::vector<cv::Point2d> distorted;
+  cv::projectPoints(ray, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), cam.K(), cam.distortion, distorted);
+  const auto undistorted = cam.Undistort({cv::Point2f(static_cast<float>(distorted[0].x), static_cast<float>(distorted[0].y))});
+  EXPECT_NEAR(undistorted[0].x, 500 * 0.4 + 320, 0.05);
+  EXPECT_NEAR(undistorted[0].y, 510 * -0.3 + 240, 0.05);
+}
+
+TEST(Camera, RefusesBadCalibration) {
+  EXPECT_THROW(ReadCalibration("/nonexistent/calib.txt"), InputError);
+  EXPECT_THROW(ReadCalibration(Temp("p0.txt", "P0: 1 2 3\n")), InputError);
+  EXPECT_THROW(ReadCalibration(Temp("neg.txt", "P0: -1 0 0 0 0 1 0 0 0 0 1 0\n")), InputError);
+  EXPECT_THROW(ReadCalibration(Temp("nok.yaml", "%YAML:1.0\n---\nfoo: 1\n")), InputError);
+  EXPECT_THROW(ReadCalibration(Temp("garbage.yaml", "this is : : not yaml [\n")), InputError);
+}
+
+}  // namespace
+}  // namespace covis::sfm

@@ -1,0 +1,26 @@
+// The accuracy target on real data: kitti07-mini (160 frames, 90.6 m), Sim(3)-aligned ATE <= 0.20 m and
+// no tracking loss, with the default options (nothing tuned per sequence).
+#include <gtest/gtest.h>
+
+#include "sw/core/data_dir.h"
+#include "sw/sfm/run.h"
+
+namespace covis::sfm {
+namespace {
+
+TEST(KittiAccuracy, Kitti07MiniWithinTwentyCentimetres) {
+  const auto dir = FindDataFile("kitti07-mini");
+  if (!dir) GTEST_SKIP() << "kitti07-mini not found under " << DataDir();
+  RunOptions o;
+  o.data = dir->string();
+  const RunReport r = RunSfm(o);
+  std::printf("%s", FormatReport(r).c_str());
+  EXPECT_FALSE(r.failed);
+  EXPECT_EQ(r.lost, 0);
+  ASSERT_TRUE(r.ate.has_value());
+  EXPECT_EQ(r.ate->pairs, 160);
+  EXPECT_LE(r.ate->translation.rmse, 0.20);
+}
+
+}  // namespace
+}  // namespace covis::sfm

@@ -1,0 +1,93 @@
+#include "sw/geometry/two_view.h"
+
+#include <random>
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+namespace covis::geometry {
+namespace {
+
+struct Scene {
+  Eigen::Matrix3d R;
+  Eigen::Vector3d t;
+  std::vector<Eigen::Vector3d> X;
+  std::vector<Eigen::Vector2d> x0, x1;
+};
+
+// Points 4-12 m in front of camera 0; camera 1 moved by `baseline` (metres) and rotated 5 degrees.
+Scene MakeScene(double baseline, double noise_px, double focal, int n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1), depth(4, 12);
+  std::normal_distribution<double> noise(0, noise_px / focal);
+  Scene s;
+  s.R = Eigen::AngleAxisd(5 * M_PI / 180, Eigen::Vector3d(0.2, 1, 0.1).normalized()).toRotationMatrix();
+  s.t = Eigen::Vector3d(baseline, 0.1 * baseline, 0.3 * baseline);
+  for (int i = 0; i < n; ++i) {
+    const double z = depth(rng);
+    const Eigen::Vector3d X(u(rng) * 0.5 * z, u(rng) * 0.4 * z, z);
+    const Eigen::Vector3d c1 = s.R * X + s.t;
+    if (c1.z() <= 0.5) continue;
+    s.X.push_back(X);
+    s.x0.push_back(X.hnormalized() + Eigen::Vector2d(noise(rng), noise(rng)));
+    s.x1.push_back(c1.hnormalized() + Eigen::Vector2d(noise(rng), noise(rng)));
+  }
+  return s;
+}
+
+class TwoViewMethods : public ::testing::TestWithParam<EssentialMethod> {};
+
+TEST_P(TwoViewMethods, RecoversMotionAndStructure) {
+  const Scene s = MakeScene(1.0, 0.5, 700, 300, 7);
+  TwoViewOptions o;
+  o.essential = GetParam();
+  const TwoViewResult r = EstimateTwoView(s.x0, s.x1, 700, o);
+  ASSERT_EQ(r.status, TwoViewStatus::kOk) << ToString(r.status);
+  EXPECT_LT(Eigen::AngleAxisd(r.R.transpose() * s.R).angle() * 180 / M_PI, 0.5);
+  EXPECT_GT(r.t.dot(s.t.normalized()), 0.995);
+  EXPECT_GT(r.inliers, 200);  // of ~300, at 0.5 px noise and a 1 px RANSAC threshold
+  // Structure up to the unit-baseline scale.
+  const double scale = s.t.norm();
+  int close = 0;
+  for (size_t i = 0; i < s.X.size(); ++i) close += r.inlier[i] && (r.points[i] * scale - s.X[i]).norm() < 0.05 * s.X[i].z();
+  EXPECT_GT(close, 150);
+}
+
+INSTANTIATE_TEST_SUITE_P(Essential, TwoViewMethods, ::testing::Values(EssentialMethod::kFivePoint, EssentialMethod::kFromFundamental));
+
+TEST(TwoView, FlagsSmallBaselineAndDegenerateInput) {
+  TwoViewOptions o;
+  const Scene tiny = MakeScene(0.01, 0.3, 700, 300, 3);
+  // 1 cm of baseline: either flagged as too small or E itself is ill-conditioned; never accepted.
+  const TwoViewStatus tiny_status = EstimateTwoView(tiny.x0, tiny.x1, 700, o).status;
+  EXPECT_TRUE(tiny_status == TwoViewStatus::kSmallBaseline || tiny_status == TwoViewStatus::kDegenerate) << ToString(tiny_status);
+  // Unrelated correspondences: no essential matrix explains them.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-0.5, 0.5);
+  std::vector<Eigen::Vector2d> a, b;
+  for (int i = 0; i < 300; ++i) {
+    a.emplace_back(u(rng), u(rng));
+    b.emplace_back(u(rng), u(rng));
+  }
+  EXPECT_EQ(EstimateTwoView(a, b, 700, o).status, TwoViewStatus::kDegenerate);
+  a.resize(10);
+  b.resize(10);
+  EXPECT_EQ(EstimateTwoView(a, b, 700, o).status, TwoViewStatus::kTooFewMatches);
+}
+
+TEST(Triangulation, BothMethodsAreExactWithoutNoise) {
+  const Scene s = MakeScene(1.0, 0.0, 700, 100, 11);
+  Eigen::Matrix<double, 3, 4> P0 = Eigen::Matrix<double, 3, 4>::Zero(), P1;
+  P0.leftCols<3>().setIdentity();
+  P1 << s.R, s.t;
+  for (TriangulationMethod m : {TriangulationMethod::kLinear, TriangulationMethod::kOptimal}) {
+    const auto X = Triangulate(P0, P1, s.x0, s.x1, m);
+    for (size_t i = 0; i < X.size(); ++i) EXPECT_LT((X[i] - s.X[i]).norm(), 1e-6 * s.X[i].norm());
+  }
+  // The essential matrix of the two poses satisfies the epipolar constraint.
+  const Eigen::Matrix3d E = EssentialFromPoses(P0, P1);
+  for (size_t i = 0; i < s.x0.size(); ++i) EXPECT_NEAR(s.x1[i].homogeneous().dot(E * s.x0[i].homogeneous()), 0, 1e-9);
+}
+
+}  // namespace
+}  // namespace covis::geometry

@@ -1,0 +1,97 @@
+#include "sw/sfm/visual_odometry.h"
+
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include "sw/core/error.h"
+#include "sw/eval/metrics.h"
+#include "sw/sfm/run.h"
+#include "sw/synth/synth_sequence.h"
+
+namespace covis::sfm {
+namespace {
+namespace fs = std::filesystem;
+
+// One synthetic sequence shared by the tests of this file (rendering is the slow part).
+const fs::path& SyntheticSequence() {
+  static const fs::path dir = [] {
+    const fs::path d = fs::temp_directory_path() / ("covis_vo_synth_" + std::to_string(::getpid()));
+    fs::remove_all(d);
+    synth::SynthOptions o;
+    o.frames = 60;
+    o.seed = 3;
+    synth::WriteSynthSequence(d, o);
+    return d;
+  }();
+  return dir;
+}
+
+TEST(VisualOdometry, RecoversTheSyntheticTrajectory) {
+  RunOptions o;
+  o.data = SyntheticSequence().string();
+  o.out = SyntheticSequence().string() + "_out";
+  o.force = true;
+  o.colmap = true;
+  const RunReport r = RunSfm(o);
+  EXPECT_FALSE(r.failed);
+  EXPECT_EQ(r.lost, 0) << FormatReport(r);
+  ASSERT_TRUE(r.ate.has_value());
+  EXPECT_EQ(r.ate->pairs, 60);
+  // 5 m of path: the Sim(3)-aligned error must be a small fraction of it.
+  EXPECT_LT(r.ate->translation.rmse, 0.02 * r.ground_truth_length) << FormatReport(r);
+  for (const char* f : {"trajectory.tum", "trajectory.kitti", "map.ply", "stages.csv", "stages.json", "stages.png",
+                        "trajectory.png", "colmap/images.txt", "colmap/points3D.txt", "colmap/cameras.txt"}) {
+    EXPECT_TRUE(fs::exists(o.out / f)) << f;
+  }
+  // The written trajectory has one pose per frame with the frame stamps.
+  const eval::Trajectory written = eval::ReadTum(o.out / "trajectory.tum");
+  ASSERT_EQ(written.size(), 60u);
+  EXPECT_NEAR(written[1].stamp, 1.0 / 30, 1e-6);
+}
+
+TEST(VisualOdometry, RefusesNonEmptyOutputWithoutForce) {
+  RunOptions o;
+  o.data = SyntheticSequence().string();
+  o.out = SyntheticSequence();  // holds the sequence itself
+  EXPECT_THROW(RunSfm(o), InputError);
+}
+
+TEST(VisualOdometry, ReportsLossInsteadOfInventingPoses) {
+  // Frames of pure noise after a good start: the tracker must say "lost", not output a pose.
+  auto seq = OpenSequence(SyntheticSequence().string(), 20);
+  VisualOdometry vo(ReadCalibration(SyntheticSequence() / "calibration.yaml"), VisualOdometryOptions{});
+  while (auto f = seq->Next()) vo.Process(*f);
+  ASSERT_EQ(vo.frames().back().status, FrameStatus::kTracked);
+  cv::RNG rng(1);
+  for (int i = 0; i < 3; ++i) {
+    Frame f;
+    f.index = 20 + i;
+    f.stamp = f.index / 30.0;
+    f.name = "noise";
+    f.gray.create(480, 640, CV_8U);
+    rng.fill(f.gray, cv::RNG::UNIFORM, 0, 256);
+    EXPECT_EQ(vo.Process(f), FrameStatus::kLost);
+  }
+  bool reported = false;
+  for (const auto& e : vo.events()) reported |= e.find("tracking lost") != std::string::npos;
+  EXPECT_TRUE(reported);
+  Frame wrong;
+  wrong.name = "small";
+  wrong.gray = cv::Mat(100, 100, CV_8U, cv::Scalar(0));
+  EXPECT_THROW(vo.Process(wrong), InputError);
+}
+
+TEST(VisualOdometry, OptionsAreChecked) {
+  VisualOdometryOptions o;
+  o.min_tracked = 2;
+  EXPECT_THROW(o.Check(), InputError);
+  o = VisualOdometryOptions{};
+  o.front_end.ratio = 1.5;
+  EXPECT_THROW(o.Check(), InputError);
+  EXPECT_THROW(ParseBackend("twin"), InputError);
+  EXPECT_EQ(ParseBackend("none"), FrontEndBackend::kCpu);
+}
+
+}  // namespace
+}  // namespace covis::sfm

@@ -5,4 +5,8 @@ if(TARGET covis_sim_match)
     LIBS covis_sim_match covis_hls_match covis_match covis_recognize
     LABELS cosim
     TIMEOUT 900)
+  covis_add_gtest(matcher_sim_backend_test
+    SOURCES match/matcher_sim_backend_test.cc ../../sim/match/match_sim_registration.cc ../unit/match/real_descriptors.cc
+    LIBS covis_sim_match covis_match
+    LABELS cosim)
 endif()

@@ -52,7 +52,11 @@ module match_lane #(
   logic [63:0]  l2_mem [64];
   always_ff @(posedge clk_i) begin
     if (q_we_i) l2_mem[q_waddr_i] <= q_wdata_i;
-    if (q_we_i && q_waddr_i[5:2] == 4'd0) ham_q[64*q_waddr_i[1:0] +: 64] <= q_wdata_i;
+  end
+  for (genvar w = 0; w < 4; w++) begin : g_ham
+    always_ff @(posedge clk_i) begin
+      if (q_we_i && q_waddr_i == 6'(w)) ham_q[64*w +: 64] <= q_wdata_i;
+    end
   end
   assign q_l2_o = l2_mem[q_word_i];
 
@@ -62,27 +66,9 @@ module match_lane #(
   end
 
   // ---------------------------------------------------------------------------------------------------------
-  // Cycle 1: popcount of q XOR t as an explicit adder tree (a linear sum would synthesise to a long chain).
-  logic [255:0] x;
-  logic [1:0] pc2 [128];
-  logic [2:0] pc4 [64];
-  logic [3:0] pc8 [32];
-  logic [4:0] pc16 [16];
-  logic [5:0] pc32 [8];
-  logic [6:0] pc64 [4];
-  logic [7:0] pc128 [2];
+  // Cycle 1: popcount of q XOR t.
   logic [8:0] popcount;
-  assign x = ham_q ^ t_word_i;
-  always_comb begin
-    for (int i = 0; i < 128; i++) pc2[i] = 2'(x[2*i]) + 2'(x[2*i+1]);
-    for (int i = 0; i < 64; i++) pc4[i] = 3'(pc2[2*i]) + 3'(pc2[2*i+1]);
-    for (int i = 0; i < 32; i++) pc8[i] = 4'(pc4[2*i]) + 4'(pc4[2*i+1]);
-    for (int i = 0; i < 16; i++) pc16[i] = 5'(pc8[2*i]) + 5'(pc8[2*i+1]);
-    for (int i = 0; i < 8; i++) pc32[i] = 6'(pc16[2*i]) + 6'(pc16[2*i+1]);
-    for (int i = 0; i < 4; i++) pc64[i] = 7'(pc32[2*i]) + 7'(pc32[2*i+1]);
-    for (int i = 0; i < 2; i++) pc128[i] = 8'(pc64[2*i]) + 8'(pc64[2*i+1]);
-    popcount = 9'(pc128[0]) + 9'(pc128[1]);
-  end
+  match_popcount u_popcount (.a_i(ham_q), .b_i(t_word_i), .count_o(popcount));
 
   logic [8:0] pc_q;
   always_ff @(posedge clk_i) begin

@@ -1,0 +1,38 @@
+// covis::Matcher with backend "sim": the Verilator twin behind cv::DescriptorMatcher, registered by
+// sim/match/match_sim_registration.cc (compiled into this test as into the covis executable).
+#include <gtest/gtest.h>
+#include <opencv2/features2d.hpp>
+
+#include "sw/core/data_dir.h"
+#include "sw/match/matcher.h"
+#include "tests/support/test_data.h"
+#include "tests/unit/match/real_descriptors.h"
+
+namespace covis::match {
+namespace {
+
+TEST(MatcherSimBackend, KnnMatchEqualsBfMatcherOnRealOrb) {
+  const auto& pairs = test::RealOrbPairs();
+  COVIS_REQUIRE_DATA(pairs);
+  const test::DescriptorPair& p = pairs.front();  // graf1-graf2
+  MatcherOptions options;
+  options.backend = MatcherBackend::kSim;
+  cv::Ptr<Matcher> sim = Matcher::Create(options);
+  sim->add(std::vector<cv::Mat>{p.train});
+  sim->train();
+  EXPECT_EQ(sim->ActiveBackend(), "sim");
+  std::vector<std::vector<cv::DMatch>> got, want;
+  sim->knnMatch(p.query, got, 2);
+  cv::BFMatcher(cv::NORM_HAMMING).knnMatch(p.query, p.train, want, 2);
+  ASSERT_EQ(got.size(), want.size());
+  for (size_t q = 0; q < got.size(); ++q) {
+    ASSERT_EQ(got[q].size(), want[q].size()) << q;
+    for (size_t r = 0; r < got[q].size(); ++r) {
+      EXPECT_EQ(got[q][r].trainIdx, want[q][r].trainIdx) << q;
+      EXPECT_EQ(got[q][r].distance, want[q][r].distance) << q;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace covis::match

@@ -21,5 +21,5 @@ covis_target_defaults(covis_sim_match)
 
 # `covis cosim match` and the matcher's "sim" backend live in the executable (the registration must not be
 # dropped by the linker, see sw/match/engine_registry.h).
-target_sources(covis PRIVATE match_sim_registration.cc)
-target_link_libraries(covis PRIVATE covis_sim_match covis_match)
+target_sources(covis PRIVATE match_sim_registration.cc match_cosim.cc)
+target_link_libraries(covis PRIVATE covis_sim_match covis_hls_match covis_match covis_recognize)

@@ -32,40 +32,33 @@ TEST(RecognizeAccel, AccelIsRegisteredInThisBinary) {
   EXPECT_EQ(CreateCorrespondenceSearch("accel")->Name(), "accel");
 }
 
-TEST(RecognizeAccel, TwinSearchEqualsExactSoftwareOnRealShot) {
-  const auto d = Load();
-  if (!d) GTEST_SKIP() << "real data not found under " << DataDir();
-  const cv::Mat model = ComputeShotFeatures(d->model, ShotOptions::TutorialModel()).FiniteDescriptors();
-  const cv::Mat scene = ComputeShotFeatures(d->scene, ShotOptions::TutorialScene()).FiniteDescriptors();
-  auto exact = CreateCorrespondenceSearch("exact");
-  auto twin = CreateTwinSearch(150e6);
-  const auto e = exact->Nearest(model, scene);
-  const auto a = twin->Nearest(model, scene);
-  ASSERT_EQ(a.size(), e.size());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    ASSERT_EQ(a[i].scene_row, e[i].scene_row) << i;
-    ASSERT_EQ(a[i].model_row, e[i].model_row) << "scene row " << e[i].scene_row;
-    ASSERT_EQ(a[i].squared_distance, e[i].squared_distance) << "scene row " << e[i].scene_row;
+// Records what the pipeline asked the twin and what it answered, so one (slow) twin run serves both checks.
+class RecordingSearch final : public CorrespondenceSearch {
+ public:
+  explicit RecordingSearch(std::unique_ptr<CorrespondenceSearch> inner) : inner_(std::move(inner)) {}
+  std::string Name() const override { return inner_->Name(); }
+  std::vector<DescriptorMatch> Nearest(const cv::Mat& model, const cv::Mat& scene) override {
+    model_ = model.clone();
+    scene_ = scene.clone();
+    matches_ = inner_->Nearest(model, scene);
+    return matches_;
   }
-  ASSERT_TRUE(twin->LastFabricMs().has_value());
-  EXPECT_GT(*twin->LastFabricMs(), 0);
-  // Against PCL's float kd-tree search: the u8 quantisation may change the nearest neighbour of a few rows.
-  const auto f = CreateFlannSearch()->Nearest(model, scene);
-  ASSERT_EQ(f.size(), e.size());
-  int same = 0;
-  for (std::size_t i = 0; i < f.size(); ++i) same += f[i].model_row == e[i].model_row;
-  std::cout << model.rows << " x " << scene.rows << " SHOT352: twin == exact on all rows; nearest model row equal to "
-            << "FLANN's on " << same << " / " << f.size() << "; fabric time " << *twin->LastFabricMs()
-            << " ms (simulated @150 MHz)\n";
-  EXPECT_GE(same, static_cast<int>(f.size() * 95 / 100));
-}
+  std::optional<double> LastFabricMs() const override { return inner_->LastFabricMs(); }
+  std::optional<double> FabricClockMhz() const override { return inner_->FabricClockMhz(); }
+  cv::Mat model_, scene_;
+  std::vector<DescriptorMatch> matches_;
 
-TEST(RecognizeAccel, MilkFoundThroughTheAcceleratedSearch) {
+ private:
+  std::unique_ptr<CorrespondenceSearch> inner_;
+};
+
+// The milk carton through the accelerated search; the twin's answers equal covis::Matcher's exact software search on
+// the same descriptors row for row (nearest model row and distance).
+TEST(RecognizeAccel, MilkFoundThroughTheTwinWhichEqualsExactSearch) {
   const auto d = Load();
   if (!d) GTEST_SKIP() << "real data not found under " << DataDir();
-  RecognizerOptions o = RecognizerOptions::Tutorial();
-  o.search = "accel";
-  const RecognitionResult r = Recognize(d->model, d->scene, o);
+  RecordingSearch twin(CreateTwinSearch(150e6));
+  const RecognitionResult r = Recognize(d->model, d->scene, RecognizerOptions::Tutorial(), &twin);
   std::cout << "accel: " << r.model_keypoints << " / " << r.scene_keypoints << " keypoints, " << r.correspondences
             << " correspondences, " << r.instances.size() << " instance(s)";
   for (const auto& in : r.instances)
@@ -78,7 +71,26 @@ TEST(RecognizeAccel, MilkFoundThroughTheAcceleratedSearch) {
   EXPECT_LT(RotationAngle(r.instances[0].R) * 57.29577951308232, 2.0);
   EXPECT_LT(r.instances[0].t.norm(), 0.005);
   ASSERT_TRUE(r.times.search_fabric_ms.has_value());
+  EXPECT_GT(*r.times.search_fabric_ms, 0);
   EXPECT_EQ(*r.times.fabric_clock_mhz, 150.0);
+
+  ASSERT_GT(twin.scene_.rows, 3000);
+  const auto e = CreateCorrespondenceSearch("exact")->Nearest(twin.model_, twin.scene_);
+  const auto& a = twin.matches_;
+  ASSERT_EQ(a.size(), e.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a[i].scene_row, e[i].scene_row) << i;
+    ASSERT_EQ(a[i].model_row, e[i].model_row) << "scene row " << e[i].scene_row;
+    ASSERT_EQ(a[i].squared_distance, e[i].squared_distance) << "scene row " << e[i].scene_row;
+  }
+  // Against PCL's float kd-tree search: the u8 quantisation may change the nearest neighbour of a few rows.
+  const auto f = CreateFlannSearch()->Nearest(twin.model_, twin.scene_);
+  ASSERT_EQ(f.size(), e.size());
+  int same = 0;
+  for (std::size_t i = 0; i < f.size(); ++i) same += f[i].model_row == e[i].model_row;
+  std::cout << twin.model_.rows << " x " << twin.scene_.rows << " SHOT352: twin == exact on all rows; nearest model row "
+            << "equal to FLANN's on " << same << " / " << f.size() << "\n";
+  EXPECT_GE(same, static_cast<int>(f.size() * 95 / 100));
 }
 
 }  // namespace

@@ -10,6 +10,10 @@ function(covis_add_gtest name)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 600)
   endif()
+  if(COVIS_SANITIZE)
+    # ASan/UBSan code runs 3-5x slower; the timeouts guard against hangs, not against slowness.
+    math(EXPR T_TIMEOUT "${T_TIMEOUT} * 5")
+  endif()
   gtest_discover_tests(${name}
     DISCOVERY_MODE PRE_TEST
     PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}

@@ -38,10 +38,10 @@ inline std::string FirstDifference(const std::vector<FastCorner>& a, const std::
 }
 
 // The design's throughput bound (a property of the RTL, not a timing): without stalls a frame takes its
-// w*h pixel steps, w + 9 flush steps (the last NMS centre needs one line + one pixel beyond the frame, plus
-// the 8-stage pipeline) and a handful of control cycles.
+// w*h pixel steps, w + 10 flush steps (the last NMS centre needs one line + one pixel beyond the frame, plus
+// the 9-stage pipeline) and a handful of control cycles.
 inline uint64_t FastCycleBound(int width, int height) {
-  return static_cast<uint64_t>(width) * height + static_cast<uint64_t>(width) + 9 + 8;
+  return static_cast<uint64_t>(width) * height + static_cast<uint64_t>(width) + 10 + 7;
 }
 
 // Runs all three on `gray` at `t` and expects identical corners (same order), counts, clean status and a

@@ -6,7 +6,7 @@
 //   - the 7x7 window's newest pixel is (x, y), its centre (x-3, y-3), scored when x >= 6, 6 <= y < height;
 //   - the NMS centre is raster position t - 4w - 4, decided when 4w + 4 <= t <= (h + 1) w.
 // The last centre, (w-4, h-4), is decided at t = (h + 1) w, so after the w*h pixel steps come w + 1 flush steps
-// plus the pipeline depth (8): cycles per frame = w*h + w + 9 + a few control cycles, stalls excluded.
+// plus the pipeline depth (9): cycles per frame = w*h + w + 10 + a few control cycles, stalls excluded.
 //
 // Every pipeline register advances on the same `step` enable, so a TVALID gap or a full output FIFO freezes the
 // whole pipeline: nothing is lost or duplicated. The only stall from the output side happens when a record is
@@ -52,7 +52,7 @@ module fast_core #(
   localparam logic [31:0] StatusBadThreshold = 32'h4;
   localparam logic [31:0] StatusFraming      = 32'h8;
   localparam logic [31:0] TerminatorRecord   = 32'h00FF_FFFF;
-  localparam int unsigned FlushExtra         = 8;  // pipeline depth from pixel to record
+  localparam int unsigned FlushExtra         = 9;  // pipeline depth from pixel to record
 
   typedef enum logic [1:0] {StIdle, StRun, StTerm, StDrain} state_e;
   state_e state_q;
@@ -81,8 +81,8 @@ module fast_core #(
   logic keep, push_due, step;
   logic [7:0] nms_centre;
 
-  // nms tags at the decision stage (7 steps after their pixel)
-  localparam int unsigned TagDepth = 8;
+  // nms tags at the decision stage (8 steps after their pixel)
+  localparam int unsigned TagDepth = 9;
   logic [TagDepth-1:0] nms_ok_q;
   logic [TagDepth*12-1:0] cx_q, cy_q;
 
@@ -118,12 +118,12 @@ module fast_core #(
   // Window element (c, r) at [(c*7 + r)*8 +: 8]: newest column c = 0.
   logic [7*7*8-1:0] win_q;
   logic [1:0]       scored_q;
-  logic [6*AW-1:0]  xs_q;   // column of the step, delayed to the score stage
+  logic [7*AW-1:0]  xs_q;   // column of the step, delayed to the score stage
   always_ff @(posedge clk_i) begin
     if (step) begin
       win_q    <= {win_q[6*7*8-1:0], col};
       scored_q <= {scored_q[0], scored0};
-      xs_q     <= {xs_q[5*AW-1:0], x_q};
+      xs_q     <= {xs_q[6*AW-1:0], x_q};
       cx_q     <= {cx_q[(TagDepth-1)*12-1:0], cx0};
       cy_q     <= {cy_q[(TagDepth-1)*12-1:0], cy0};
     end
@@ -142,7 +142,7 @@ module fast_core #(
   fast_nms #(.DEPTH(MAX_WIDTH)) u_nms (
     .clk_i,
     .en_i     (step),
-    .addr_i   (xs_q[5*AW +: AW]),
+    .addr_i   (xs_q[6*AW +: AW]),
     .score_i  (score),
     .keep_o   (keep),
     .centre_o (nms_centre)

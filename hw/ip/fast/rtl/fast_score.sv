@@ -1,4 +1,4 @@
-// FAST-9/16 score of the centre of a 7x7 window, pipelined over four enabled steps.
+// FAST-9/16 score of the centre of a 7x7 window, pipelined over five enabled steps.
 //
 // With b_k = max(ring_k - v, 0) and d_k = max(v - ring_k, 0), the strength s = max over the 16 circular arcs of
 // 9 ring pixels of the arc minimum, taken over both polarities. The pixel is a corner at threshold t exactly when
@@ -6,16 +6,16 @@
 // threshold at which it is still a corner, as cv::FAST reports it) is s - 1. Saturating at 0 is exact: an arc
 // whose minimum is <= 0 can never pass s > t >= 0.
 //
-// Stages: (1) ring differences, (2) minima over 2 and 4 neighbours, (3) minima over 8 and 9, (4) 32-way max,
-// threshold compare and the valid gate. The arc minima are a doubling tree so that no stage chains more than
-// two 8-bit comparators except the last (five).
+// Stages: (1) ring differences, (2) minima over 2 and 4 neighbours, (3) minima over 8 and 9, (4) maxima over
+// 8 arcs (32 -> 4), (5) the last 4-way max, threshold compare and the valid gate. The arc minima are a doubling
+// tree and the maximum a balanced tree split 3 + 2, so no stage chains more than three 8-bit comparators.
 module fast_score (
   input  logic            clk_i,
   input  logic            en_i,
   input  logic [7*7*8-1:0] win_i,       // element (c, r) at [(c*7 + r)*8 +: 8]: column x-c, row y-r
   input  logic            valid_i,      // the centre lies in the scanned region
   input  logic [7:0]      threshold_i,
-  output logic [7:0]      score_o       // 0 when not a corner or not valid; 4 steps after win_i
+  output logic [7:0]      score_o       // 0 when not a corner or not valid; 5 steps after win_i
 );
 
   // Ring k as the window element index c*7 + r, with c = 3 - dx and r = 3 - dy for the OpenCV order
@@ -53,7 +53,7 @@ module fast_score (
 
   // Stage 1: saturated differences, brighter in [16*8-1:0], darker in [32*8-1:16*8].
   logic [32*8-1:0] diff_d, diff_q;
-  logic [2:0]      valid_q;
+  logic [3:0]      valid_q;
   logic [7:0]      centre;
   assign centre = win_i[(3*7 + 3)*8 +: 8];
   always_comb begin
@@ -90,20 +90,20 @@ module fast_score (
     end
   end
 
-  // Stage 4: strength = max of the 32 arc minima; score = strength - 1 when strength > threshold.
-  // A balanced tree (32 -> 16 -> 8 -> 4 -> 2 -> 1) keeps the depth at five comparators.
-  logic [7:0] strength, score_q;
+  // Stage 4: the 32 arc minima reduced to 4 partial maxima (three comparator levels).
+  // Stage 5: the last two levels, the threshold compare and the minus one. One 32-way tree in a single stage
+  // was 15 LUT levels deep (scripts/synth --depth); split 3 + 2 it no longer sets the critical path.
   logic [16*8-1:0] max16;
   logic [8*8-1:0]  max8s;
-  logic [4*8-1:0]  max4;
-  logic [2*8-1:0]  max2;
+  logic [4*8-1:0]  max4_d, max4_q;
   always_comb begin
     for (int k = 0; k < 16; k++) max16[k*8 +: 8] = max8(m9_q[(2*k)*8 +: 8], m9_q[(2*k + 1)*8 +: 8]);
     for (int k = 0; k < 8; k++) max8s[k*8 +: 8] = max8(max16[(2*k)*8 +: 8], max16[(2*k + 1)*8 +: 8]);
-    for (int k = 0; k < 4; k++) max4[k*8 +: 8] = max8(max8s[(2*k)*8 +: 8], max8s[(2*k + 1)*8 +: 8]);
-    for (int k = 0; k < 2; k++) max2[k*8 +: 8] = max8(max4[(2*k)*8 +: 8], max4[(2*k + 1)*8 +: 8]);
-    strength = max8(max2[7:0], max2[15:8]);
+    for (int k = 0; k < 4; k++) max4_d[k*8 +: 8] = max8(max8s[(2*k)*8 +: 8], max8s[(2*k + 1)*8 +: 8]);
   end
+
+  logic [7:0] strength, score_q;
+  assign strength = max8(max8(max4_q[7:0], max4_q[15:8]), max8(max4_q[23:16], max4_q[31:24]));
 
   always_ff @(posedge clk_i) begin
     if (en_i) begin
@@ -111,8 +111,9 @@ module fast_score (
       m4_q    <= m4_d;
       diff2_q <= diff_q;
       m9_q    <= m9_d;
-      valid_q <= {valid_q[1:0], valid_i};
-      score_q <= (valid_q[2] && strength > threshold_i) ? strength - 8'd1 : 8'd0;
+      max4_q  <= max4_d;
+      valid_q <= {valid_q[2:0], valid_i};
+      score_q <= (valid_q[3] && strength > threshold_i) ? strength - 8'd1 : 8'd0;
     end
   end
 

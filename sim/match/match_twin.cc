@@ -323,6 +323,15 @@ match::KnnResult MatchTwinEngine::Search(const DescriptorView& query, int k) {
   return std::move(run.result);
 }
 
+AccelRunStats MatchTwinEngine::LastRunStats() const {
+  AccelRunStats s;
+  s.backend = "sim";
+  s.fabric_cycles = last_.cycles;
+  s.clock_hz = options_.clock_hz;
+  s.phases.emplace_back("core", last_.core_cycles);
+  return s;
+}
+
 std::unique_ptr<match::KnnEngine> CreateMatchTwinEngine(const MatchTwinOptions& options) {
   return std::make_unique<MatchTwinEngine>(options);
 }

@@ -88,6 +88,9 @@ class MatchTwinEngine : public match::KnnEngine {
   void SetTrain(match::Metric metric, const match::DescriptorView& train) override;
   match::KnnResult Search(const match::DescriptorView& query, int k) override;
   const MatchTwinStats& LastStats() const { return last_; }
+  // backend "sim", every host-visible clock of the last Search (register accesses, streams, tiles) at
+  // MatchTwinOptions.clock_hz; phase "core" is the sum of the IP's CYCLES register over the tiles.
+  AccelRunStats LastRunStats() const override;
 
  private:
   MatchTwinOptions options_;

@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "sw/core/accel_stats.h"
 #include "sw/match/knn_types.h"
 
 namespace covis::match {
@@ -28,6 +29,10 @@ class KnnEngine {
   // Exact k-NN of every query row against the train set, with the tie rule and "no neighbour" slots of
   // KnnResult. Must equal GoldenKnn() bit for bit.
   virtual KnnResult Search(const DescriptorView& query, int k) = 0;
+
+  // What the last Search cost. Software engines report no fabric cycles; the twin and the board override it so a
+  // pipeline holding only a Matcher can print fabric time beside host CPU time.
+  virtual AccelRunStats LastRunStats() const { return AccelRunStats{}; }
 };
 
 }  // namespace covis::match

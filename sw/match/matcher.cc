@@ -210,16 +210,22 @@ KnnResult Matcher::KnnSearch(const cv::Mat& query, int k) {
   }
   cv::Mat q = query.empty() ? cv::Mat() : ToEngineDescriptors(query, "query descriptors");
   DescriptorView view = ViewOf(q, "query descriptors");
-  if (options_.backend != MatcherBackend::kAuto) return engine_->Search(view, k);
+  last_run_ = AccelRunStats{};
+  auto search = [&] {
+    KnnResult r = engine_->Search(view, k);
+    last_run_ = engine_->LastRunStats();
+    return r;
+  };
+  if (options_.backend != MatcherBackend::kAuto) return search();
   try {
-    return engine_->Search(view, k);
+    return search();
   } catch (const DeviceError& e) {
     if (engine_->Name() == "bf") throw;
     std::cerr << "covis matcher: " << engine_->Name() << " failed (" << e.what() << "), using the software engine\n";
     Invalidate();
     options_.backend = MatcherBackend::kBf;  // stay on software for this matcher's lifetime
     train();
-    return engine_->Search(view, k);
+    return search();
   }
 }
 
@@ -242,6 +248,7 @@ void Matcher::knnMatchImpl(cv::InputArray queryDescriptors, std::vector<std::vec
   const cv::Mat query = queryDescriptors.getMat();
   matches.clear();
   train();
+  last_run_ = AccelRunStats{};
   if (options_.backend == MatcherBackend::kFlann) {
     if (k < 1 || k > options_.max_k) {
       throw InputError("matcher: k must be in 1.." + std::to_string(options_.max_k) + ", got " + std::to_string(k));

@@ -10,6 +10,7 @@
 
 #include <opencv2/features2d.hpp>
 
+#include "sw/core/accel_stats.h"
 #include "sw/match/bf_engine.h"
 #include "sw/match/knn_engine.h"
 #include "sw/match/knn_types.h"
@@ -67,6 +68,9 @@ class Matcher : public cv::DescriptorMatcher {
 
   // Backend actually searching after train(): "board", "sim", "bf" or "flann" (auto resolved).
   std::string ActiveBackend() const { return active_; }
+  // What the last knnMatch / match / KnnSearch cost (backend, fabric cycles of the twin, clock). After a flann or
+  // bf search, or before any search, backend is "software" and no cycles are counted.
+  const AccelRunStats& last_run() const { return last_run_; }
   const MatcherOptions& options() const { return options_; }
 
  protected:
@@ -90,6 +94,7 @@ class Matcher : public cv::DescriptorMatcher {
   std::unique_ptr<KnnEngine> engine_;
   cv::Ptr<cv::FlannBasedMatcher> flann_;
   std::string active_;
+  AccelRunStats last_run_;
 };
 
 }  // namespace covis::match

@@ -24,6 +24,14 @@ TEST(MatcherSimBackend, KnnMatchEqualsBfMatcherOnRealOrb) {
   std::vector<std::vector<cv::DMatch>> got, want;
   sim->knnMatch(p.query, got, 2);
   cv::BFMatcher(cv::NORM_HAMMING).knnMatch(p.query, p.train, want, 2);
+  // Fabric cost of that knnMatch, read through the Matcher as the pipelines do.
+  const AccelRunStats& run = sim->last_run();
+  EXPECT_EQ(run.backend, "sim");
+  EXPECT_TRUE(run.ran_on_fabric());
+  EXPECT_GT(run.fabric_cycles, static_cast<uint64_t>(p.train.rows));  // at least one cycle per train row loaded
+  EXPECT_EQ(run.clock_hz, 150e6);
+  ASSERT_EQ(run.phases.size(), 1u);
+  EXPECT_LE(run.phases[0].second, run.fabric_cycles);  // the IP's own count excludes register traffic
   ASSERT_EQ(got.size(), want.size());
   for (size_t q = 0; q < got.size(); ++q) {
     ASSERT_EQ(got[q].size(), want[q].size()) << q;

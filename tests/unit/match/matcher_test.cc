@@ -77,6 +77,11 @@ TEST(Matcher, AutoResolvesToSoftwareWithoutAccelerator) {
   m->add(std::vector<cv::Mat>{test::RandomDescriptors(10, 32, 256, 1)});
   m->train();
   EXPECT_EQ(m->ActiveBackend(), "bf");
+  Knn got;
+  m->knnMatch(test::RandomDescriptors(5, 32, 256, 2), got, 2);
+  EXPECT_EQ(m->last_run().backend, "software");
+  EXPECT_FALSE(m->last_run().ran_on_fabric());
+  EXPECT_EQ(m->last_run().fabric_cycles, 0u);
 }
 
 TEST(Matcher, UnavailableAcceleratorIsAClearError) {
@@ -107,11 +112,20 @@ class FakeEngine final : public KnnEngine {
   }
   KnnResult Search(const DescriptorView& query, int k) override {
     if (fail_) throw DeviceError("fake board: timeout waiting for done");
+    ++searches_;
     return GoldenKnn(metric_, query, ViewOf(train_, "train"), k);
+  }
+  AccelRunStats LastRunStats() const override {
+    AccelRunStats s;
+    s.backend = "board";
+    s.fabric_cycles = 1000 * searches_;
+    s.clock_hz = 150e6;
+    return s;
   }
 
  private:
   bool fail_;
+  uint64_t searches_ = 0;
   Metric metric_ = Metric::kHamming;
   cv::Mat train_;
 };
@@ -132,6 +146,10 @@ TEST(Matcher, RegisteredEngineAndFallback) {
     m->knnMatch(query, got, 2);  // the failing board falls back to bf inside
     ExpectSameKnn(expected, got, fail ? "fallback" : "board");
     EXPECT_EQ(m->ActiveBackend(), fail ? "bf" : "board");
+    // last_run() reports the engine that produced the result: the board's counters, or software after a fallback.
+    EXPECT_EQ(m->last_run().backend, fail ? "software" : "board");
+    EXPECT_EQ(m->last_run().fabric_cycles, fail ? 0u : 1000u);
+    EXPECT_EQ(m->last_run().ran_on_fabric(), !fail);
     if (fail) {
       auto direct = Matcher::Create(Options(MatcherBackend::kBoard));  // explicit board: the error surfaces
       direct->add(std::vector<cv::Mat>{train});

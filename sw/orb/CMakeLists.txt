@@ -11,6 +11,9 @@ add_library(covis_orb STATIC
   rbrief_pattern.cc
   steered_brief.cc
   orb_golden.cc
+  orb_records.cc
+  orb_frame_plan.cc
+  orb_select.cc
   orb_backend.cc
   orb.cc
   orb_quality.cc

@@ -9,6 +9,9 @@ set(_orb_tests
   orientation_test
   steered_brief_test
   orb_golden_test
+  orb_records_test
+  orb_frame_plan_test
+  orb_select_test
   orb_test
   orb_quality_test
   orb_features_io_test

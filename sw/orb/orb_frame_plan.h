@@ -1,0 +1,47 @@
+#pragma once
+// The host-side constants of one frame size that the accelerated path hands to the ORB IPs: per level its size,
+// feature budget and the resize axis tables (in orb_level's coefficient word format) that produce the next level.
+// Computed once per image size (floating point exactly as cv::ORB, like OrbLevelSizes and MakeLinearExactAxis);
+// nothing here runs per frame. The mask pyramid for masked calls is BuildOrbMaskPyramid (sw/orb/orb_pyramid.h).
+
+#include <cstdint>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "sw/orb/orb_options.h"
+
+namespace covis {
+
+struct OrbLevelPlan {
+  int level = 0;
+  cv::Size size;          // this level's width x height (OrbLevelSizes)
+  float scale = 1.0f;     // OrbLevelScale: keypoint x, y times this are level-0 coordinates
+  int budget = 0;         // N_k (OrbLevelBudgets); the ARM keeps the best 2 N_k by FAST score, then N_k by Harris
+  bool detects = false;   // false when the level is not wider and taller than 2 * edgeThreshold: no corners there
+  cv::Size next_size;     // level k+1's size; (0, 0) for the last level (orb_level's next_width = 0)
+  // next_size.width column words followed by next_size.height row words, each {weight1[24:16], index0[15:0]}
+  // (PackOrbResizeCoef), for the INTER_LINEAR_EXACT resize of this level to next_size. Empty for the last level.
+  std::vector<uint32_t> resize_coefs;
+};
+
+struct OrbFramePlan {
+  cv::Size image;
+  OrbOptions options;
+  std::vector<OrbLevelPlan> levels;  // options.nlevels entries
+  int total_budget = 0;              // sum of the budgets (= nfeatures)
+  // Levels 0 .. active_levels-1 detect; every later level is smaller and has no keypoints either, so the
+  // accelerator never needs to build, blur or scan it (the last active level runs orb_level with next_width = 0).
+  int active_levels = 0;
+};
+
+// Throws InputError for invalid options, an image side outside 1..kOrbMaxLevelSide (the 12-bit record fields), or
+// an image too small for the levels requested (a level side < 1, as BuildOrbPyramid throws).
+OrbFramePlan MakeOrbFramePlan(cv::Size image, const OrbOptions& options);
+
+// The resize one level's coefficient words describe, applied in software exactly as orb_level does
+// (two taps per axis, Q8 x Q8, (v + 2^15) >> 16). Equals ResizeLinearExact(src, plan.next_size); tests use it to
+// check the words themselves. Throws InputError when the words do not fit `src` (index out of range, wrong count).
+cv::Mat ResizeWithOrbCoefs(const cv::Mat& src, cv::Size next_size, const std::vector<uint32_t>& coefs);
+
+}  // namespace covis

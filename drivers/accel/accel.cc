@@ -1,8 +1,23 @@
 #include "drivers/accel/accel.h"
 
+#include <mutex>
+
 #include "sw/core/error.h"
 
 namespace covis::drivers {
+namespace {
+
+std::mutex& DefaultMutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+AccelOptions& DefaultSlot() {
+  static AccelOptions options;
+  return options;
+}
+
+}  // namespace
 
 AccelBackend ParseAccelBackend(const std::string& text) {
   if (text == "auto") return AccelBackend::kAuto;
@@ -54,6 +69,17 @@ std::unique_ptr<Platform> OpenAccelPlatform(const AccelOptions& options, const s
       return nullptr;
   }
   return nullptr;
+}
+
+void SetDefaultAccelOptions(const AccelOptions& options) {
+  options.Check();
+  std::lock_guard<std::mutex> lock(DefaultMutex());
+  DefaultSlot() = options;
+}
+
+AccelOptions DefaultAccelOptions() {
+  std::lock_guard<std::mutex> lock(DefaultMutex());
+  return DefaultSlot();
 }
 
 }  // namespace covis::drivers

@@ -43,4 +43,11 @@ struct AccelOptions {
 std::unique_ptr<Platform> OpenAccelPlatform(const AccelOptions& options, const std::string& device_name,
                                             std::string* why);
 
+// The options for accelerated engines created behind an API that cannot take AccelOptions (covis::Matcher's
+// engine registry, covis::Orb's backends: sw/ does not link drivers/). Their backend choice comes from that API's
+// own option; the timeout, reset line, board paths and twin settings come from here. The CLI installs the parsed
+// --accel options (sw/cli/accel_option.h); a program or test may install its own. Thread-safe; a copy is returned.
+void SetDefaultAccelOptions(const AccelOptions& options);
+AccelOptions DefaultAccelOptions();
+
 }  // namespace covis::drivers

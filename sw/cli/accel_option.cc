@@ -6,15 +6,42 @@
 #include "sw/core/error.h"
 
 namespace covis::cli {
+namespace {
+
+// --backend values and the --accel value each one means.
+std::string AccelOfBackendAlias(const std::string& value) {
+  if (value == "auto" || value == "board" || value == "sim" || value == "off") return value;
+  if (value == "sw" || value == "bf" || value == "flann") return "off";
+  throw InputError("option --backend must be one of auto|board|sim|off|sw|bf|flann, got '" + value +
+                   "' (--backend is an alias of --accel; kernel-level hls/rtl runs are `covis cosim <kernel>`)");
+}
+
+std::string AccelValue(const Args& args) {
+  const std::string accel = args.GetChoice("--accel", {"auto", "board", "sim", "off"}, "auto");
+  if (!args.Has("--backend")) return accel;
+  const std::string alias = AccelOfBackendAlias(args.Get("--backend", ""));
+  if (args.Has("--accel") && alias != accel) {
+    throw InputError("options --accel " + accel + " and --backend " + args.Get("--backend", "") +
+                     " disagree (--backend is an alias of --accel; give one of them)");
+  }
+  return alias;
+}
+
+}  // namespace
 
 std::set<std::string> WithAccelOptions(std::set<std::string> options) {
-  options.insert({"--accel", "--accel-timeout-ms", "--reset-gpio", "--uio-root"});
+  options.insert({"--accel", "--backend", "--accel-timeout-ms", "--reset-gpio", "--uio-root"});
+  return options;
+}
+
+std::set<std::string> WithSearchOption(std::set<std::string> options) {
+  options.insert("--search");
   return options;
 }
 
 drivers::AccelOptions AccelOptionsFrom(const Args& args) {
   drivers::AccelOptions o;
-  o.backend = drivers::ParseAccelBackend(args.GetChoice("--accel", {"auto", "board", "sim", "off"}, "auto"));
+  o.backend = drivers::ParseAccelBackend(AccelValue(args));
   const int timeout_ms = args.GetInt("--accel-timeout-ms", 200);
   if (timeout_ms < 1 || timeout_ms > 600000) {
     throw InputError("option --accel-timeout-ms must be in 1..600000, got " + std::to_string(timeout_ms));
@@ -22,6 +49,7 @@ drivers::AccelOptions AccelOptionsFrom(const Args& args) {
   o.timeout = std::chrono::milliseconds(timeout_ms);
   if (args.Has("--uio-root")) {
     const std::string root = args.Get("--uio-root", "/");
+    if (root.empty()) throw InputError("option --uio-root needs a directory, got ''");
     o.board.sysfs_root = root + "/sys";
     o.board.dev_root = root + "/dev";
   }
@@ -52,16 +80,41 @@ drivers::AccelOptions AccelOptionsFrom(const Args& args) {
     };
   }
   o.Check();
+  drivers::SetDefaultAccelOptions(o);
   return o;
+}
+
+std::string SoftwareSearchFrom(const Args& args) {
+  const std::string search = args.GetChoice("--search", {"bf", "flann"}, "bf");
+  const std::string backend = args.Get("--backend", "");
+  if (backend == "bf" || backend == "flann") {
+    if (args.Has("--search") && backend != search) {
+      throw InputError("options --search " + search + " and --backend " + backend + " disagree (give one of them)");
+    }
+    return backend;
+  }
+  return search;
+}
+
+std::string KernelBackendName(const drivers::AccelOptions& accel, const std::string& software_name) {
+  if (accel.backend == drivers::AccelBackend::kOff) return software_name;
+  return drivers::AccelBackendName(accel.backend);
 }
 
 const char* AccelUsage() {
   return "  --accel auto|board|sim|off  where accelerated kernels run: auto (default) = the board when its\n"
-         "                              accelerator is present, else software; sim = the Verilator twin of the PL;\n"
+         "                              accelerator is present, else software; board = the Zynq PL (error when\n"
+         "                              absent); sim = the Verilator twin of the PL (prints simulated fabric time);\n"
          "                              off = software. Results are identical; one log line says which ran.\n"
+         "  --backend B                 alias of --accel: auto|board|sim, or off|sw|bf|flann = --accel off\n"
          "  --accel-timeout-ms N        per accelerator call (board: wall time; sim: fabric time), default 200\n"
          "  --reset-gpio CHIP:LINE      GPIO line wired to the PL reset, pulsed after an accelerator fault\n"
          "  --uio-root DIR              look for DIR/sys/class/uio and DIR/dev instead of / (tests, chroots)\n";
+}
+
+const char* SearchUsage() {
+  return "  --search bf|flann           the software search (what runs when the accelerator does not): bf = exact\n"
+         "                              brute force (default), flann = approximate FLANN; --backend bf|flann too\n";
 }
 
 }  // namespace covis::cli

@@ -1,12 +1,23 @@
 #pragma once
-// The --accel option every subcommand shares: which backend runs the accelerated kernels.
+// The --accel option every subcommand that runs a kernel shares: which backend runs the accelerated kernels.
 //   --accel auto|board|sim|off   auto (default): the board if its accelerator is present, else software
+//   --backend B                  alias kept from the issue texts: auto|board|sim as --accel; off, sw, bf and flann
+//                                mean --accel off (bf / flann also pick the software search, as --search does)
+//   --search bf|flann            software search of subcommands that have two (match, recognize; WithSearchOption):
+//                                bf = exact SIMD brute force (default), flann = approximate FLANN. It is what runs
+//                                when the accelerator does not (off, auto without a board, fallback after a fault)
 //   --accel-timeout-ms N         per accelerator call (board: wall time; sim: simulated fabric time); default 200
 //   --reset-gpio CHIP:LINE       a GPIO line wired to the PL reset, pulsed after a device fault (board)
 //   --uio-root DIR               where sysfs and /dev are (DIR/sys, DIR/dev); default / (for tests and chroots)
+//
 // Usage in a subcommand:
 //   covis::cli::Args args(argv, covis::cli::WithAccelOptions({"--image"}), {});
 //   covis::drivers::AccelOptions accel = covis::cli::AccelOptionsFrom(args);
+// A kernel API with its own backend enum takes the name KernelBackendName gives:
+//   orb:   covis::ParseOrbBackend(covis::cli::KernelBackendName(accel, "sw"))
+//   match: covis::match::ParseBackend(covis::cli::KernelBackendName(accel, covis::cli::SoftwareSearchFrom(args)))
+// Those APIs cannot see drivers/ (sw/ does not link it); their accelerated engines read the timeout, reset line
+// and board paths from drivers::DefaultAccelOptions(), which AccelOptionsFrom installs.
 
 #include <set>
 #include <string>
@@ -16,13 +27,24 @@
 
 namespace covis::cli {
 
-// `options` plus the names of the accelerator options (all take a value).
+// `options` plus the accelerator options (--accel, --backend, --accel-timeout-ms, --reset-gpio, --uio-root; all
+// take a value).
 std::set<std::string> WithAccelOptions(std::set<std::string> options);
+// `options` plus --search (only for subcommands with two software searches).
+std::set<std::string> WithSearchOption(std::set<std::string> options);
 
-// InputError naming the option on a bad value.
+// The parsed options, also installed as drivers::SetDefaultAccelOptions(). InputError naming the option on a bad
+// value, and when --accel and --backend disagree.
 drivers::AccelOptions AccelOptionsFrom(const Args& args);
+
+// "bf" (default) or "flann", from --search or --backend bf|flann; InputError when they disagree.
+std::string SoftwareSearchFrom(const Args& args);
+
+// "auto", "board", "sim", or `software_name` for off.
+std::string KernelBackendName(const drivers::AccelOptions& accel, const std::string& software_name);
 
 // The lines for a subcommand's --help.
 const char* AccelUsage();
+const char* SearchUsage();
 
 }  // namespace covis::cli

@@ -1,0 +1,107 @@
+#include "sw/cli/accel_option.h"
+
+#include <gtest/gtest.h>
+
+#include "sw/core/error.h"
+
+namespace covis::cli {
+namespace {
+
+using drivers::AccelBackend;
+
+Args Parse(const std::vector<std::string>& argv) {
+  return Args(argv, WithSearchOption(WithAccelOptions({"--image"})), {});
+}
+
+AccelBackend BackendOf(const std::vector<std::string>& argv) { return AccelOptionsFrom(Parse(argv)).backend; }
+
+TEST(AccelOptionTest, AccelValuesAndDefault) {
+  EXPECT_EQ(BackendOf({}), AccelBackend::kAuto);
+  EXPECT_EQ(BackendOf({"--accel", "board"}), AccelBackend::kBoard);
+  EXPECT_EQ(BackendOf({"--accel=sim"}), AccelBackend::kSim);
+  EXPECT_EQ(BackendOf({"--accel", "off"}), AccelBackend::kOff);
+  EXPECT_THROW(BackendOf({"--accel", "gpu"}), InputError);
+}
+
+TEST(AccelOptionTest, BackendIsAnAlias) {
+  EXPECT_EQ(BackendOf({"--backend", "sim"}), AccelBackend::kSim);
+  EXPECT_EQ(BackendOf({"--backend", "auto"}), AccelBackend::kAuto);
+  for (const char* software : {"off", "sw", "bf", "flann"}) {
+    EXPECT_EQ(BackendOf({"--backend", software}), AccelBackend::kOff) << software;
+  }
+  // Agreeing spellings are fine, disagreeing ones are an error naming both.
+  EXPECT_EQ(BackendOf({"--accel", "off", "--backend", "sw"}), AccelBackend::kOff);
+  try {
+    BackendOf({"--accel", "sim", "--backend", "bf"});
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--accel sim"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("--backend bf"), std::string::npos) << e.what();
+  }
+  try {
+    BackendOf({"--backend", "rtl"});
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'rtl'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("covis cosim"), std::string::npos) << e.what();
+  }
+}
+
+TEST(AccelOptionTest, SoftwareSearch) {
+  EXPECT_EQ(SoftwareSearchFrom(Parse({})), "bf");
+  EXPECT_EQ(SoftwareSearchFrom(Parse({"--search", "flann"})), "flann");
+  EXPECT_EQ(SoftwareSearchFrom(Parse({"--backend", "flann"})), "flann");
+  EXPECT_EQ(SoftwareSearchFrom(Parse({"--backend", "bf", "--search", "bf"})), "bf");
+  EXPECT_EQ(SoftwareSearchFrom(Parse({"--accel", "sim", "--search", "flann"})), "flann");
+  EXPECT_THROW(SoftwareSearchFrom(Parse({"--backend", "bf", "--search", "flann"})), InputError);
+  EXPECT_THROW(SoftwareSearchFrom(Parse({"--search", "kdtree"})), InputError);
+}
+
+TEST(AccelOptionTest, KernelBackendNames) {
+  const Args off = Parse({"--backend", "flann"});
+  const drivers::AccelOptions a = AccelOptionsFrom(off);
+  EXPECT_EQ(KernelBackendName(a, SoftwareSearchFrom(off)), "flann");
+  EXPECT_EQ(KernelBackendName(a, "sw"), "sw");
+  EXPECT_EQ(KernelBackendName(AccelOptionsFrom(Parse({"--accel", "sim"})), "sw"), "sim");
+  EXPECT_EQ(KernelBackendName(AccelOptionsFrom(Parse({})), "bf"), "auto");
+  EXPECT_EQ(KernelBackendName(AccelOptionsFrom(Parse({"--backend", "board"})), "bf"), "board");
+}
+
+TEST(AccelOptionTest, TimeoutRootAndResetLine) {
+  const drivers::AccelOptions o =
+      AccelOptionsFrom(Parse({"--accel-timeout-ms", "750", "--uio-root", "/tmp/fake", "--reset-gpio", "gpiochip0:54"}));
+  EXPECT_EQ(o.timeout, std::chrono::milliseconds(750));
+  EXPECT_EQ(o.board.sysfs_root, "/tmp/fake/sys");
+  EXPECT_EQ(o.board.dev_root, "/tmp/fake/dev");
+  EXPECT_TRUE(static_cast<bool>(o.reset_line));
+  EXPECT_THROW(AccelOptionsFrom(Parse({"--accel-timeout-ms", "0"})), InputError);
+  EXPECT_THROW(AccelOptionsFrom(Parse({"--accel-timeout-ms", "ten"})), InputError);
+  EXPECT_THROW(AccelOptionsFrom(Parse({"--reset-gpio", "54"})), InputError);
+  EXPECT_THROW(AccelOptionsFrom(Parse({"--reset-gpio", "gpiochip0:x"})), InputError);
+  EXPECT_THROW(AccelOptionsFrom(Parse({"--uio-root="})), InputError);
+}
+
+TEST(AccelOptionTest, InstallsTheProcessDefault) {
+  AccelOptionsFrom(Parse({"--accel", "sim", "--accel-timeout-ms", "1234"}));
+  const drivers::AccelOptions d = drivers::DefaultAccelOptions();
+  EXPECT_EQ(d.backend, AccelBackend::kSim);
+  EXPECT_EQ(d.timeout, std::chrono::milliseconds(1234));
+  drivers::SetDefaultAccelOptions(drivers::AccelOptions{});
+  EXPECT_EQ(drivers::DefaultAccelOptions().timeout, std::chrono::milliseconds(200));
+}
+
+TEST(AccelOptionTest, SearchIsOnlyAcceptedWhereAsked) {
+  EXPECT_THROW(Args({"--search", "bf"}, WithAccelOptions({}), {}), InputError);
+  EXPECT_NO_THROW(Args({"--backend", "sim"}, WithAccelOptions({}), {}));
+}
+
+TEST(AccelOptionTest, UsageNamesEveryOption) {
+  const std::string usage = std::string(AccelUsage()) + SearchUsage();
+  for (const char* name : {"--accel auto|board|sim|off", "--backend", "--accel-timeout-ms", "--reset-gpio",
+                           "--uio-root", "--search bf|flann"}) {
+    EXPECT_NE(usage.find(name), std::string::npos) << name;
+  }
+}
+
+}  // namespace
+}  // namespace covis::cli

@@ -1,0 +1,8 @@
+# The main demo: the synthetic sequence through the SfM pipeline with the accelerators in the twin, every hardware
+# result checked against the golden software (cosim_orb, cosim_matcher), and the report folder.
+add_library(covis_pipeline STATIC
+  cosim_orb.cc
+  cosim_matcher.cc
+)
+target_link_libraries(covis_pipeline PUBLIC covis_core covis_orb covis_match covis_fast_driver covis_accel)
+covis_target_defaults(covis_pipeline)

@@ -1,0 +1,48 @@
+// axi_hp_pick (part of axi_hp_arbiter): round-robin choice among requesters, held from the cycle it is first
+// shown until accept_i.
+module axi_hp_pick #(
+  parameter int unsigned N = 2,
+  localparam int unsigned SW = N > 1 ? $clog2(N) : 1
+) (
+  input  logic          clk_i,
+  input  logic          rst_ni,
+  input  logic [N-1:0]  req_i,
+  input  logic          accept_i,
+  output logic [SW-1:0] sel_o,
+  output logic          valid_o
+);
+  logic          held_q;
+  logic [SW-1:0] held_sel_q, last_q;
+  logic [SW-1:0] pick, cand;
+  logic          pick_valid;
+  always_comb begin
+    pick_valid = 1'b0;
+    pick = '0;
+    cand = '0;
+    for (int k = N; k >= 1; k--) begin
+      cand = SW'((int'(last_q) + k) % N);
+      if (req_i[cand]) begin
+        pick_valid = 1'b1;
+        pick = cand;
+      end
+    end
+  end
+  // A held request is shown regardless of req_i: the master keeps VALID up until the handshake anyway.
+  assign sel_o   = held_q ? held_sel_q : pick;
+  assign valid_o = held_q || pick_valid;
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      held_q     <= 1'b0;
+      held_sel_q <= '0;
+      last_q     <= SW'(N - 1);
+    end else begin
+      if (valid_o && accept_i) begin
+        held_q <= 1'b0;
+        last_q <= sel_o;
+      end else if (valid_o) begin
+        held_q     <= 1'b1;
+        held_sel_q <= sel_o;
+      end
+    end
+  end
+endmodule

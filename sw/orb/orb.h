@@ -47,6 +47,11 @@ class Orb : public cv::Feature2D {
   // The golden output of the last detect/compute call (integer fields), for tests and the cosimulation.
   const OrbFeatures& lastFeatures() const { return last_; }
 
+  // What the last detect/compute call cost: backend "sim" / "board" with fabric cycles and per-level phases
+  // (level<k>.stream, .harris, .describe) when it ran on the ORB IPs, "software" otherwise.
+  AccelRunStats last_run() const { return backend_->LastRun(); }
+  OrbBackend& backend() { return *backend_; }
+
  private:
   OrbOptions options_;
   std::unique_ptr<OrbBackend> backend_;

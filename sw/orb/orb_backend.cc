@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <iostream>
+#include <mutex>
 
 #include "sw/core/error.h"
 
@@ -23,22 +24,47 @@ class SoftwareOrbBackend : public OrbBackend {
   OrbOptions options_;
 };
 
+std::mutex& RegistryMutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+OrbAcceleratorFactory& Registered() {
+  static OrbAcceleratorFactory factory;
+  return factory;
+}
+
+OrbAcceleratorFactory Find() {
+  std::lock_guard<std::mutex> lock(RegistryMutex());
+  return Registered();
+}
+
 }  // namespace
+
+void RegisterOrbAccelerator(OrbAcceleratorFactory factory) {
+  std::lock_guard<std::mutex> lock(RegistryMutex());
+  Registered() = std::move(factory);
+}
+
+bool OrbAcceleratorRegistered() { return static_cast<bool>(Find()); }
 
 std::unique_ptr<OrbBackend> OrbBackend::Create(const OrbOptions& options) {
   options.Check();
+  const OrbAcceleratorFactory accelerator = Find();
   switch (options.backend) {
     case OrbBackendKind::kSw:
       return std::make_unique<SoftwareOrbBackend>(options);
     case OrbBackendKind::kBoard:
     case OrbBackendKind::kSim:
+      if (accelerator) return accelerator(options);
       throw DeviceError(std::string("ORB accelerator not available: backend '") + OrbBackendName(options.backend) +
-                        "' needs the ORB accelerator (board) or its Verilator twin (sim), neither is built yet; "
-                        "use --backend sw or auto");
+                        "' needs the ORB driver (drivers/orb), which this program was not linked with; "
+                        "use backend sw or auto");
     case OrbBackendKind::kAuto: {
+      if (accelerator) return accelerator(options);
       static std::atomic<bool> logged{false};
       if (!logged.exchange(true)) {
-        std::clog << "covis::Orb: no ORB accelerator available, using the software backend\n";
+        std::clog << "covis::Orb: this program has no ORB driver linked, using the software backend\n";
       }
       return std::make_unique<SoftwareOrbBackend>(options);
     }

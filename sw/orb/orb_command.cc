@@ -7,6 +7,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "sw/cli/accel_option.h"
 #include "sw/cli/args.h"
 #include "sw/cli/command.h"
 #include "sw/core/error.h"
@@ -19,13 +20,14 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: covis orb --image FILE [--nfeatures N] [--fast-threshold T] [--nlevels L]\n"
-    "                 [--backend auto|board|sim|sw] [--out overlay.png] [--save features.yml.gz] [--force]\n"
+    "                 [--accel auto|board|sim|off] [--out overlay.png] [--save features.yml.gz] [--force]\n"
     "\n"
-    "ORB keypoints and 256-bit descriptors of FILE (colour is converted to grey as cv::ORB does).\n"
+    "ORB keypoints and 256-bit descriptors of FILE (colour is converted to grey as cv::ORB does). With --accel sim\n"
+    "the two ORB IPs run in the Verilator twin of the PL and the simulated fabric time of every phase is printed;\n"
+    "the result is bit-identical to the software golden model whichever backend runs.\n"
     "  --nfeatures N       features to keep over all levels (default 500)\n"
     "  --fast-threshold T  FAST threshold 0..255 (default 20)\n"
     "  --nlevels L         pyramid levels 1..8 (default 8; scale factor 1.2)\n"
-    "  --backend B         auto (accelerator if present, else software), board, sim or sw (default auto)\n"
     "  --out F             draw the keypoints (size and angle) over the image into F\n"
     "  --save F            write keypoints and descriptors with cv::FileStorage under the names 'keypoints' and\n"
     "                      'descriptors' (.yml, .yml.gz, .xml, .json); read back with cv::read\n"
@@ -40,11 +42,12 @@ void RefuseOverwrite(const std::string& path, bool force) {
 int RunOrbCommand(const std::vector<std::string>& argv) {
   for (const auto& a : argv) {
     if (a == "--help" || a == "-h") {
-      std::cout << kUsage;
+      std::cout << kUsage << cli::AccelUsage();
       return 0;
     }
   }
-  const cli::Args args(argv, {"--image", "--nfeatures", "--fast-threshold", "--nlevels", "--backend", "--out", "--save"},
+  const cli::Args args(argv,
+                       cli::WithAccelOptions({"--image", "--nfeatures", "--fast-threshold", "--nlevels", "--out", "--save"}),
                        {"--force"});
   if (!args.Positional().empty()) throw InputError("unexpected argument '" + args.Positional()[0] + "'");
   const std::string image_path = args.Require("--image");
@@ -52,7 +55,8 @@ int RunOrbCommand(const std::vector<std::string>& argv) {
   options.nfeatures = args.GetInt("--nfeatures", options.nfeatures);
   options.fast_threshold = args.GetInt("--fast-threshold", options.fast_threshold);
   options.nlevels = args.GetInt("--nlevels", options.nlevels);
-  options.backend = ParseOrbBackend(args.GetChoice("--backend", {"auto", "board", "sim", "sw"}, "auto"));
+  const drivers::AccelOptions accel = cli::AccelOptionsFrom(args);  // also the default of the accelerated backends
+  options.backend = ParseOrbBackend(cli::KernelBackendName(accel, "sw"));
   options.Check();
   const bool force = args.Flag("--force");
   const std::string out_path = args.Get("--out", "");
@@ -76,9 +80,18 @@ int RunOrbCommand(const std::vector<std::string>& argv) {
   std::vector<int> per_level(options.nlevels, 0);
   for (const auto& kp : keypoints) per_level[kp.octave]++;
   std::cout << image_path << ": " << gray.cols << "x" << gray.rows << ", " << keypoints.size() << " keypoints ("
-            << orb->backendName() << " backend, host CPU time " << ms << " ms)\n  per level:";
+            << orb->backendName() << " backend, host wall time " << ms << " ms)\n  per level:";
   for (int n : per_level) std::cout << " " << n;
   std::cout << "\n";
+  const AccelRunStats run = orb->last_run();
+  if (run.ran_on_fabric() && run.clock_hz > 0) {
+    std::cout << "  simulated fabric time: " << run.fabric_cycles << " cycles = " << run.fabric_seconds() * 1e3
+              << " ms at " << run.clock_hz / 1e6 << " MHz (both IPs, transfers included)\n  cycles per phase:";
+    for (const auto& [phase, cycles] : run.phases) {
+      if (cycles > 0) std::cout << " " << phase << "=" << cycles;
+    }
+    std::cout << "\n";
+  }
 
   if (!save_path.empty()) {
     WriteOrbFeatures(save_path, keypoints, descriptors, force);

@@ -1,0 +1,60 @@
+#pragma once
+// One ORB IP (orb_level_accel or orb_patch_accel) seen through the device interface: the identity check, the
+// ap_ctrl_hs start / done handshake with its interrupt, and a STATUS word decoded into words. Both IPs follow the
+// same accelerator convention (control block at 0x00..0x0C, ID / VERSION read-only), so the handshake is written
+// once here; the schedule that uses them is in orb_driver.cc.
+
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "drivers/device/device.h"
+
+namespace covis::drivers {
+
+// What the driver needs to know of one IP's register map (all from the generated regs/<ip>_regs.h).
+struct OrbIpMap {
+  const char* kind;  // "orb_level", "orb_patch": for messages
+  uint32_t id_offset, id_value, version_offset, version_major;
+  uint32_t status_offset, cycles_offset;
+  // STATUS bit -> meaning, for messages.
+  std::vector<std::pair<uint32_t, const char*>> status_bits;
+};
+
+class OrbIp {
+ public:
+  // Opens `device_name` and checks ID / VERSION: DeviceError on a mismatch (another bitstream or a register map
+  // this driver does not speak). Enables the done interrupt at the IP.
+  OrbIp(Platform& platform, const std::string& device_name, const OrbIpMap& map);
+
+  void Write(uint32_t offset, uint32_t value) { device_->Write32(offset, value); }
+  uint32_t Read(uint32_t offset) { return device_->Read32(offset); }
+
+  // Sets ap_start. DeviceError when the IP is not idle (a previous run never finished).
+  void Start();
+  // Waits for done (interrupt), acknowledges it (ISR toggle-on-write, CTRL done clear-on-read) and re-enables the
+  // line. DeviceError naming `what` and the timeout when done does not come. Returns the IP's CYCLES register.
+  uint32_t Wait(std::chrono::microseconds timeout, const std::string& what);
+  // STATUS of the last run, with `allowed` bits masked off; DeviceError naming every other set bit and `what`.
+  void CheckStatus(uint32_t allowed, const std::string& what);
+  // Acknowledges a pending interrupt and re-enables the line (after a reset).
+  void Acknowledge();
+
+  uint32_t version() const { return version_; }
+  const DeviceInfo& info() const { return device_->info(); }
+  // "orb_level_accel at 0x40000000".
+  std::string where() const;
+
+ private:
+  std::unique_ptr<Device> device_;
+  OrbIpMap map_;
+  uint32_t version_ = 0;
+  bool running_ = false;
+};
+
+std::string OrbHex(uint64_t value);
+
+}  // namespace covis::drivers

@@ -1,0 +1,11 @@
+#pragma once
+// The fake platform's kernels as hls/orb's C-simulation (RunOrbLevelCsim / RunOrbPatchCsim): the driver's schedule
+// then runs the HLS kernels themselves on the fake memory.
+
+#include "tests/unit/orb_driver/fake_orb_platform.h"
+
+namespace covis::test {
+
+FakeOrbKernels HlsOrbKernels();
+
+}  // namespace covis::test

@@ -74,6 +74,10 @@ OrbIpMap PatchMap() {
 
 uint32_t Bus32(const DmaBuffer& b) { return static_cast<uint32_t>(b.bus_address()); }
 
+std::string Range(const DmaBuffer& b) {
+  return "[" + OrbHex(b.bus_address()) + ", " + OrbHex(b.bus_address() + b.size()) + ")";
+}
+
 }  // namespace
 
 void OrbDriverOptions::Check() const {
@@ -225,7 +229,15 @@ void OrbDriver::WaitLevel(int k, std::vector<FastCorner>* corners) {
   const Buffers::Level& l = buffers_->levels[k];
   const std::string what = "level " + std::to_string(k) + " pass (" + SizeText(l.size) + ")";
   last_run_.levels[k].stream_cycles = level_->Wait(options_.timeout, what);
-  level_->CheckStatus(0, what);
+  try {
+    level_->CheckStatus(0, what);
+  } catch (const DeviceError& e) {
+    // The IP reports a bus error by a bit; the addresses it used say which buffer to suspect.
+    std::string ranges = "; the pass read " + Range(*buffers_->images[k]) + (l.coefs ? " and " + Range(*l.coefs) : "") +
+                         ", wrote " + Range(*l.corners) + ", " + Range(*l.blur) +
+                         (l.coefs ? ", " + Range(*buffers_->images[k + 1]) : "");
+    throw DeviceError(e.what() + ranges);
+  }
   const uint32_t count = level_->Read(lregs::kCornerCount);
   if (count > l.corner_capacity) {
     throw DeviceError(level_->where() + ": " + what + " reports " + std::to_string(count) +
@@ -280,7 +292,12 @@ void OrbDriver::RunPatch(int k, uint32_t mode, const std::vector<uint32_t>& reco
                            " (" + std::to_string(records.size()) + " keypoints)";
   const uint32_t cycles = patch_->Wait(options_.timeout, what);
   (mode == 0 ? last_run_.levels[k].harris_cycles : last_run_.levels[k].describe_cycles) = cycles;
-  patch_->CheckStatus(0, what);
+  try {
+    patch_->CheckStatus(0, what);
+  } catch (const DeviceError& e) {
+    throw DeviceError(e.what() + std::string("; the pass read ") + Range(*b.keypoints) + ", " + Range(*b.images[k]) +
+                      (mode == 1 ? ", " + Range(*l.blur) : "") + ", wrote " + Range(*b.records));
+  }
   ArmTimer arm(&last_run_.arm_seconds);
   b.records->SyncForCpu();
   out->assign(b.records->data(), b.records->data() + records.size() * record_bytes);

@@ -231,7 +231,7 @@ TEST(AcceleratedOrb, PatchHangTimesOutAndFallsBack) {
 
 TEST(AcceleratedOrb, AxiErrorStatusIsReportedAndFallsBack) {
   ExpectFallback([](FakeOrbPlatform& p) { p.faults("orb_patch_accel").status_or = regs::orb_patch::kStatusAxiError; },
-                 "axi_error");
+                 "axi_error: a burst was answered SLVERR/DECERR); the pass read [0x1");
   ExpectFallback([](FakeOrbPlatform& p) { p.faults("orb_level_accel").status_or = regs::orb_level::kStatusOverflow; },
                  "overflow");
 }

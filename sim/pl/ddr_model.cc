@@ -36,6 +36,19 @@ void DdrOptions::Check() const {
   if (max_outstanding < 1 || max_outstanding > 64) {
     throw InputError("DDR max outstanding bursts " + std::to_string(max_outstanding) + " must be in 1..64");
   }
+  const double stalls[5] = {stall_ar, stall_r, stall_aw, stall_w, stall_b};
+  const char* names[5] = {"stall_ar", "stall_r", "stall_aw", "stall_w", "stall_b"};
+  for (int i = 0; i < 5; ++i) {
+    if (!(stalls[i] >= 0.0 && stalls[i] <= 0.95)) {
+      throw InputError(std::string("DDR ") + names[i] + " probability " + std::to_string(stalls[i]) +
+                       " must be in 0..0.95");
+    }
+  }
+}
+
+void DdrOptions::SetAllStalls(double p, uint64_t seed) {
+  stall_ar = stall_r = stall_aw = stall_w = stall_b = p;
+  stall_seed = seed;
 }
 
 DdrModel::DdrModel(const DdrOptions& options) : options_(options) {
@@ -44,7 +57,22 @@ DdrModel::DdrModel(const DdrOptions& options) : options_(options) {
   reads_.slots.resize(options_.max_outstanding);
   writes_.slots.resize(options_.max_outstanding);
   responses_.slots.resize(options_.max_outstanding);
+  const double stalls[5] = {options_.stall_ar, options_.stall_r, options_.stall_aw, options_.stall_w,
+                            options_.stall_b};
+  for (int i = 0; i < 5; ++i) {
+    // 2^64 * p, computed in long double so that p = 0 gives exactly 0 (never stalls).
+    stall_threshold_[i] = static_cast<uint64_t>(static_cast<long double>(stalls[i]) * 18446744073709551616.0L);
+  }
+  rng_ = options_.stall_seed * 0x9E3779B97F4A7C15ull + 1;
   Reset();
+}
+
+bool DdrModel::Stall(uint64_t threshold) {
+  if (threshold == 0) return false;
+  rng_ ^= rng_ >> 12;
+  rng_ ^= rng_ << 25;
+  rng_ ^= rng_ >> 27;
+  return rng_ * 0x2545F4914F6CDD1Dull < threshold;
 }
 
 void DdrModel::Reset() {
@@ -66,6 +94,9 @@ uint8_t DdrModel::ResponseFor(uint64_t address, int beats) const {
 
 void DdrModel::Step(const AxiMasterOut& in) {
   ++cycle_;
+  // A VALID shown in the cycle that just ended and not taken must be shown again (AXI: no withdrawal).
+  const bool r_pending = out_.rvalid && !in.rready;
+  const bool b_pending = out_.bvalid && !in.bready;
   // Handshakes of the edge that just happened, against the outputs the PL saw.
   if (in.arvalid && out_.arready) {
     const int beats = in.arlen + 1;
@@ -102,11 +133,22 @@ void DdrModel::Step(const AxiMasterOut& in) {
 
   // Outputs for the next cycle. One beat (read or write) costs 8 tokens; reads go first.
   tokens_ = std::min(tokens_ + options_.bytes_per_cycle, 16.0 + options_.bytes_per_cycle);
-  out_.arready = !reads_.full();
-  out_.awready = !writes_.full();
+  const bool stall_ar = Stall(stall_threshold_[0]);
+  const bool stall_r = !r_pending && Stall(stall_threshold_[1]);
+  const bool stall_aw = Stall(stall_threshold_[2]);
+  const bool stall_w = Stall(stall_threshold_[3]);
+  const bool stall_b = !b_pending && Stall(stall_threshold_[4]);
+  stall_cycles_[0] += stall_ar;
+  stall_cycles_[1] += stall_r;
+  stall_cycles_[2] += stall_aw;
+  stall_cycles_[3] += stall_w;
+  stall_cycles_[4] += stall_b;
+  out_.arready = !reads_.full() && !stall_ar;
+  out_.awready = !writes_.full() && !stall_aw;
   out_.rvalid = false;
   out_.wready = false;
-  if (reads_.count != 0 && !faults_.hang_reads && reads_.front().ready_cycle <= cycle_ && tokens_ >= 8.0) {
+  if (reads_.count != 0 && !faults_.hang_reads && reads_.front().ready_cycle <= cycle_ &&
+      (r_pending || (tokens_ >= 8.0 && !stall_r))) {
     const Burst& b = reads_.front();
     out_.rvalid = true;
     out_.rresp = b.resp;
@@ -118,13 +160,14 @@ void DdrModel::Step(const AxiMasterOut& in) {
     } else {
       out_.rdata = 0;
     }
-    tokens_ -= 8.0;
+    if (!r_pending) tokens_ -= 8.0;  // a beat shown again was paid for when it was first shown
   }
-  if (writes_.count != 0 && !responses_.full() && tokens_ >= 8.0) {
+  if (writes_.count != 0 && !responses_.full() && tokens_ >= 8.0 && !stall_w) {
     out_.wready = true;
     tokens_ -= 8.0;
   }
-  out_.bvalid = responses_.count != 0 && !faults_.hang_writes && responses_.front().ready_cycle <= cycle_;
+  out_.bvalid = responses_.count != 0 && !faults_.hang_writes && responses_.front().ready_cycle <= cycle_ &&
+                (b_pending || !stall_b);
   if (out_.bvalid) out_.bresp = responses_.front().resp;
 }
 

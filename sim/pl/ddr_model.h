@@ -19,6 +19,15 @@ struct DdrOptions {
   double bytes_per_cycle = 8.0;         // shared by reads and writes; one 64-bit beat costs 8
   int max_outstanding = 8;              // bursts per direction the port accepts before stalling AR / AW
 
+  // Seeded random back-pressure (all 0 = off): in each cycle the port withholds ARREADY, a new RVALID, AWREADY,
+  // WREADY or a new BVALID with these probabilities (0..0.95). A VALID already shown stays until it is taken, as
+  // AXI requires. The same seed gives the same stall pattern for the same traffic.
+  double stall_ar = 0.0, stall_r = 0.0, stall_aw = 0.0, stall_w = 0.0, stall_b = 0.0;
+  uint64_t stall_seed = 1;
+
+  // Sets all five stall probabilities to p (the usual "random back-pressure on" of a test).
+  void SetAllStalls(double p, uint64_t seed);
+
   // Throws InputError naming the field.
   void Check() const;
 };
@@ -101,6 +110,8 @@ class DdrModel {
   };
 
   uint8_t ResponseFor(uint64_t address, int beats) const;
+  // True with probability `threshold` / 2^64 (xorshift64*; one draw per call).
+  bool Stall(uint64_t threshold);
 
   DdrOptions options_;
   DdrFaults faults_;
@@ -110,6 +121,12 @@ class DdrModel {
   double tokens_ = 0.0;
   Ring reads_, writes_, responses_;
   uint64_t bytes_read_ = 0, bytes_written_ = 0;
+  uint64_t rng_ = 1;
+  uint64_t stall_threshold_[5] = {0, 0, 0, 0, 0};  // AR, R, AW, W, B as fractions of 2^64
+  uint64_t stall_cycles_[5] = {0, 0, 0, 0, 0};
+ public:
+  // Cycles in which each channel was held back by the random stalls (AR, R, AW, W, B), for test reports.
+  uint64_t stall_cycles(int channel) const { return stall_cycles_[channel]; }
 };
 
 }  // namespace covis::sim

@@ -48,7 +48,7 @@ module orb_axi_write_mux #(
     pick = '0;
     cand = '0;
     for (int k = N; k >= 1; k--) begin
-      cand = SW'((int'(last_q) + k) % N);
+      cand = SW'((32'(last_q) + 32'(k)) % N);
       if (req_i[cand]) begin
         pick_valid = 1'b1;
         pick = cand;

@@ -32,13 +32,15 @@ module orb_blur7 (
   logic           vval_d, vval_q;
   logic [11:0]    x1_q;
   always_comb begin
+    int yi, hm1, r;
+    yi = $signed({19'b0, y_i});
+    hm1 = $signed({19'b0, h_i}) - 1;
     vsel_d = '0;
     for (int d = 0; d < 7; d++) begin
-      int r;
-      r = int'(y_i) - 6 + d;
+      r = yi - 6 + d;
       if (r < 0) r = -r;
-      if (r > int'(h_i) - 1) r = 2 * (int'(h_i) - 1) - r;
-      vsel_d[3*d +: 3] = 3'(int'(y_i) - r);
+      if (r > hm1) r = 2 * hm1 - r;
+      vsel_d[3*d +: 3] = 3'(yi - r);
     end
   end
   assign vval_d = y_i >= 13'd3 && y_i < h_i + 13'd3;
@@ -66,7 +68,7 @@ module orb_blur7 (
     s0 = {1'b0, p0} + {1'b0, p6};
     s1 = {1'b0, p1} + {1'b0, p5};
     s2 = {1'b0, p2} + {1'b0, p4};
-    return ({3'b0, s0, 4'b0} + {6'b0, s0, 1'b0})          // 18 = 16 + 2
+    Taps = ({3'b0, s0, 4'b0} + {6'b0, s0, 1'b0})          // 18 = 16 + 2
          + ({2'b0, s1, 5'b0} + {6'b0, s1, 1'b0})          // 34 = 32 + 2
          + ({2'b0, s2, 5'b0} + {3'b0, s2, 4'b0})          // 48 = 32 + 16
          + ({2'b0, p3, 6'b0} - {5'b0, p3, 3'b0});         // 56 = 64 - 8
@@ -92,14 +94,14 @@ module orb_blur7 (
   logic [4*12-1:0] hx_q;
   logic [7*3-1:0]  hsel_d, hsel_q;
   always_comb begin
-    int xo;
-    xo = int'(hx_q[2*12 +: 12]);
+    int xo, wm1, c;
+    xo = $signed({20'b0, hx_q[2*12 +: 12]});
+    wm1 = $signed({20'b0, w_i}) - 1;
     hsel_d = '0;
     for (int d = 0; d < 7; d++) begin
-      int c;
       c = xo + d - 3;
       if (c < 0) c = -c;
-      if (c > int'(w_i) - 1) c = 2 * (int'(w_i) - 1) - c;
+      if (c > wm1) c = 2 * wm1 - c;
       hsel_d[3*d +: 3] = 3'(3 + xo - c);
     end
   end

@@ -33,9 +33,9 @@ module orb_packer #(
     strb = '0;
     for (int k = 0; k < 8; k++) begin
       if (flush_i) begin
-        if (k < int'(cnt_q) * (EW / 8)) strb[k] = 1'b1;
+        if (32'(k) < 32'(cnt_q) * (EW / 8)) strb[k] = 1'b1;
       end else begin
-        if (k < (int'(cnt_q) + 1) * (EW / 8)) strb[k] = 1'b1;
+        if (32'(k) < (32'(cnt_q) + 1) * (EW / 8)) strb[k] = 1'b1;
       end
     end
   end

@@ -1,0 +1,316 @@
+#include "hls/orb/orb_csim.h"
+
+#include <algorithm>
+#include <cstring>
+#include <string>
+
+#include "hls/orb/orb_level_accel.h"
+#include "hls/orb/orb_patch_accel.h"
+#include "sw/core/error.h"
+#include "sw/core/image_io.h"
+#include "sw/orb/orb_frame_plan.h"
+#include "sw/orb/orb_pyramid.h"
+#include "sw/orb/orb_select.h"
+
+namespace covis {
+namespace {
+
+using Words = std::vector<ap_uint<64>>;
+
+size_t RoundUp8(size_t n) { return (n + 7) / 8 * 8; }
+
+// Bytes a run touches of a row buffer.
+size_t RowBytes(uint32_t stride, uint32_t width, uint32_t height) {
+  if (height == 0 || width == 0) return 0;
+  return static_cast<size_t>(height - 1) * stride + RoundUp8(width);
+}
+
+struct Region {
+  uint64_t addr = 0;
+  size_t bytes = 0;
+};
+
+bool Inside(const OrbBusMemory& m, const Region& r) {
+  if (r.bytes == 0) return true;
+  return r.addr >= m.base && r.addr - m.base <= m.size && r.bytes <= m.size - (r.addr - m.base);
+}
+
+Words Load(const OrbBusMemory& m, const Region& r) {
+  Words words(std::max<size_t>(r.bytes / 8, 1));
+  for (size_t i = 0; i < r.bytes / 8; ++i) {
+    uint64_t v;
+    std::memcpy(&v, m.data + (r.addr - m.base) + 8 * i, 8);
+    words[i] = v;
+  }
+  return words;
+}
+
+void Store(const OrbBusMemory& m, const Region& r, const Words& words, size_t bytes) {
+  for (size_t i = 0; i < bytes / 8; ++i) {
+    const uint64_t v = words[i].to_uint64();
+    std::memcpy(m.data + (r.addr - m.base) + 8 * i, &v, 8);
+  }
+}
+
+std::string Hex(uint32_t v) {
+  char text[16];
+  std::snprintf(text, sizeof(text), "0x%X", v);
+  return text;
+}
+
+}  // namespace
+
+OrbLevelOutRegs RunOrbLevelCsim(const OrbBusMemory& memory, const OrbLevelRegs& r) {
+  OrbLevelOutRegs out;
+  const bool resize = r.next_width != 0;
+  unsigned status = OrbLevelParamStatus(r.src_stride, r.width, r.height, r.threshold, r.edge, r.blur_stride,
+                                        r.next_stride, r.next_width, resize ? r.next_height : 0);
+  // The kernel's pointers are word pointers: a misaligned address cannot reach it, so the wrapper answers it.
+  if ((r.src_addr | r.corner_addr | r.blur_addr | (resize ? (r.next_addr | r.coef_addr) : 0u)) & 7u) {
+    status |= kOrbLevelStatusBadAlign;
+  }
+  if (status != 0) {
+    out.status = status;
+    return out;
+  }
+  const Region src{r.src_addr, RowBytes(r.src_stride, r.width, r.height)};
+  const Region blur{r.blur_addr, RowBytes(r.blur_stride, r.width, r.height)};
+  const Region next{r.next_addr, resize ? RowBytes(r.next_stride, r.next_width, r.next_height) : 0};
+  const Region coef{r.coef_addr, resize ? 8 * ((static_cast<size_t>(r.next_width) + r.next_height + 1) / 2) : 0};
+  const Region corners{r.corner_addr, 8 * ((static_cast<size_t>(r.corner_capacity) + 1) / 2)};
+  for (const Region& region : {src, blur, next, coef, corners}) {
+    if (!Inside(memory, region)) {
+      out.status = kOrbLevelStatusAxiError;
+      return out;
+    }
+  }
+  const Words src_words = Load(memory, src);
+  const Words coef_words = Load(memory, coef);
+  Words blur_words = Load(memory, blur);
+  Words next_words = Load(memory, next);
+  Words corner_words = Load(memory, corners);
+  ap_uint<32> count = 0, kernel_status = 0, cycles = 0;
+  orb_level_accel(src_words.data(), r.src_stride, r.width, r.height, r.threshold, r.edge, corner_words.data(),
+                  r.corner_capacity, blur_words.data(), r.blur_stride, next_words.data(), r.next_stride, r.next_width,
+                  r.next_height, coef_words.data(), count, kernel_status, cycles);
+  Store(memory, blur, blur_words, blur.bytes);
+  Store(memory, next, next_words, next.bytes);
+  const size_t written = std::min<size_t>(count.to_uint(), r.corner_capacity);
+  Store(memory, corners, corner_words, 8 * ((written + 1) / 2));
+  out.corner_count = count.to_uint();
+  out.status = kernel_status.to_uint();
+  out.cycles = cycles.to_uint();
+  return out;
+}
+
+OrbPatchOutRegs RunOrbPatchCsim(const OrbBusMemory& memory, const OrbPatchRegs& r) {
+  OrbPatchOutRegs out;
+  unsigned status = OrbPatchParamStatus(r.mode, r.level_stride, r.blur_stride, r.width, r.height);
+  const bool describe = r.mode == kOrbPatchModeDescribe;
+  if (status == 0 && ((r.level_addr | r.kp_addr | r.out_addr | (describe ? r.blur_addr : 0u)) & 7u)) {
+    status |= kOrbPatchStatusBadAlign;
+  }
+  if (status != 0 || r.kp_count == 0) {
+    out.status = status;
+    return out;
+  }
+  const Region level{r.level_addr, RowBytes(r.level_stride, r.width, r.height)};
+  const Region blur{r.blur_addr, describe ? RowBytes(r.blur_stride, r.width, r.height) : 0};
+  const Region kp{r.kp_addr, 8 * ((static_cast<size_t>(r.kp_count) + 1) / 2)};
+  const Region records{r.out_addr, static_cast<size_t>(r.kp_count) * 8 * (describe ? kOrbDescribeRecordWords : 1)};
+  for (const Region& region : {level, blur, kp, records}) {
+    if (!Inside(memory, region)) {
+      out.status = kOrbPatchStatusAxiError;
+      return out;
+    }
+  }
+  const Words level_words = Load(memory, level);
+  const Words blur_words = Load(memory, blur);
+  const Words kp_words = Load(memory, kp);
+  Words out_words = Load(memory, records);
+  ap_uint<32> kernel_status = 0, cycles = 0;
+  orb_patch_accel(r.mode, level_words.data(), r.level_stride, blur_words.data(), r.blur_stride, r.width, r.height,
+                  kp_words.data(), r.kp_count, out_words.data(), kernel_status, cycles);
+  Store(memory, records, out_words, records.bytes);
+  out.status = kernel_status.to_uint();
+  out.cycles = cycles.to_uint();
+  return out;
+}
+
+namespace {
+
+// A private bus memory for the per-image conveniences: buffers placed one after another, 8-byte aligned, from a
+// non-zero base so that address arithmetic is exercised.
+class ScratchMemory {
+ public:
+  uint32_t Allocate(size_t bytes) {
+    const uint32_t addr = static_cast<uint32_t>(kBase + bytes_.size());
+    bytes_.resize(bytes_.size() + RoundUp8(std::max<size_t>(bytes, 8)), 0);
+    return addr;
+  }
+  uint32_t PutImage(const cv::Mat& image, uint32_t* stride) {
+    *stride = static_cast<uint32_t>(RoundUp8(image.cols));
+    const uint32_t addr = Allocate(static_cast<size_t>(*stride) * image.rows);
+    for (int y = 0; y < image.rows; ++y) std::memcpy(At(addr) + static_cast<size_t>(y) * *stride, image.ptr(y), image.cols);
+    return addr;
+  }
+  cv::Mat GetImage(uint32_t addr, uint32_t stride, int width, int height) {
+    cv::Mat image(height, width, CV_8UC1);
+    for (int y = 0; y < height; ++y) std::memcpy(image.ptr(y), At(addr) + static_cast<size_t>(y) * stride, width);
+    return image;
+  }
+  uint8_t* At(uint32_t addr) { return bytes_.data() + (addr - kBase); }
+  OrbBusMemory Bus() { return OrbBusMemory{bytes_.data(), bytes_.size(), kBase}; }
+
+ private:
+  static constexpr uint32_t kBase = 0x10000000u;
+  std::vector<uint8_t> bytes_;
+};
+
+void CheckLevelImage(const cv::Mat& image, const char* what) {
+  if (image.empty() || image.type() != CV_8UC1) throw InputError(std::string(what) + ": expected a CV_8UC1 image");
+}
+
+uint32_t KeypointRecords(ScratchMemory* memory, const std::vector<std::pair<int, int>>& xy) {
+  const uint32_t addr = memory->Allocate(4 * xy.size());
+  for (size_t i = 0; i < xy.size(); ++i) {
+    const uint32_t word = PackOrbCorner(static_cast<uint32_t>(xy[i].first), static_cast<uint32_t>(xy[i].second), 0);
+    std::memcpy(memory->At(addr) + 4 * i, &word, 4);
+  }
+  return addr;
+}
+
+}  // namespace
+
+OrbLevelCsimOutput RunOrbLevelOnImage(const cv::Mat& level, int threshold, int edge, cv::Size next_size,
+                                      const std::vector<uint32_t>& resize_coefs) {
+  CheckLevelImage(level, "orb_level C-sim");
+  ScratchMemory memory;
+  OrbLevelRegs regs;
+  regs.src_addr = memory.PutImage(level, &regs.src_stride);
+  regs.width = static_cast<uint32_t>(level.cols);
+  regs.height = static_cast<uint32_t>(level.rows);
+  regs.threshold = static_cast<uint32_t>(threshold);
+  regs.edge = static_cast<uint32_t>(edge);
+  // Strict 3x3 maxima are never adjacent: at most ceil(w/2) * ceil(h/2) corners, so the list cannot overflow.
+  regs.corner_capacity = static_cast<uint32_t>(((level.cols + 1) / 2) * ((level.rows + 1) / 2));
+  regs.corner_addr = memory.Allocate(4 * static_cast<size_t>(regs.corner_capacity));
+  regs.blur_stride = regs.src_stride;
+  regs.blur_addr = memory.Allocate(static_cast<size_t>(regs.blur_stride) * level.rows);
+  if (next_size.width > 0) {
+    regs.next_width = static_cast<uint32_t>(next_size.width);
+    regs.next_height = static_cast<uint32_t>(next_size.height);
+    regs.next_stride = static_cast<uint32_t>(RoundUp8(next_size.width));
+    regs.next_addr = memory.Allocate(static_cast<size_t>(regs.next_stride) * next_size.height);
+    regs.coef_addr = memory.Allocate(4 * resize_coefs.size());
+    std::memcpy(memory.At(regs.coef_addr), resize_coefs.data(), 4 * resize_coefs.size());
+  }
+  const OrbLevelOutRegs result = RunOrbLevelCsim(memory.Bus(), regs);
+  if (result.status != 0) {
+    throw DeviceError("orb_level C-sim: status " + Hex(result.status) + " on a " + std::to_string(level.cols) + "x" +
+                      std::to_string(level.rows) + " level");
+  }
+  OrbLevelCsimOutput out;
+  out.corner_count = result.corner_count;
+  out.cycles = result.cycles;
+  std::vector<uint32_t> records(result.corner_count);
+  std::memcpy(records.data(), memory.At(regs.corner_addr), 4 * records.size());
+  out.corners = UnpackOrbCorners(records.data(), records.size());
+  out.blurred = memory.GetImage(regs.blur_addr, regs.blur_stride, level.cols, level.rows);
+  if (next_size.width > 0) out.next = memory.GetImage(regs.next_addr, regs.next_stride, next_size.width, next_size.height);
+  return out;
+}
+
+std::vector<int64_t> RunOrbHarrisOnImage(const cv::Mat& level, const std::vector<FastCorner>& corners,
+                                         uint32_t* cycles) {
+  CheckLevelImage(level, "orb_patch C-sim");
+  std::vector<int64_t> harris;
+  if (cycles != nullptr) *cycles = 0;
+  if (corners.empty()) return harris;
+  ScratchMemory memory;
+  OrbPatchRegs regs;
+  regs.mode = kOrbPatchModeHarris;
+  regs.level_addr = memory.PutImage(level, &regs.level_stride);
+  regs.width = static_cast<uint32_t>(level.cols);
+  regs.height = static_cast<uint32_t>(level.rows);
+  std::vector<std::pair<int, int>> xy;
+  for (const FastCorner& c : corners) xy.emplace_back(c.x, c.y);
+  regs.kp_addr = KeypointRecords(&memory, xy);
+  regs.kp_count = static_cast<uint32_t>(corners.size());
+  regs.out_addr = memory.Allocate(kOrbHarrisRecordBytes * corners.size());
+  const OrbPatchOutRegs result = RunOrbPatchCsim(memory.Bus(), regs);
+  if (result.status != 0) throw DeviceError("orb_patch C-sim (Harris): status " + Hex(result.status));
+  if (cycles != nullptr) *cycles = result.cycles;
+  for (size_t i = 0; i < corners.size(); ++i) {
+    harris.push_back(UnpackOrbHarrisRecord(memory.At(regs.out_addr) + kOrbHarrisRecordBytes * i));
+  }
+  return harris;
+}
+
+std::vector<OrbDescribeRecord> RunOrbDescribeOnImage(const cv::Mat& level, const cv::Mat& blurred,
+                                                     const std::vector<OrbKeypoint>& keypoints, uint32_t* cycles) {
+  CheckLevelImage(level, "orb_patch C-sim");
+  CheckLevelImage(blurred, "orb_patch C-sim blurred level");
+  if (blurred.size() != level.size()) throw InputError("orb_patch C-sim: blurred level size differs from the level");
+  std::vector<OrbDescribeRecord> records;
+  if (cycles != nullptr) *cycles = 0;
+  if (keypoints.empty()) return records;
+  ScratchMemory memory;
+  OrbPatchRegs regs;
+  regs.mode = kOrbPatchModeDescribe;
+  regs.level_addr = memory.PutImage(level, &regs.level_stride);
+  regs.blur_addr = memory.PutImage(blurred, &regs.blur_stride);
+  regs.width = static_cast<uint32_t>(level.cols);
+  regs.height = static_cast<uint32_t>(level.rows);
+  std::vector<std::pair<int, int>> xy;
+  for (const OrbKeypoint& kp : keypoints) xy.emplace_back(kp.x, kp.y);
+  regs.kp_addr = KeypointRecords(&memory, xy);
+  regs.kp_count = static_cast<uint32_t>(keypoints.size());
+  regs.out_addr = memory.Allocate(kOrbDescribeRecordBytes * keypoints.size());
+  const OrbPatchOutRegs result = RunOrbPatchCsim(memory.Bus(), regs);
+  if (result.status != 0) throw DeviceError("orb_patch C-sim (describe): status " + Hex(result.status));
+  if (cycles != nullptr) *cycles = result.cycles;
+  for (size_t i = 0; i < keypoints.size(); ++i) {
+    records.push_back(UnpackOrbDescribeRecord(memory.At(regs.out_addr) + kOrbDescribeRecordBytes * i));
+  }
+  return records;
+}
+
+OrbHlsFrame ExtractOrbHls(const cv::Mat& gray, const cv::Mat& mask, const OrbOptions& options) {
+  options.Check();
+  CheckGray8(gray, "ORB input");
+  if (!mask.empty()) {
+    CheckGray8(mask, "ORB mask");
+    if (mask.size() != gray.size()) {
+      throw InputError("ORB mask is " + std::to_string(mask.cols) + "x" + std::to_string(mask.rows) +
+                       " but the image is " + std::to_string(gray.cols) + "x" + std::to_string(gray.rows));
+    }
+  }
+  const OrbFramePlan plan = MakeOrbFramePlan(gray.size(), options);
+  const std::vector<cv::Mat> masks = BuildOrbMaskPyramid(mask, options);
+  OrbHlsFrame frame;
+  frame.levels.resize(plan.levels.size());
+  std::vector<OrbLevelOutput> outputs(plan.levels.size());
+  cv::Mat level = gray.isContinuous() ? gray : gray.clone();
+  for (int k = 0; k < plan.active_levels; ++k) {
+    const OrbLevelPlan& lp = plan.levels[k];
+    const bool more = k + 1 < plan.active_levels;
+    const OrbLevelCsimOutput pass = RunOrbLevelOnImage(level, options.fast_threshold, options.edge_threshold,
+                                                       more ? lp.next_size : cv::Size(), lp.resize_coefs);
+    OrbHlsLevelStats& stats = frame.levels[k];
+    stats.corners = pass.corner_count;
+    stats.level_cycles = pass.cycles;
+    const std::vector<FastCorner> candidates =
+        SelectOrbCandidates(pass.corners, masks.empty() ? cv::Mat() : masks[k], lp.budget);
+    stats.candidates = static_cast<uint32_t>(candidates.size());
+    const std::vector<int64_t> harris = RunOrbHarrisOnImage(level, candidates, &stats.harris_cycles);
+    outputs[k].keypoints = SelectOrbByHarris(k, candidates, harris, lp.budget);
+    stats.keypoints = static_cast<uint32_t>(outputs[k].keypoints.size());
+    outputs[k].described = RunOrbDescribeOnImage(level, pass.blurred, outputs[k].keypoints, &stats.describe_cycles);
+    if (more) level = pass.next;
+  }
+  frame.features = AssembleOrbFeatures(outputs);
+  return frame;
+}
+
+}  // namespace covis

@@ -9,3 +9,10 @@ covis_add_gtest(orb_csim_test SOURCES hls_orb/orb_csim_test.cc LIBS covis_hls_or
 add_test(NAME hls_orb_frame_full COMMAND orb_csim_test --gtest_filter=OrbCsimTest.WholeFrameEqualsGoldenOnRealImages)
 set_tests_properties(hls_orb_frame_full PROPERTIES LABELS slow TIMEOUT 3600
   ENVIRONMENT "COVIS_HLS_ORB_FULL=1;COVIS_SOURCE_DIR=${PROJECT_SOURCE_DIR}" SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+
+# The Vitis-style testbench (hls/orb/orb_accel_tb.cc, csim_design in the Tcl scripts), run natively.
+add_executable(hls_orb_accel_tb ${PROJECT_SOURCE_DIR}/hls/orb/orb_accel_tb.cc)
+target_link_libraries(hls_orb_accel_tb PRIVATE covis_hls_orb ${OpenCV_LIBS})
+covis_target_defaults(hls_orb_accel_tb)
+add_test(NAME hls_orb_accel_tb COMMAND hls_orb_accel_tb)
+set_tests_properties(hls_orb_accel_tb PROPERTIES LABELS unit TIMEOUT 300)

@@ -10,20 +10,20 @@ if(COVIS_ORB_PATCH_RTL_SOURCES)
     VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast)
 
   add_library(covis_orb_patch_rtl_harness STATIC
-    orb_patch/orb_patch_rtl.cc orb_patch/orb_patch_flow.cc ${PROJECT_SOURCE_DIR}/sim/pl/ddr_model.cc)
+    orb_patch/orb_patch_harness.cc orb_patch/orb_patch_flow.cc ${PROJECT_SOURCE_DIR}/sim/pl/ddr_model.cc)
   target_link_libraries(covis_orb_patch_rtl_harness
     PUBLIC covis_orb covis_core covis_orb_patch_regs GTest::gtest PRIVATE covis_orb_patch_vmodel)
   target_include_directories(covis_orb_patch_rtl_harness PRIVATE
     ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/covis_orb_patch_vmodel.dir/Vorb_patch_accel.dir)
   covis_target_defaults(covis_orb_patch_rtl_harness)
 
-  covis_add_gtest(orb_patch_accel_test
-    SOURCES orb_patch/orb_patch_accel_test.cc
+  covis_add_gtest(orb_patch_rtl_test
+    SOURCES orb_patch/orb_patch_rtl_test.cc
     LIBS covis_orb_patch_rtl_harness
     LABELS cosim
     TIMEOUT 600)
-  covis_add_gtest(orb_patch_accel_slow_test
-    SOURCES orb_patch/orb_patch_accel_slow_test.cc
+  covis_add_gtest(orb_patch_rtl_slow_test
+    SOURCES orb_patch/orb_patch_rtl_slow_test.cc
     LIBS covis_orb_patch_rtl_harness
     LABELS slow
     TIMEOUT 3600)

@@ -12,7 +12,7 @@
 #include "sw/orb/orb_golden.h"
 #include "sw/orb/orb_options.h"
 #include "sw/orb/orb_records.h"
-#include "tests/cosim/orb_patch/orb_patch_rtl.h"
+#include "tests/cosim/orb_patch/orb_patch_harness.h"
 
 namespace covis::test {
 

@@ -90,8 +90,8 @@ module orb_patch_core (
 
   // ---------------------------------------------------------------- fetch
   logic [1:0]       slot_full, slot_bad;
-  logic [1:0][2:0]  slot_off;
-  logic [1:0][31:0] slot_m10, slot_m01;
+  logic [5:0]       slot_off;            // slot s at [3s +: 3]
+  logic [63:0]      slot_m10, slot_m01;  // slot s at [32s +: 32]
   logic             release_slot;
   logic             bad_keypoint, rd_error;
   logic             buf_we;
@@ -160,7 +160,7 @@ module orb_patch_core (
     .rst_i     (rst_i),
     .start_i   (engine_start && !describe),
     .slot_i    (cslot_q),
-    .off_i     (slot_off[cslot_q]),
+    .off_i     (cslot_q ? slot_off[5:3] : slot_off[2:0]),
     .busy_o    (h_busy),
     .re_o      (h_re),
     .raddr_a_o (h_raddr_a),
@@ -181,9 +181,9 @@ module orb_patch_core (
     .rst_i     (rst_i),
     .start_i   (engine_start && describe),
     .slot_i    (cslot_q),
-    .off_i     (slot_off[cslot_q]),
-    .m10_i     (slot_m10[cslot_q]),
-    .m01_i     (slot_m01[cslot_q]),
+    .off_i     (cslot_q ? slot_off[5:3] : slot_off[2:0]),
+    .m10_i     (cslot_q ? slot_m10[63:32] : slot_m10[31:0]),
+    .m01_i     (cslot_q ? slot_m01[63:32] : slot_m01[31:0]),
     .busy_o    (d_busy),
     .re_o      (d_re),
     .raddr_a_o (d_raddr_a),
@@ -204,20 +204,12 @@ module orb_patch_core (
 
   // ---------------------------------------------------------------- records
   logic            rec_valid, rec_ready, writer_idle, wr_error;
-  logic [5:0][63:0] rec_data;
+  logic [383:0]    rec_data;   // beat i at [64i +: 64]
   always_comb begin
     rec_data = '0;
     if (!bad_rec_q) begin
-      if (describe) begin
-        rec_data[0] = {d_m01, d_m10};
-        rec_data[1] = {58'd0, d_bin};
-        rec_data[2] = d_desc[63:0];
-        rec_data[3] = d_desc[127:64];
-        rec_data[4] = d_desc[191:128];
-        rec_data[5] = d_desc[255:192];
-      end else begin
-        rec_data[0] = h_score;
-      end
+      if (describe) rec_data = {d_desc, 58'd0, d_bin, d_m01, d_m10};
+      else rec_data[63:0] = h_score;
     end
   end
   assign rec_valid = state_q == CRun && kstate_q == KHold;

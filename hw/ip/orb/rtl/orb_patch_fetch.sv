@@ -45,9 +45,9 @@ module orb_patch_fetch (
   // slots, handed to the compute side in order 0, 1, 0, ...
   output logic [1:0]  slot_full_o,
   output logic [1:0]  slot_bad_o,
-  output logic [1:0][2:0]  slot_off_o,   // (x - R) & 7 of the buffered patch (R = 4 or 18)
-  output logic [1:0][31:0] slot_m10_o,
-  output logic [1:0][31:0] slot_m01_o,
+  output logic [5:0]  slot_off_o,   // slot s at [3s +: 3]: (x - R) & 7 of the buffered patch (R = 4 or 18)
+  output logic [63:0] slot_m10_o,   // slot s at [32s +: 32]
+  output logic [63:0] slot_m01_o,
   input  logic        release_i,
   input  logic        release_slot_i,
   // status of this run
@@ -68,7 +68,7 @@ module orb_patch_fetch (
     logic       last_raw;  // last raw burst of this keypoint: the moments end at its RLAST
     logic       odd;       // keypoint burst whose last beat carries one record
   } tag_t;
-  localparam int unsigned TagW = $bits(tag_t);
+  localparam int unsigned TagW = 18;  // $bits(tag_t), spelled out for Yosys 0.23
 
   // ---------------------------------------------------------------- run state
   typedef enum logic [2:0] {FIdle, FPop, FMul1, FMul2, FMul3, FRows} state_e;
@@ -88,8 +88,8 @@ module orb_patch_fetch (
   logic        bad_kp_q, rd_err_q;
 
   logic [1:0]  busy_q, data_q, mom_q, bad_q;
-  logic [1:0][2:0]  off_q;
-  logic [1:0][31:0] m10_q, m01_q;
+  logic [5:0]  off_q;
+  logic [63:0] m10_q, m01_q;
 
   // ---------------------------------------------------------------- keypoint FIFO and its reads
   logic        kpf_push, kpf_pop, kpf_full, kpf_empty;
@@ -245,7 +245,7 @@ module orb_patch_fetch (
     .data_o  (tag_head_bits),
     .empty_o (tagf_empty)
   );
-  assign tag_head = tag_t'(tag_head_bits);
+  assign tag_head = tag_head_bits;
 
   assign m_arvalid_o = ar_valid_q;
   assign m_araddr_o = ar_addr_q;
@@ -374,8 +374,13 @@ module orb_patch_fetch (
       end
       if (mom_done) begin
         mom_q[mom_slot] <= 1'b1;
-        m10_q[mom_slot] <= mom_m10;
-        m01_q[mom_slot] <= mom_m01;
+        if (mom_slot) begin
+          m10_q[63:32] <= mom_m10;
+          m01_q[63:32] <= mom_m01;
+        end else begin
+          m10_q[31:0] <= mom_m10;
+          m01_q[31:0] <= mom_m01;
+        end
       end
       if (release_i) begin
         busy_q[release_slot_i] <= 1'b0;
@@ -424,7 +429,8 @@ module orb_patch_fetch (
           prod_q <= 32'(mul_a * mul_b);
           off_l_q <= x_lvl[2:0];
           off_b_q <= x_blur[2:0];
-          off_q[fill_slot_q] <= mode_q ? x_blur[2:0] : x_lvl[2:0];
+          if (fill_slot_q) off_q[5:3] <= mode_q ? x_blur[2:0] : x_lvl[2:0];
+          else off_q[2:0] <= mode_q ? x_blur[2:0] : x_lvl[2:0];
           state_q <= FMul2;
         end
         FMul2: begin

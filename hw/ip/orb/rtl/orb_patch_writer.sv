@@ -11,7 +11,7 @@ module orb_patch_writer (
   input  logic            rec_valid_i,
   output logic            rec_ready_o,
   input  logic [2:0]      rec_beats_i,   // 1 or 6
-  input  logic [5:0][63:0] rec_data_i,
+  input  logic [383:0]     rec_data_i,   // beat i at [64i +: 64]
   // AXI write channels
   output logic [31:0]     m_awaddr_o,
   output logic [7:0]      m_awlen_o,
@@ -33,7 +33,7 @@ module orb_patch_writer (
   typedef enum logic [1:0] {WIdle, WAddr, WData} state_e;
   state_e state_q;
 
-  logic [5:0][63:0] data_q;
+  logic [383:0] data_q;
   logic [31:0] ptr_q;          // address of the next beat
   logic [2:0]  beat_q;         // index of the next beat of the record
   logic [2:0]  beats_q;        // beats of the record
@@ -105,7 +105,7 @@ module orb_patch_writer (
   assign m_awaddr_o = ptr_q;
   assign m_awlen_o = {5'd0, part - 3'd1};
   assign m_wvalid_o = state_q == WData;
-  assign m_wdata_o = data_q[beat_q];
+  assign m_wdata_o = data_q[{beat_q, 6'd0} +: 64];
   assign m_wstrb_o = 8'hFF;
   assign m_wlast_o = part_left_q == 3'd1;
   assign m_bready_o = 1'b1;

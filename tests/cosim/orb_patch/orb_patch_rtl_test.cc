@@ -25,7 +25,7 @@
 #include "sw/orb/orientation.h"
 #include "sw/orb/steered_brief.h"
 #include "tests/cosim/orb_patch/orb_patch_flow.h"
-#include "tests/cosim/orb_patch/orb_patch_rtl.h"
+#include "tests/cosim/orb_patch/orb_patch_harness.h"
 #include "tests/support/test_data.h"
 
 namespace covis::test {
@@ -35,7 +35,7 @@ namespace regs = covis::regs::orb_patch;
 
 // ------------------------------------------------------------------------------------------------ registers
 
-TEST(OrbPatchAccelTest, RegisterMapIdentifiesTheIp) {
+TEST(OrbPatchRtlTest, RegisterMapIdentifiesTheIp) {
   OrbPatchRtl rtl(Options(0.0, 1));
   EXPECT_EQ(rtl.Read32(regs::kId), regs::kIdValue);
   EXPECT_EQ(rtl.Read32(regs::kVersion), regs::kVersionValue);
@@ -48,7 +48,7 @@ TEST(OrbPatchAccelTest, RegisterMapIdentifiesTheIp) {
 
 // ------------------------------------------------------------------------------------------------ real images
 
-TEST(OrbPatchAccelTest, HarrisEqualsGoldenOnGraf1Levels) {
+TEST(OrbPatchRtlTest, HarrisEqualsGoldenOnGraf1Levels) {
   const auto images = AllRealImages();
   COVIS_REQUIRE_DATA(images);
   const cv::Mat gray = LoadGrayOrEmpty(images.front().path);  // graf1
@@ -74,7 +74,7 @@ TEST(OrbPatchAccelTest, HarrisEqualsGoldenOnGraf1Levels) {
   }
 }
 
-TEST(OrbPatchAccelTest, DescribeEqualsGoldenOnGraf1AllLevels) {
+TEST(OrbPatchRtlTest, DescribeEqualsGoldenOnGraf1AllLevels) {
   const auto images = AllRealImages();
   COVIS_REQUIRE_DATA(images);
   const cv::Mat gray = LoadGrayOrEmpty(images.front().path);
@@ -113,25 +113,28 @@ TEST(OrbPatchAccelTest, DescribeEqualsGoldenOnGraf1AllLevels) {
   EXPECT_GE(total, 900u);
 }
 
-TEST(OrbPatchAccelTest, FrameFlowEqualsExtractOrbGoldenOnKittiWithBackPressure) {
+TEST(OrbPatchRtlTest, FrameFlowEqualsExtractOrbGoldenOnKittiWithBackPressure) {
   const auto frames = KittiFrames(1);
   COVIS_REQUIRE_DATA(frames);
   const cv::Mat gray = LoadGrayOrEmpty(frames.front().path);
   ASSERT_FALSE(gray.empty());
   OrbOptions options;
   options.nfeatures = 1000;
-  OrbPatchRtl rtl(Options(0.3, 4));
+  // The DDR model's own seeded stalls on all five channels (sim/pl DdrOptions).
+  OrbPatchRtlOptions o = Options(0.0, 4);
+  o.ddr.SetAllStalls(0.3, 4);
+  OrbPatchRtl rtl(o);
   FlowCycles c;
   const OrbFeatures got = ExtractWithRtl(rtl, gray, options, &c);
   ExpectSameFeatures(got, ExtractOrbGolden(gray, cv::Mat(), options), frames.front().name);
-  std::cout << "[orb_patch cycles] " << frames.front().name << " 1000 features, stalls 0.3: Harris "
+  std::cout << "[orb_patch cycles] " << frames.front().name << " 1000 features, DDR stalls 0.3: Harris "
             << c.harris_keypoints << " candidates " << c.harris_cycles << " cycles ("
             << double(c.harris_cycles) / double(c.harris_keypoints) << "/kp), describe " << c.describe_keypoints
             << " keypoints " << c.describe_cycles << " cycles ("
             << double(c.describe_cycles) / double(c.describe_keypoints) << "/kp)\n";
 }
 
-TEST(OrbPatchAccelTest, FrameFlowEqualsExtractOrbGoldenOnGraf1) {
+TEST(OrbPatchRtlTest, FrameFlowEqualsExtractOrbGoldenOnGraf1) {
   const auto images = AllRealImages();
   COVIS_REQUIRE_DATA(images);
   const cv::Mat gray = LoadGrayOrEmpty(images.front().path);
@@ -155,7 +158,7 @@ TEST(OrbPatchAccelTest, FrameFlowEqualsExtractOrbGoldenOnGraf1) {
 // ------------------------------------------------------------------------------------------------ edge cases
 
 // A synthetic level (noise) with keypoints at, just inside and just outside the bounds of both modes.
-TEST(OrbPatchAccelTest, BadKeypointsGetZeroRecordsAndTheStatusBit) {
+TEST(OrbPatchRtlTest, BadKeypointsGetZeroRecordsAndTheStatusBit) {
   cv::Mat level(97, 133, CV_8UC1);
   cv::RNG rng(7);
   rng.fill(level, cv::RNG::UNIFORM, 0, 256);
@@ -191,7 +194,7 @@ TEST(OrbPatchAccelTest, BadKeypointsGetZeroRecordsAndTheStatusBit) {
   EXPECT_EQ(run.status, 0u);
 }
 
-TEST(OrbPatchAccelTest, BadArgumentsEndTheRunWithoutMemoryTraffic) {
+TEST(OrbPatchRtlTest, BadArgumentsEndTheRunWithoutMemoryTraffic) {
   cv::Mat level(64, 64, CV_8UC1, cv::Scalar(9));
   OrbPatchRtl rtl(Options(0.0, 7));
   const LevelSetup s = Upload(rtl, level, true, 0);
@@ -229,7 +232,7 @@ TEST(OrbPatchAccelTest, BadArgumentsEndTheRunWithoutMemoryTraffic) {
   EXPECT_EQ(run.bytes_read + run.bytes_written, 0u);
 }
 
-TEST(OrbPatchAccelTest, BusErrorsAreReportedAndTheRunCompletes) {
+TEST(OrbPatchRtlTest, BusErrorsAreReportedAndTheRunCompletes) {
   cv::Mat level(80, 80, CV_8UC1);
   cv::RNG rng(11);
   rng.fill(level, cv::RNG::UNIFORM, 0, 256);
@@ -253,7 +256,7 @@ TEST(OrbPatchAccelTest, BusErrorsAreReportedAndTheRunCompletes) {
   EXPECT_EQ(h[1], HarrisScore(level, 40, 50));
 }
 
-TEST(OrbPatchAccelTest, HungMemoryTimesOut) {
+TEST(OrbPatchRtlTest, HungMemoryTimesOut) {
   cv::Mat level(64, 64, CV_8UC1, cv::Scalar(3));
   OrbPatchRtlOptions o = Options(0.0, 9);
   o.timeout_cycles = 20000;

@@ -1,4 +1,4 @@
-#include "tests/cosim/orb_patch/orb_patch_rtl.h"
+#include "tests/cosim/orb_patch/orb_patch_harness.h"
 
 #include <deque>
 #include <random>

@@ -88,15 +88,18 @@ module orb_moments (
   logic signed [6:0] s2_ubase_q;
   logic signed [5:0] s2_v_q;
 
-  logic [10:0] sum;
+  // W = sum_l l * p_l as the sum of the suffix sums p_k + ... + p_7 for k = 1..7: adders only (no constant
+  // multipliers, which would otherwise be mapped to DSP slices).
+  logic [10:0] sum, suffix;
   logic [12:0] wsum;
   always_comb begin
-    sum = '0;
+    suffix = '0;
     wsum = '0;
-    for (int l = 0; l < 8; l++) begin
-      sum = sum + 11'(s1_pix_q[8*l +: 8]);
-      wsum = wsum + 13'(s1_pix_q[8*l +: 8]) * 13'(l);
+    for (int l = 7; l >= 1; l--) begin
+      suffix = suffix + 11'(s1_pix_q[8*l +: 8]);
+      wsum = wsum + 13'(suffix);
     end
+    sum = suffix + 11'(s1_pix_q[7:0]);
   end
 
   always_ff @(posedge clk_i) begin

@@ -1,5 +1,6 @@
 #include "sw/orb/orb_quality.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -42,6 +43,26 @@ RatioMatches MatchWithRatio(cv::Feature2D& features, const cv::Mat& image1, cons
   return out;
 }
 
+cv::UsacParams SeededRansac(int seed, double threshold, double confidence, int max_iterations) {
+  cv::UsacParams params;
+  params.sampler = cv::SAMPLING_UNIFORM;
+  params.score = cv::SCORE_METHOD_RANSAC;
+  params.loMethod = cv::LOCAL_OPTIM_NULL;
+  params.threshold = threshold;
+  params.confidence = confidence;
+  params.maxIterations = max_iterations;
+  params.isParallel = false;
+  params.randomGeneratorState = seed;
+  return params;
+}
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return std::numeric_limits<double>::infinity();
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
 double RotationAngleDeg(const cv::Matx33d& r) {
   const double c = std::clamp((cv::trace(r) - 1.0) / 2.0, -1.0, 1.0);
   return std::acos(c) * 180.0 / M_PI;
@@ -50,7 +71,8 @@ double RotationAngleDeg(const cv::Matx33d& r) {
 }  // namespace
 
 HomographyPairQuality EvaluateHomographyPair(cv::Feature2D& features, const cv::Mat& image1, const cv::Mat& image2,
-                                             const cv::Matx33d& h_true, double ratio, double tolerance_px) {
+                                             const cv::Matx33d& h_true, double ratio, double tolerance_px,
+                                             int seeds) {
   HomographyPairQuality q;
   const RatioMatches m = MatchWithRatio(features, image1, image2, ratio, &q.keypoints1, &q.keypoints2);
   q.matches = static_cast<int>(m.p1.size());
@@ -59,17 +81,26 @@ HomographyPairQuality EvaluateHomographyPair(cv::Feature2D& features, const cv::
     if (cv::norm(mapped - cv::Point2d(m.p2[i])) < tolerance_px) ++q.correct;
   }
   q.homography_error_px = std::numeric_limits<double>::infinity();
-  if (m.p1.size() >= 4) {
-    const cv::Mat h = cv::findHomography(m.p1, m.p2, cv::RANSAC, 3.0);
-    if (!h.empty()) {
-      const cv::Matx33d h_est(h);
-      const double w = image1.cols, ht = image1.rows;
-      double sum = 0;
-      for (const cv::Point2d c : {cv::Point2d(0, 0), cv::Point2d(w, 0), cv::Point2d(w, ht), cv::Point2d(0, ht)}) {
-        sum += cv::norm(Apply(h_est, c) - Apply(h_true, c));
-      }
-      q.homography_error_px = sum / 4;
+  if (m.p1.size() < 4) return q;
+  auto corner_error = [&](const cv::Mat& h) {
+    if (h.empty()) return std::numeric_limits<double>::infinity();
+    const cv::Matx33d h_est(h);
+    const double w = image1.cols, ht = image1.rows;
+    double sum = 0;
+    for (const cv::Point2d c : {cv::Point2d(0, 0), cv::Point2d(w, 0), cv::Point2d(w, ht), cv::Point2d(0, ht)}) {
+      sum += cv::norm(Apply(h_est, c) - Apply(h_true, c));
     }
+    return sum / 4;
+  };
+  if (seeds <= 0) {
+    q.homography_error_px = corner_error(cv::findHomography(m.p1, m.p2, cv::RANSAC, 3.0));
+  } else {
+    std::vector<double> errors;
+    for (int seed = 1; seed <= seeds; ++seed) {
+      cv::Mat mask;
+      errors.push_back(corner_error(cv::findHomography(m.p1, m.p2, mask, SeededRansac(seed, 3.0, 0.995, 2000))));
+    }
+    q.homography_error_px = Median(errors);
   }
   return q;
 }
@@ -85,19 +116,39 @@ cv::Matx33d LoadHomography(const std::filesystem::path& path) {
 }
 
 RelativePoseQuality EvaluateRelativePose(cv::Feature2D& features, const cv::Mat& image1, const cv::Mat& image2,
-                                         const cv::Matx33d& K, const cv::Matx33d& r_true, double ratio) {
+                                         const cv::Matx33d& K, const cv::Matx33d& r_true, double ratio,
+                                         int seeds) {
   RelativePoseQuality q;
   int n1 = 0, n2 = 0;
   const RatioMatches m = MatchWithRatio(features, image1, image2, ratio, &n1, &n2);
   q.matches = static_cast<int>(m.p1.size());
   q.rotation_error_deg = std::numeric_limits<double>::infinity();
   if (m.p1.size() < 5) return q;
-  cv::Mat inlier_mask;
-  const cv::Mat e = cv::findEssentialMat(m.p1, m.p2, cv::Mat(K), cv::RANSAC, 0.999, 1.0, inlier_mask);
-  if (e.rows != 3 || e.cols != 3) return q;
-  cv::Mat r, t;
-  q.inliers = cv::recoverPose(e, m.p1, m.p2, cv::Mat(K), r, t, inlier_mask);
-  q.rotation_error_deg = RotationAngleDeg(cv::Matx33d(r).t() * r_true);
+  auto one_run = [&](int seed, int* inliers) {
+    cv::Mat inlier_mask;
+    const cv::Mat e = seed <= 0
+                          ? cv::findEssentialMat(m.p1, m.p2, cv::Mat(K), cv::RANSAC, 0.999, 1.0, inlier_mask)
+                          : cv::findEssentialMat(m.p1, m.p2, cv::Mat(K), cv::Mat(K), cv::noArray(), cv::noArray(),
+                                                 inlier_mask, SeededRansac(seed, 1.0, 0.999, 1000));
+    *inliers = 0;
+    if (e.rows != 3 || e.cols != 3) return std::numeric_limits<double>::infinity();
+    cv::Mat r, t;
+    *inliers = cv::recoverPose(e, m.p1, m.p2, cv::Mat(K), r, t, inlier_mask);
+    return RotationAngleDeg(cv::Matx33d(r).t() * r_true);
+  };
+  if (seeds <= 0) {
+    q.rotation_error_deg = one_run(0, &q.inliers);
+  } else {
+    std::vector<double> errors;
+    long inliers = 0;
+    for (int seed = 1; seed <= seeds; ++seed) {
+      int n = 0;
+      errors.push_back(one_run(seed, &n));
+      inliers += n;
+    }
+    q.rotation_error_deg = Median(errors);
+    q.inliers = static_cast<int>(inliers / seeds);
+  }
   return q;
 }
 

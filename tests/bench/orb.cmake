@@ -6,3 +6,8 @@ covis_add_benchmark(orb_bench SOURCES orb/orb_bench.cc LIBS covis_orb)
 add_executable(orb_quality orb/orb_quality_main.cc)
 target_link_libraries(orb_quality PRIVATE covis_orb)
 covis_target_defaults(orb_quality)
+
+# The learned-vs-rotationally-symmetric pattern experiment of issue 3 (software only; docs/kernels/orb.md section 7).
+add_executable(orb_pattern_experiment orb/orb_pattern_experiment.cc)
+target_link_libraries(orb_pattern_experiment PRIVATE covis_orb)
+covis_target_defaults(orb_pattern_experiment)

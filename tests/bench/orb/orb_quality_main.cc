@@ -5,6 +5,7 @@
 //   (cv::ORB's) keypoints.
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <string>
 
@@ -17,6 +18,8 @@
 #include "sw/orb/orb_quality.h"
 
 namespace {
+
+int g_seeds = 25;  // repeated-seed protocol (orb_quality.h); the single classic run is printed beside it
 
 std::string Kitti(int frame) {
   char buf[64];
@@ -40,10 +43,11 @@ void Graf() {
   const cv::Mat g1 = Load("oxford-graf/graf1.png");
   std::cout << "### oxford-graf, ratio 0.8, correct = reprojection error < 3 px under H1toNp\n\n"
             << "| nfeatures | pair | covis correct / matches | cv::ORB correct / matches | ratio | H error covis (px) | "
-               "H error cv::ORB (px) |\n|---|---|---|---|---|---|---|\n";
+               "H error cv::ORB (px) | H error covis, median of " << g_seeds << " seeds | H error cv::ORB, median of "
+            << g_seeds << " seeds |\n|---|---|---|---|---|---|---|---|---|\n";
   for (int n : {1000, 2000}) {
     int sum_ours = 0, sum_theirs = 0;
-    double worst = 1e9;
+    double worst = 1e9, sum_seeded_ours = 0, sum_seeded_theirs = 0;
     for (int k : {2, 3, 4}) {
       const cv::Mat gk = Load("oxford-graf/graf" + std::to_string(k) + ".png");
       const auto h_path = covis::FindDataFile("oxford-graf/H1to" + std::to_string(k) + "p");
@@ -53,15 +57,20 @@ void Graf() {
       auto theirs = cv::ORB::create(n);
       const auto qo = covis::EvaluateHomographyPair(*ours, g1, gk, h);
       const auto qt = covis::EvaluateHomographyPair(*theirs, g1, gk, h);
+      const auto so = covis::EvaluateHomographyPair(*ours, g1, gk, h, 0.8, 3.0, g_seeds);
+      const auto st = covis::EvaluateHomographyPair(*theirs, g1, gk, h, 0.8, 3.0, g_seeds);
+      sum_seeded_ours += so.homography_error_px;
+      sum_seeded_theirs += st.homography_error_px;
       sum_ours += qo.correct;
       sum_theirs += qt.correct;
       const double ratio = qt.correct ? static_cast<double>(qo.correct) / qt.correct : 0;
       worst = std::min(worst, ratio);
-      std::printf("| %d | 1->%d | %d / %d | %d / %d | %.1f %% | %.2f | %.2f |\n", n, k, qo.correct, qo.matches,
-                  qt.correct, qt.matches, 100 * ratio, qo.homography_error_px, qt.homography_error_px);
+      std::printf("| %d | 1->%d | %d / %d | %d / %d | %.1f %% | %.2f | %.2f | %.2f | %.2f |\n", n, k, qo.correct,
+                  qo.matches, qt.correct, qt.matches, 100 * ratio, qo.homography_error_px, qt.homography_error_px,
+                  so.homography_error_px, st.homography_error_px);
     }
-    std::printf("| %d | sum | %d | %d | %.1f %% (worst pair %.1f %%) | | |\n", n, sum_ours, sum_theirs,
-                100.0 * sum_ours / std::max(sum_theirs, 1), 100 * worst);
+    std::printf("| %d | sum | %d | %d | %.1f %% (worst pair %.1f %%) | | | %.2f | %.2f |\n", n, sum_ours, sum_theirs,
+                100.0 * sum_ours / std::max(sum_theirs, 1), 100 * worst, sum_seeded_ours, sum_seeded_theirs);
   }
   std::cout << "\n";
 }
@@ -75,9 +84,10 @@ void KittiTable(int stride, int max_pairs) {
             << ", ...), nfeatures 2000, ratio 0.8, "
                "findEssentialMat(RANSAC, 0.999, 1 px) + recoverPose\n\n"
             << "| gap | median rot. error covis (deg) | median rot. error cv::ORB (deg) | covis / cv::ORB | "
-               "mean inliers covis | mean inliers cv::ORB |\n|---|---|---|---|---|---|\n";
+               "mean inliers covis | mean inliers cv::ORB | seeded: covis (deg) | seeded: cv::ORB (deg) | seeded: "
+               "covis / cv::ORB |\n|---|---|---|---|---|---|---|---|---|\n";
   for (int gap : {1, 5}) {
-    std::vector<double> eo, et;
+    std::vector<double> eo, et, so, st;
     double io = 0, it = 0;
     for (int i = 0; i + gap < 160 && static_cast<int>(eo.size()) < max_pairs; i += stride) {
       const cv::Mat a = Load(Kitti(i)), b = Load(Kitti(i + gap));
@@ -88,11 +98,16 @@ void KittiTable(int stride, int max_pairs) {
       const auto qt = covis::EvaluateRelativePose(*theirs, a, b, K, r);
       eo.push_back(qo.rotation_error_deg);
       et.push_back(qt.rotation_error_deg);
+      // Seeded: per pair the median over g_seeds runs, then the median over pairs.
+      so.push_back(covis::EvaluateRelativePose(*ours, a, b, K, r, 0.8, g_seeds).rotation_error_deg);
+      st.push_back(covis::EvaluateRelativePose(*theirs, a, b, K, r, 0.8, g_seeds).rotation_error_deg);
       io += qo.inliers;
       it += qt.inliers;
     }
     const double mo = Median(eo), mt = Median(et);
-    std::printf("| %d | %.4f | %.4f | %.3f | %.0f | %.0f |\n", gap, mo, mt, mo / mt, io / eo.size(), it / et.size());
+    const double smo = Median(so), smt = Median(st);
+    std::printf("| %d | %.4f | %.4f | %.3f | %.0f | %.0f | %.4f | %.4f | %.3f |\n", gap, mo, mt, mo / mt,
+                io / eo.size(), it / et.size(), smo, smt, smo / smt);
   }
   std::cout << "\n";
 }
@@ -138,12 +153,23 @@ void Hamming() {
 }  // namespace
 
 // --kitti-all adds the KITTI table over every frame pair (155+ per gap), to show how much of a 20-pair median is
-// RANSAC noise.
+// RANSAC noise. --seeds N sets the repeated-seed protocol's run count (default 25).
 int main(int argc, char** argv) {
   cv::setNumThreads(1);
-  const bool kitti_all = argc > 1 && std::string(argv[1]) == "--kitti-all";
-  if (argc > 1 && !kitti_all) {
-    std::cerr << "usage: orb_quality [--kitti-all]\n";
+  bool kitti_all = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--kitti-all") {
+      kitti_all = true;
+    } else if (arg == "--seeds" && i + 1 < argc) {
+      g_seeds = std::atoi(argv[++i]);
+    } else {
+      std::cerr << "usage: orb_quality [--kitti-all] [--seeds N]\n";
+      return 2;
+    }
+  }
+  if (g_seeds < 1) {
+    std::cerr << "orb_quality: --seeds must be >= 1\n";
     return 2;
   }
   try {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 
 #include <opencv2/calib3d.hpp>
 
@@ -25,6 +26,7 @@ void TwoViewOptions::Check() const {
   if (!(ransac_confidence > 0 && ransac_confidence < 1)) throw InputError("two-view: RANSAC confidence must be in (0,1)");
   if (min_inliers < 8) throw InputError("two-view: min_inliers must be at least 8");
   if (!(min_median_parallax_deg >= 0)) throw InputError("two-view: min parallax must be >= 0");
+  if (parallax_rank < 0) throw InputError("two-view: parallax_rank must be >= 0 (0 = median)");
 }
 
 const char* ToString(TwoViewStatus status) {
@@ -120,7 +122,13 @@ TwoViewResult EstimateTwoView(const std::vector<Eigen::Vector2d>& x0, const std:
   }
   std::nth_element(parallax.begin(), parallax.begin() + parallax.size() / 2, parallax.end());
   result.median_parallax_deg = parallax[parallax.size() / 2];
-  result.status = result.median_parallax_deg < options.min_median_parallax_deg ? TwoViewStatus::kSmallBaseline
+  result.ranked_parallax_deg = result.median_parallax_deg;
+  if (options.parallax_rank > 0) {
+    const size_t r = std::min(parallax.size(), static_cast<size_t>(options.parallax_rank)) - 1;
+    std::nth_element(parallax.begin(), parallax.begin() + r, parallax.end(), std::greater<double>());
+    result.ranked_parallax_deg = parallax[r];
+  }
+  result.status = result.ranked_parallax_deg < options.min_median_parallax_deg ? TwoViewStatus::kSmallBaseline
                                                                                  : TwoViewStatus::kOk;
   return result;
 }

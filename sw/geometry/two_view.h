@@ -19,7 +19,11 @@ struct TwoViewOptions {
   double ransac_threshold_px = 1.0;  // on pixels; divided by the focal length for normalised coordinates
   double ransac_confidence = 0.999;
   int min_inliers = 60;              // below this the pair is treated as degenerate
-  double min_median_parallax_deg = 1.0;  // "too small a baseline" test on the triangulated inliers
+  // "Too small a baseline": the parallax_rank-th largest ray angle among the triangulated inliers must reach
+  // min_median_parallax_deg (ORB-SLAM2's initialiser rule: 50 points at >= 1 deg). A median over all points
+  // (parallax_rank 0) rejects forward motion, where most points are far, for many frames.
+  double min_median_parallax_deg = 1.0;
+  int parallax_rank = 50;
   void Check() const;
 };
 
@@ -34,6 +38,7 @@ struct TwoViewResult {
   std::vector<Eigen::Vector3d> points;   // per input pair (camera-0 frame); meaningful where inlier
   int inliers = 0;
   double median_parallax_deg = 0;
+  double ranked_parallax_deg = 0;  // the parallax_rank-th largest (= median when parallax_rank is 0)
   double essential_seconds = 0, triangulation_seconds = 0;  // host CPU time of the two stages
 };
 

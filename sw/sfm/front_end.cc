@@ -2,9 +2,10 @@
 
 #include <chrono>
 
-#include "sw/sfm/cpu_clock.h"
-
 #include "sw/core/error.h"
+#include "sw/match/matcher.h"
+#include "sw/orb/orb.h"
+#include "sw/sfm/cpu_clock.h"
 
 namespace covis::sfm {
 
@@ -15,60 +16,198 @@ void FrontEndOptions::Check() const {
   if (fast_threshold < 1 || fast_threshold > 254) throw InputError("front end: fast_threshold must be in [1, 254]");
   if (!(ratio > 0 && ratio <= 1)) throw InputError("front end: ratio must be in (0, 1]");
   if (max_hamming < 1 || max_hamming > 256) throw InputError("front end: max_hamming must be in [1, 256]");
+  if (knn < 2 || knn > match::kMaxK) {
+    throw InputError("front end: knn must be in [2, " + std::to_string(match::kMaxK) + "] (the ratio test needs two)");
+  }
 }
 
 FrontEndBackend ParseBackend(const std::string& name) {
-  if (name == "none" || name == "cpu") return FrontEndBackend::kCpu;
-  if (name == "twin" || name == "sim" || name == "board" || name == "orb" || name == "match") {
-    throw InputError("--accel " + name + ": the ORB and matcher accelerators are not available in this build yet "
-                     "(no accelerator); use --accel none");
-  }
-  throw InputError("--accel must be none (accelerated backends: not available yet), got '" + name + "'");
+  if (name == "off" || name == "none" || name == "cpu") return FrontEndBackend::kOff;
+  if (name == "auto") return FrontEndBackend::kAuto;
+  if (name == "sim") return FrontEndBackend::kSim;
+  if (name == "board") return FrontEndBackend::kBoard;
+  throw InputError("--accel must be auto, board, sim or off, got '" + name + "'");
 }
+
+const char* BackendName(FrontEndBackend backend) {
+  switch (backend) {
+    case FrontEndBackend::kOff: return "off";
+    case FrontEndBackend::kAuto: return "auto";
+    case FrontEndBackend::kSim: return "sim";
+    case FrontEndBackend::kBoard: return "board";
+  }
+  return "?";
+}
+
+namespace {
+
+OrbBackendKind OrbKind(FrontEndBackend b) {
+  switch (b) {
+    case FrontEndBackend::kOff: return OrbBackendKind::kSw;
+    case FrontEndBackend::kAuto: return OrbBackendKind::kAuto;
+    case FrontEndBackend::kSim: return OrbBackendKind::kSim;
+    case FrontEndBackend::kBoard: return OrbBackendKind::kBoard;
+  }
+  return OrbBackendKind::kSw;
+}
+
+match::MatcherBackend MatcherKind(FrontEndBackend b) {
+  switch (b) {
+    case FrontEndBackend::kOff: return match::MatcherBackend::kBf;
+    case FrontEndBackend::kAuto: return match::MatcherBackend::kAuto;
+    case FrontEndBackend::kSim: return match::MatcherBackend::kSim;
+    case FrontEndBackend::kBoard: return match::MatcherBackend::kBoard;
+  }
+  return match::MatcherBackend::kBf;
+}
+
+cv::Ptr<Orb> MakeOrb(const FrontEndOptions& o, OrbBackendKind kind) {
+  OrbOptions orb;
+  orb.nfeatures = o.num_features;
+  orb.scale_factor = o.scale_factor;
+  orb.nlevels = o.levels;
+  orb.fast_threshold = o.fast_threshold;
+  orb.backend = kind;
+  return Orb::create(orb);
+}
+
+cv::Ptr<match::Matcher> MakeMatcher(match::MatcherBackend kind) {
+  match::MatcherOptions m;
+  m.backend = kind;
+  m.norm = cv::NORM_HAMMING;
+  return match::Matcher::Create(m);
+}
+
+// A matcher backend that is not in the build only shows at train(): probe it once on a tiny real-shaped set.
+void ProbeMatcher(match::Matcher& matcher, int k) {
+  cv::Mat train(8, 32, CV_8U), query(2, 32, CV_8U);
+  cv::randu(train, 0, 256);
+  cv::randu(query, 0, 256);
+  std::vector<std::vector<cv::DMatch>> knn;
+  matcher.clear();
+  matcher.add(std::vector<cv::Mat>{train});
+  matcher.train();
+  matcher.knnMatch(query, knn, k);
+  matcher.clear();
+}
+
+}  // namespace
 
 FrontEnd CreateFrontEnd(const FrontEndOptions& options) {
   options.Check();
   FrontEnd fe;
-  switch (options.backend) {
-    case FrontEndBackend::kCpu:
-      fe.detector = cv::ORB::create(options.num_features, options.scale_factor, options.levels, 31, 0, 2,
-                                    cv::ORB::HARRIS_SCORE, 31, options.fast_threshold);
-      fe.matcher = cv::BFMatcher::create(cv::NORM_HAMMING, false);
-      fe.detector_name = "cv::ORB";
-      fe.matcher_name = "cv::BFMatcher(Hamming)";
-      break;
+  const bool wants_accel = options.backend == FrontEndBackend::kSim || options.backend == FrontEndBackend::kBoard;
+  cv::Ptr<Orb> orb;
+  try {
+    orb = MakeOrb(options, OrbKind(options.backend));
+  } catch (const DeviceError& e) {
+    if (!wants_accel) throw;
+    fe.detector_note = e.what();
+    orb = MakeOrb(options, OrbBackendKind::kSw);
+  }
+  fe.detector = orb;
+  fe.detector_name = "covis::Orb(" + orb->backendName() + ")";
+  const std::string orb_backend = orb->backendName();
+  if (orb_backend == "sim" || orb_backend == "board") {
+    fe.detector_run = [orb] { return orb->last_run(); };
+  } else if (wants_accel && fe.detector_note.empty()) {
+    fe.detector_note = "ORB accelerator not available (backend " + orb_backend + ")";
+  }
+
+  cv::Ptr<match::Matcher> matcher = MakeMatcher(MatcherKind(options.backend));
+  if (options.backend != FrontEndBackend::kOff) {
+    try {
+      ProbeMatcher(*matcher, options.knn);
+      // auto without a board resolves to the software engine: name it so, so the run counts as software.
+      if (matcher->ActiveBackend() == "bf") matcher = MakeMatcher(match::MatcherBackend::kBf);
+    } catch (const DeviceError& e) {
+      fe.matcher_note = e.what();
+      matcher = MakeMatcher(match::MatcherBackend::kBf);
+    } catch (const InputError& e) {  // "accelerator not available" in this build
+      fe.matcher_note = e.what();
+      matcher = MakeMatcher(match::MatcherBackend::kBf);
+    }
+  }
+  fe.matcher = matcher;
+  fe.matcher_name = "covis::Matcher(" + match::BackendName(matcher->options().backend) + ")";
+  if (fe.matcher_note.empty() && wants_accel && matcher->options().backend == match::MatcherBackend::kBf) {
+    fe.matcher_note = "matcher accelerator not available";
+  }
+  if (matcher->options().backend != match::MatcherBackend::kBf) {
+    fe.matcher_run = [matcher] { return matcher->last_run(); };
   }
   return fe;
 }
 
-std::vector<cv::DMatch> RatioMatch(cv::DescriptorMatcher& matcher, const cv::Mat& query, const cv::Mat& train,
-                                   const cv::Mat& mask, double ratio, int max_hamming, double* knn_seconds,
-                                   double* select_seconds) {
+std::vector<cv::DMatch> GatedRatioMatch(const std::vector<std::vector<cv::DMatch>>& knn, int k, int train_rows,
+                                        const std::function<bool(int, int)>& gate, double ratio, int max_hamming,
+                                        GateStats* stats) {
   std::vector<cv::DMatch> good;
-  if (query.empty() || train.empty()) return good;
-  auto t0 = ProcessCpuClock::now();
-  std::vector<std::vector<cv::DMatch>> knn;
-  matcher.knnMatch(query, train, knn, 2, mask, true);
-  auto t1 = ProcessCpuClock::now();
-  // Each train descriptor may answer one query only: keep the closest claimant.
-  std::vector<int> owner(train.rows, -1);
-  for (const auto& m : knn) {
-    if (m.empty() || m[0].distance > max_hamming) continue;
-    if (m.size() > 1 && m[0].distance > ratio * m[1].distance) continue;
-    const int t = m[0].trainIdx;
-    if (owner[t] < 0 || good[owner[t]].distance > m[0].distance) {
-      if (owner[t] < 0) {
-        owner[t] = static_cast<int>(good.size());
-        good.push_back(m[0]);
+  std::vector<int> owner(static_cast<size_t>(std::max(train_rows, 0)), -1);
+  GateStats local;
+  for (const auto& list : knn) {
+    if (list.empty()) continue;
+    // A full list may hide gated rows beyond its k-th neighbour; a shorter one is all its search had.
+    const bool complete = static_cast<int>(list.size()) < k;
+    ++local.queries;
+    const cv::DMatch* best = nullptr;
+    const cv::DMatch* second = nullptr;
+    for (const cv::DMatch& m : list) {
+      if (gate && !gate(m.queryIdx, m.trainIdx)) continue;
+      if (!best) {
+        best = &m;
       } else {
-        good[owner[t]] = m[0];
+        second = &m;
+        break;
       }
     }
+    // No gated neighbour among the k nearest: the best gated row (if any) is farther than the k-th, undecided.
+    if (!best) {
+      if (!complete && list.back().distance <= max_hamming) ++local.undecidable;
+      continue;
+    }
+    if (best->distance > max_hamming) continue;
+    if (second) {
+      if (best->distance > ratio * second->distance) continue;
+    } else if (!complete) {
+      // The second gated row lies beyond the list: its distance is at least the last one's.
+      if (best->distance > ratio * list.back().distance) {
+        ++local.undecidable;
+        continue;
+      }
+    }
+    const int t = best->trainIdx;
+    if (owner[t] < 0) {
+      owner[t] = static_cast<int>(good.size());
+      good.push_back(*best);
+    } else if (good[owner[t]].distance > best->distance) {
+      good[owner[t]] = *best;
+    }
   }
-  auto t2 = ProcessCpuClock::now();
-  if (knn_seconds) *knn_seconds += std::chrono::duration<double>(t1 - t0).count();
-  if (select_seconds) *select_seconds += std::chrono::duration<double>(t2 - t1).count();
+  local.accepted = static_cast<int>(good.size());
+  if (stats) {
+    stats->queries += local.queries;
+    stats->accepted += local.accepted;
+    stats->undecidable += local.undecidable;
+  }
   return good;
+}
+
+std::vector<std::vector<cv::DMatch>> KnnMatch(FrontEnd& front_end, const cv::Mat& query, const cv::Mat& train, int k,
+                                              double* seconds, double* fabric_seconds) {
+  std::vector<std::vector<cv::DMatch>> knn;
+  if (query.empty() || train.empty()) return knn;
+  const auto t0 = ProcessCpuClock::now();
+  front_end.matcher->clear();
+  front_end.matcher->add(std::vector<cv::Mat>{train});
+  front_end.matcher->train();
+  front_end.matcher->knnMatch(query, knn, k);
+  if (seconds) *seconds += std::chrono::duration<double>(ProcessCpuClock::now() - t0).count();
+  if (fabric_seconds && front_end.matcher_run) {
+    const AccelRunStats s = front_end.matcher_run();
+    if (s.ran_on_fabric()) *fabric_seconds += s.fabric_seconds();
+  }
+  return knn;
 }
 
 }  // namespace covis::sfm

@@ -57,9 +57,21 @@ RunReport RunSfm(const RunOptions& options) {
     throw InputError("no calibration for " + options.data + ": pass --calib FILE (KITTI calib.txt or OpenCV YAML)");
   }
   VisualOdometry vo(camera, options.vo);
+  // "auto" without a board resolves to software: then there is one path only.
+  const bool accelerated = options.vo.front_end.backend != FrontEndBackend::kOff &&
+                           (vo.front_end().detector_run || vo.front_end().matcher_run ||
+                            options.vo.front_end.backend != FrontEndBackend::kAuto);
+  std::unique_ptr<VisualOdometry> software_vo;
+  if (accelerated && options.compare_software) {
+    VisualOdometryOptions sw = options.vo;
+    sw.front_end.backend = FrontEndBackend::kOff;
+    sw.front_end_factory = nullptr;
+    software_vo = std::make_unique<VisualOdometry>(camera, sw);
+  }
   RunReport report;
   while (auto frame = sequence->Next()) {
     vo.Process(*frame);
+    if (software_vo) software_vo->Process(*frame);
     ++report.frames;
     if (options.progress && report.frames % 20 == 0) {
       std::cerr << "  frame " << report.frames << ": " << ToString(vo.frames().back().status) << ", "
@@ -68,6 +80,23 @@ RunReport RunSfm(const RunOptions& options) {
   }
   if (report.frames == 0) throw InputError("no frames in " + options.data);
   vo.Finish();
+  if (software_vo) {
+    software_vo->Finish();
+    report.compared = true;
+    const auto& a = vo.frames();
+    const auto& b = software_vo->frames();
+    for (size_t i = 0; i < std::max(a.size(), b.size()); ++i) {
+      if (i >= a.size() || i >= b.size() || a[i].status != b[i].status) {
+        ++report.differing_frames;
+        continue;
+      }
+      const double d = (a[i].pose.t - b[i].pose.t).norm() + (a[i].pose.R - b[i].pose.R).norm();
+      report.max_pose_difference = std::max(report.max_pose_difference, d);
+      report.differing_frames += d != 0.0;
+    }
+  }
+  report.segments = vo.segments();
+  report.gate = vo.gate_stats();
   for (const FrameResult& f : vo.frames()) {
     report.tracked += f.status == FrameStatus::kTracked;
     report.lost += f.status != FrameStatus::kTracked;
@@ -79,13 +108,19 @@ RunReport RunSfm(const RunOptions& options) {
   report.trajectory = TrackedTrajectory(vo);
   report.front_end = vo.front_end().detector_name + " + " + vo.front_end().matcher_name;
 
+  const VisualOdometry& sw_run = software_vo ? *software_vo : vo;
   StageTable software;
   software.path = "software";
-  software.stages = vo.timer().Table();
-  software.total_seconds = vo.timer().MeanTotal();
-  software.frames = vo.timer().frames();
-  software.wall_seconds = vo.timer().MeanWall();
-  report.tables = {software, AcceleratedPlaceholder(software)};
+  software.stages = sw_run.timer().Table();
+  software.total_seconds = sw_run.timer().MeanTotal();
+  software.frames = sw_run.timer().frames();
+  software.wall_seconds = sw_run.timer().MeanWall();
+  if (!accelerated) {
+    report.tables = {software, AcceleratedPlaceholder(software, "not run (--accel off; --accel sim runs the twin)")};
+  } else {
+    const StageTable acc = AcceleratedTable(vo.timer(), vo.front_end().detector_note, vo.front_end().matcher_note);
+    report.tables = software_vo ? std::vector<StageTable>{software, acc} : std::vector<StageTable>{acc};
+  }
 
   const eval::Trajectory* reference = nullptr;
   eval::Trajectory gt;
@@ -114,7 +149,13 @@ RunReport RunSfm(const RunOptions& options) {
     std::ostringstream extra;
     extra << "\"sequence\": \"" << Json(sequence->Describe()) << "\", \"front_end\": \"" << Json(report.front_end)
           << "\", \"frames\": " << report.frames << ", \"tracked\": " << report.tracked << ", \"lost\": " << report.lost
-          << ", \"failed\": " << (report.failed ? "true" : "false") << ", \"keyframes\": " << report.keyframes;
+          << ", \"failed\": " << (report.failed ? "true" : "false") << ", \"keyframes\": " << report.keyframes
+          << ", \"segments\": " << report.segments << ", \"cpu_ms_per_frame\": " << report.tables[0].total_seconds * 1e3
+          << ", \"wall_ms_per_frame\": " << report.tables[0].wall_seconds * 1e3;
+    if (report.compared) {
+      extra << ", \"accelerated_vs_software\": {\"differing_frames\": " << report.differing_frames
+            << ", \"max_pose_difference\": " << report.max_pose_difference << "}";
+    }
     if (report.ate) {
       extra << ", \"ate_sim3_rmse_m\": " << report.ate->translation.rmse << ", \"ate_pairs\": " << report.ate->pairs
             << ", \"rpe_frame_trans_rmse_m\": " << report.rpe_frame->translation.rmse
@@ -134,10 +175,10 @@ RunReport RunSfm(const RunOptions& options) {
     }
     {
       std::ofstream frames(options.out / "frames.csv");
-      frames << "index,stamp,name,status,keyframe,matches,inliers\n";
+      frames << "index,stamp,name,status,keyframe,matches,inliers,segment\n";
       for (const FrameResult& f : vo.frames()) {
         frames << f.index << "," << std::fixed << std::setprecision(6) << f.stamp << "," << f.name << "," << ToString(f.status)
-               << "," << f.keyframe << "," << f.matches << "," << f.inliers << "\n";
+               << "," << f.keyframe << "," << f.matches << "," << f.inliers << "," << f.segment << "\n";
       }
     }
     if (options.colmap) WriteColmap(options.out / "colmap", vo.map(), camera, vo.frames());
@@ -150,10 +191,18 @@ std::string FormatReport(const RunReport& r) {
   std::ostringstream out;
   out << "front end: " << r.front_end << "\n"
       << "frames " << r.frames << ", tracked " << r.tracked << ", without pose " << r.lost << (r.failed ? " (RUN STOPPED)" : "")
-      << ", keyframes " << r.keyframes << ", map points " << r.points << "\n";
+      << ", keyframes " << r.keyframes << ", map points " << r.points << ", map segments " << r.segments << "\n";
+  if (r.gate.queries > 0) {
+    out << "gated k-NN selection: " << r.gate.queries << " queries, " << r.gate.accepted << " matches, " << r.gate.undecidable
+        << " dropped as undecidable from k neighbours\n";
+  }
+  if (r.compared) {
+    out << "accelerated vs software path: " << r.differing_frames << " frames differ (max pose difference "
+        << r.max_pose_difference << ")\n";
+  }
   for (const std::string& e : r.events) {
     if (e.find("lost") != std::string::npos || e.find("stopped") != std::string::npos || e.find("initialised") != std::string::npos ||
-        e.find("failed") != std::string::npos) {
+        e.find("failed") != std::string::npos || e.find("relocalised") != std::string::npos) {
       out << "  " << e << "\n";
     }
   }
@@ -166,11 +215,13 @@ std::string FormatReport(const RunReport& r) {
                   r.rpe_frame->translation.rmse, r.rpe_frame->rotation.rmse, r.rpe_frame->pairs);
     out << buf;
   }
-  out << "per-stage mean per frame (software = host CPU time of the process, all threads):\n" << FormatStagesTable(r.tables);
+  out << "per-stage mean per frame (host-cpu = CPU time of this process, all threads, on this machine; fabric-sim =\n"
+         "twin cycles / clock; speed-up = software / accelerated):\n"
+      << FormatStagesTable(r.tables);
   if (!r.tables.empty()) {
     char buf[128];
-    std::snprintf(buf, sizeof(buf), "elapsed (wall) time per frame: %.3f ms (includes waiting for a loaded machine)\n",
-                  r.tables[0].wall_seconds * 1e3);
+    std::snprintf(buf, sizeof(buf), "%s path: CPU %.3f ms per frame, elapsed (wall) %.3f ms per frame (wall includes waiting for a loaded machine)\n",
+                  r.tables[0].path.c_str(), r.tables[0].total_seconds * 1e3, r.tables[0].wall_seconds * 1e3);
     out << buf;
   }
   return out.str();

@@ -17,15 +17,24 @@ struct RunOptions {
   bool colmap = false;               // also write OUT/colmap/{cameras,images,points3D}.txt
   int max_frames = 0;
   bool progress = false;             // one line per 20 frames on stderr
+  // With an accelerated front end (vo.front_end.backend != off): also run the software path on the same frames,
+  // for the software column of the per-stage table and a pose-by-pose comparison of the two paths.
+  bool compare_software = true;
   VisualOdometryOptions vo;
   void Check() const;
 };
 
 struct RunReport {
   int frames = 0, tracked = 0, lost = 0, keyframes = 0, points = 0;
+  int segments = 1;                // map segments (1 + re-initialisations after a loss)
   bool failed = false;
+  GateStats gate;                  // gated k-NN selections: queries, accepted, undecidable
+  // Accelerated vs software path (when both ran): frames whose status or pose differ, largest pose difference.
+  bool compared = false;
+  int differing_frames = 0;
+  double max_pose_difference = 0;  // max over frames of |t_a - t_s| + |R_a - R_s|_F (map units)
   std::vector<std::string> events;
-  std::vector<StageTable> tables;  // software path, accelerated path
+  std::vector<StageTable> tables;  // software path, accelerated path (software first: speed-ups are against it)
   eval::Trajectory trajectory;
   std::optional<eval::AteResult> ate;   // Sim(3)-aligned, when ground truth is with the data
   std::optional<eval::RpeResult> rpe_frame;  // one-frame RPE (delta = median frame spacing), Sim(3) scale

@@ -1,6 +1,7 @@
 // covis sfm / covis bench sfm: the monocular pipeline over a sequence, with its per-stage table.
 #include <iostream>
 
+#include "sw/cli/accel_option.h"
 #include "sw/cli/args.h"
 #include "sw/cli/command.h"
 #include "sw/core/error.h"
@@ -13,18 +14,32 @@ constexpr const char* kOptionsHelp =
     "  --data SRC            KITTI sequence folder (image_0/, calib.txt, times.txt, poses.txt), TUM folder with\n"
     "                        rgb.txt, image folder, video file or camera:N\n"
     "  --calib FILE          KITTI calib.txt or OpenCV YAML (camera_matrix, distortion_coefficients); default: found with the data\n"
-    "  --accel none          front-end backend (accelerated backends: not available yet)\n"
+    "  (--accel: where covis::Orb and covis::Matcher run; sim = the Verilator twin, which also runs the software path\n"
+    "   on the same frames for the per-stage table's software column and a pose-by-pose comparison)\n"
     "  --frames N            stop after N frames\n"
     "  --features N          ORB features per frame (default 2000)\n"
     "  --essential five-point|fundamental   initial two-view route (default five-point)\n"
     "  --triangulation optimal|linear       (default optimal: Hartley-Zisserman correction, then DLT)\n"
-    "  --ba-window N         keyframes in the sliding bundle-adjustment window (default 6)\n";
+    "  --ba-window N         keyframes in the sliding bundle-adjustment window (default 6)\n"
+    "  --no-reinit           stop after a loss instead of re-initialising a new map segment\n"
+    "  --no-software-path    with an accelerated --accel: do not also run the software path\n";
+
+FrontEndBackend FromAccel(drivers::AccelBackend b) {
+  switch (b) {
+    case drivers::AccelBackend::kAuto: return FrontEndBackend::kAuto;
+    case drivers::AccelBackend::kBoard: return FrontEndBackend::kBoard;
+    case drivers::AccelBackend::kSim: return FrontEndBackend::kSim;
+    case drivers::AccelBackend::kOff: return FrontEndBackend::kOff;
+  }
+  return FrontEndBackend::kOff;
+}
 
 RunOptions Parse(const cli::Args& args) {
   RunOptions o;
   o.data = args.Require("--data");
   o.calibration = args.Get("--calib", "");
-  o.vo.front_end.backend = ParseBackend(args.Get("--accel", "none"));
+  o.vo.front_end.backend = FromAccel(cli::AccelOptionsFrom(args).backend);
+  o.compare_software = !args.Flag("--no-software-path");
   o.max_frames = args.GetInt("--frames", 0);
   o.vo.front_end.num_features = args.GetInt("--features", o.vo.front_end.num_features);
   o.vo.two_view.essential = args.GetChoice("--essential", {"five-point", "fundamental"}, "five-point") == "five-point"
@@ -34,6 +49,7 @@ RunOptions Parse(const cli::Args& args) {
                                     ? geometry::TriangulationMethod::kOptimal
                                     : geometry::TriangulationMethod::kLinear;
   o.vo.window_keyframes = args.GetInt("--ba-window", o.vo.window_keyframes);
+  o.vo.reinitialise = !args.Flag("--no-reinit");
   o.progress = !args.Flag("--quiet");
   return o;
 }
@@ -45,12 +61,12 @@ bool WantsHelp(const std::vector<std::string>& argv) {
   return false;
 }
 
-const std::set<std::string> kOptions = {"--data", "--calib", "--accel", "--out", "--frames", "--features", "--essential",
-                                        "--triangulation", "--ba-window"};
+const std::set<std::string> kOptions = cli::WithAccelOptions({"--data", "--calib", "--out", "--frames", "--features",
+                                                               "--essential", "--triangulation", "--ba-window"});
 
 int RunSfmCommand(const std::vector<std::string>& argv) {
   if (WantsHelp(argv)) {
-    std::cout << "usage: covis sfm --data SRC --out DIR [options]\n" << kOptionsHelp
+    std::cout << "usage: covis sfm --data SRC --out DIR [options]\n" << kOptionsHelp << cli::AccelUsage()
               << "  --out DIR             writes trajectory.tum, trajectory.kitti, map.ply, stages.csv, stages.json,\n"
                  "                        stages.png, trajectory.png, report.txt (refuses a non-empty DIR without --force)\n"
                  "  --force               overwrite files in a non-empty --out\n"
@@ -59,7 +75,7 @@ int RunSfmCommand(const std::vector<std::string>& argv) {
                  "exit status 3 when tracking was lost on any frame (the report says where)\n";
     return 0;
   }
-  cli::Args args(argv, kOptions, {"--force", "--colmap", "--quiet"});
+  cli::Args args(argv, kOptions, {"--force", "--colmap", "--quiet", "--no-reinit", "--no-software-path"});
   if (!args.Positional().empty()) throw InputError("unexpected argument " + args.Positional()[0]);
   RunOptions o = Parse(args);
   o.out = args.Require("--out");
@@ -74,11 +90,12 @@ int RunBenchCommand(const std::vector<std::string>& argv) {
   if (WantsHelp(argv)) {
     std::cout << "usage: covis bench sfm --data SRC [--out DIR [--force]] [options]\n"
                  "  runs the pipeline and prints the per-stage table (mean per frame; software = host CPU time,\n"
-                 "  accelerated = fabric time from the twin once the ORB / matcher accelerators exist)\n"
-              << kOptionsHelp << "  --out DIR             also write stages.csv, stages.json, stages.png and the run outputs\n";
+                 "  accelerated = fabric time of detection and matching from the twin with --accel sim, the ARM-side\n"
+                 "  stages in host CPU time; speed-up per stage)\n"
+              << kOptionsHelp << cli::AccelUsage() << "  --out DIR             also write stages.csv, stages.json, stages.png and the run outputs\n";
     return 0;
   }
-  cli::Args args(argv, kOptions, {"--force", "--quiet"});
+  cli::Args args(argv, kOptions, {"--force", "--quiet", "--no-reinit", "--no-software-path"});
   RunOptions o = Parse(args);
   o.out = args.Get("--out", "");
   o.force = args.Flag("--force");

@@ -33,6 +33,7 @@ const char* TimeKindName(TimeKind kind) {
     case TimeKind::kFabricSim: return "fabric-sim";
     case TimeKind::kProjection: return "projection";
     case TimeKind::kNotAvailable: return "n/a";
+    case TimeKind::kMixed: return "fabric+host";
   }
   return "?";
 }
@@ -45,7 +46,21 @@ std::vector<StageRecord> StageTimer::Table() const {
   return out;
 }
 
-StageTable AcceleratedPlaceholder(const StageTable& software) {
+void StageTimer::AddAccel(Stage stage, const AccelRunStats& stats, double host_seconds) {
+  AccelStageSums& a = accel_[static_cast<int>(stage)];
+  if (stats.backend == "sim" && stats.clock_hz > 0) {
+    a.fabric_seconds += stats.fabric_seconds();
+    a.clock_hz = stats.clock_hz;
+    ++a.fabric_calls;
+  } else if (stats.backend == "board") {
+    a.board_seconds += host_seconds;
+    ++a.board_calls;
+  } else {
+    ++a.software_calls;
+  }
+}
+
+StageTable AcceleratedPlaceholder(const StageTable& software, const std::string& why) {
   StageTable acc = software;
   acc.path = "accelerated";
   double total = 0;
@@ -53,14 +68,62 @@ StageTable AcceleratedPlaceholder(const StageTable& software) {
     if (r.stage == Stage::kDetection || r.stage == Stage::kMatching) {
       r.kind = TimeKind::kNotAvailable;
       r.mean_seconds = 0;
-      r.note = "no accelerator";
+      r.note = why;
     } else {
       total += r.mean_seconds;
     }
   }
   acc.total_kind = TimeKind::kNotAvailable;
   acc.total_seconds = total;
+  acc.wall_seconds = 0;
   return acc;
+}
+
+StageTable AcceleratedTable(const StageTimer& timer, const std::string& detection_why, const std::string& matching_why) {
+  StageTable acc;
+  acc.path = "accelerated";
+  acc.frames = timer.frames();
+  acc.stages = timer.Table();
+  const double frames = std::max(1, timer.frames());
+  bool all_numbers = true, any_fabric = false;
+  double total = 0;
+  for (StageRecord& r : acc.stages) {
+    if (r.stage == Stage::kDetection || r.stage == Stage::kMatching) {
+      const AccelStageSums& a = timer.accel(r.stage);
+      const std::string& why = r.stage == Stage::kDetection ? detection_why : matching_why;
+      char note[160];
+      if (a.fabric_calls > 0 && a.board_calls == 0) {
+        r.kind = TimeKind::kFabricSim;
+        r.mean_seconds = a.fabric_seconds / frames;
+        std::snprintf(note, sizeof(note), "twin @ %.0f MHz, %d calls%s", a.clock_hz / 1e6, a.fabric_calls,
+                      a.software_calls ? " (some calls on software: not counted)" : "");
+        r.note = note;
+        if (a.software_calls) r.note += "; " + std::to_string(a.software_calls) + " software calls";
+        any_fabric = true;
+      } else if (a.board_calls > 0 && a.fabric_calls == 0) {
+        r.kind = TimeKind::kHostCpu;
+        r.mean_seconds = a.board_seconds / frames;
+        r.note = "board: host time of " + std::to_string(a.board_calls) + " calls";
+      } else {
+        r.kind = TimeKind::kNotAvailable;
+        r.mean_seconds = 0;
+        r.note = why.empty() ? "ran on software" : why;
+        all_numbers = false;
+        continue;
+      }
+    }
+    total += r.mean_seconds;
+  }
+  acc.total_seconds = total;
+  acc.total_kind = !all_numbers ? TimeKind::kNotAvailable : any_fabric ? TimeKind::kMixed : TimeKind::kHostCpu;
+  acc.wall_seconds = timer.MeanWall();
+  return acc;
+}
+
+double SpeedUp(const StageRecord& software, const StageRecord& accelerated) {
+  if (software.kind == TimeKind::kNotAvailable || accelerated.kind == TimeKind::kNotAvailable) return 0;
+  if (!(accelerated.mean_seconds > 0) || !(software.mean_seconds > 0)) return 0;
+  return software.mean_seconds / accelerated.mean_seconds;
 }
 
 namespace {
@@ -69,20 +132,52 @@ std::string Ms(double s) {
   std::snprintf(buf, sizeof(buf), "%.3f", s * 1e3);
   return buf;
 }
+std::string Ratio(double r) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.2f", r);
+  return buf;
+}
+// Notes carry commas and quotes (device messages): quote them for CSV readers.
+std::string CsvField(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string o = "\"";
+  for (char c : s) {
+    if (c == '"') o += '"';
+    o += c == '\n' ? ' ' : c;
+  }
+  return o + "\"";
+}
+std::string JsonText(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '"' || c == '\\') o += '\\';
+    o += c == '\n' ? ' ' : c;
+  }
+  return o;
+}
 }  // namespace
 
 void WriteStagesCsv(const std::filesystem::path& path, const std::vector<StageTable>& tables) {
   std::ofstream out(path);
   if (!out) throw InputError("cannot write " + path.string());
-  out << "path,stage,kind,mean_ms_per_frame,note\n";
-  for (const StageTable& t : tables) {
-    for (const StageRecord& r : t.stages) {
+  // The speed-up column compares each path with the first one (software), stage by stage.
+  out << "path,stage,kind,mean_ms_per_frame,speedup_vs_software,note\n";
+  for (size_t k = 0; k < tables.size(); ++k) {
+    const StageTable& t = tables[k];
+    for (size_t i = 0; i < t.stages.size(); ++i) {
+      const StageRecord& r = t.stages[i];
+      const double up = k > 0 && i < tables[0].stages.size() ? SpeedUp(tables[0].stages[i], r) : 0;
       out << t.path << "," << StageName(r.stage) << "," << TimeKindName(r.kind) << ","
-          << (r.kind == TimeKind::kNotAvailable ? "n/a" : Ms(r.mean_seconds)) << "," << r.note << "\n";
+          << (r.kind == TimeKind::kNotAvailable ? "n/a" : Ms(r.mean_seconds)) << "," << (up > 0 ? Ratio(up) : "")
+          << "," << CsvField(r.note) << "\n";
     }
+    const double up = k > 0 ? SpeedUp({Stage::kCount, tables[0].total_kind, tables[0].total_seconds, ""},
+                                      {Stage::kCount, t.total_kind, t.total_seconds, ""})
+                            : 0;
     out << t.path << ",total," << TimeKindName(t.total_kind) << ","
-        << (t.total_kind == TimeKind::kNotAvailable ? "n/a" : Ms(t.total_seconds)) << ","
-        << (t.total_kind == TimeKind::kNotAvailable ? "ARM-side stages only: " + Ms(t.total_seconds) + " ms" : "") << "\n";
+        << (t.total_kind == TimeKind::kNotAvailable ? "n/a" : Ms(t.total_seconds)) << "," << (up > 0 ? Ratio(up) : "")
+        << "," << (t.total_kind == TimeKind::kNotAvailable ? "ARM-side stages only: " + Ms(t.total_seconds) + " ms" : "")
+        << "\n";
   }
 }
 
@@ -96,8 +191,10 @@ void WriteStagesJson(const std::filesystem::path& path, const std::vector<StageT
     for (size_t i = 0; i < t.stages.size(); ++i) {
       const StageRecord& r = t.stages[i];
       out << "      {\"stage\": \"" << StageName(r.stage) << "\", \"kind\": \"" << TimeKindName(r.kind)
-          << "\", \"mean_ms\": " << (r.kind == TimeKind::kNotAvailable ? "null" : Ms(r.mean_seconds)) << ", \"note\": \""
-          << r.note << "\"}" << (i + 1 < t.stages.size() ? "," : "") << "\n";
+          << "\", \"mean_ms\": " << (r.kind == TimeKind::kNotAvailable ? "null" : Ms(r.mean_seconds));
+      const double up = k > 0 && i < tables[0].stages.size() ? SpeedUp(tables[0].stages[i], r) : 0;
+      if (k > 0) out << ", \"speedup_vs_software\": " << (up > 0 ? Ratio(up) : "null");
+      out << ", \"note\": \"" << JsonText(r.note) << "\"}" << (i + 1 < t.stages.size() ? "," : "") << "\n";
     }
     out << "    ], \"total\": {\"kind\": \"" << TimeKindName(t.total_kind) << "\", \"mean_ms\": "
         << (t.total_kind == TimeKind::kNotAvailable ? "null" : Ms(t.total_seconds)) << "}}"
@@ -108,28 +205,53 @@ void WriteStagesJson(const std::filesystem::path& path, const std::vector<StageT
 
 std::string FormatStagesTable(const std::vector<StageTable>& tables) {
   std::ostringstream out;
-  char buf[160];
+  char buf[200];
   std::snprintf(buf, sizeof(buf), "%-24s", "stage (ms / frame)");
   out << buf;
   for (const StageTable& t : tables) {
     std::snprintf(buf, sizeof(buf), " %26s", t.path.c_str());
     out << buf;
   }
+  if (tables.size() > 1) out << "  speed-up";
   out << "\n";
+  std::vector<std::string> notes;
   for (int i = 0; i <= kStageCount; ++i) {
     std::snprintf(buf, sizeof(buf), "%-24s", i < kStageCount ? StageName(static_cast<Stage>(i)) : "total");
     out << buf;
+    const bool total = i == kStageCount;
     for (const StageTable& t : tables) {
-      const bool total = i == kStageCount;
       const TimeKind kind = total ? t.total_kind : t.stages[i].kind;
       const double s = total ? t.total_seconds : t.stages[i].mean_seconds;
-      const std::string cell = kind == TimeKind::kNotAvailable
-                                   ? (total ? "n/a (ARM " + Ms(s) + ")" : "n/a (no accelerator)")
-                                   : Ms(s) + " [" + TimeKindName(kind) + "]";
+      std::string cell;
+      if (kind != TimeKind::kNotAvailable) {
+        cell = Ms(s) + " [" + TimeKindName(kind) + "]";
+      } else if (total) {
+        cell = "n/a (ARM " + Ms(s) + ")";
+      } else {
+        cell = "n/a [" + std::to_string(notes.size() + 1) + "]";
+        notes.push_back(t.path + " " + StageName(t.stages[i].stage) + ": " + t.stages[i].note);
+      }
       std::snprintf(buf, sizeof(buf), " %26s", cell.c_str());
       out << buf;
     }
+    if (tables.size() > 1) {
+      const StageTable& a = tables[0];
+      const StageTable& b = tables[1];
+      const double up = total ? SpeedUp({Stage::kCount, a.total_kind, a.total_seconds, ""},
+                                        {Stage::kCount, b.total_kind, b.total_seconds, ""})
+                              : SpeedUp(a.stages[i], b.stages[i]);
+      if (up > 0) {
+        std::snprintf(buf, sizeof(buf), "  %7.2fx", up);
+        out << buf;
+      }
+    }
     out << "\n";
+  }
+  for (size_t k = 0; k < notes.size(); ++k) out << "  [" << k + 1 << "] " << notes[k] << "\n";
+  for (const StageTable& t : tables) {
+    for (const StageRecord& r : t.stages) {
+      if (r.kind == TimeKind::kFabricSim) out << "  " << t.path << " " << StageName(r.stage) << ": fabric time, " << r.note << "\n";
+    }
   }
   return out.str();
 }
@@ -158,7 +280,7 @@ void DrawStagesChart(const std::filesystem::path& path, const std::vector<StageT
       cv::putText(img, buf, {label_w + w + 4, y + 12}, cv::FONT_HERSHEY_SIMPLEX, 0.38, {40, 40, 40}, 1, cv::LINE_AA);
     }
   }
-  cv::putText(img, "ms per frame; software = host CPU time", {10, img.rows - 12}, cv::FONT_HERSHEY_SIMPLEX, 0.42, {80, 80, 80}, 1,
+  cv::putText(img, "ms per frame; host-cpu = host CPU time, fabric-sim = twin cycles / clock", {10, img.rows - 12}, cv::FONT_HERSHEY_SIMPLEX, 0.42, {80, 80, 80}, 1,
               cv::LINE_AA);
   if (!cv::imwrite(path.string(), img)) throw InputError("cannot write " + path.string());
 }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "sw/core/accel_stats.h"
 #include "sw/sfm/cpu_clock.h"
 
 namespace covis::sfm {
@@ -17,7 +18,8 @@ const char* StageName(Stage stage);
 
 // Where a number comes from: measured host CPU (wall) time, simulated fabric time from the Verilator twin at a
 // stated clock, or a projection. "n/a" = the path has no implementation of the stage (no accelerator).
-enum class TimeKind { kHostCpu, kFabricSim, kProjection, kNotAvailable };
+// kMixed: a total that adds fabric time of the accelerated stages to host time of the others.
+enum class TimeKind { kHostCpu, kFabricSim, kProjection, kNotAvailable, kMixed };
 const char* TimeKindName(TimeKind kind);
 
 struct StageRecord {
@@ -27,10 +29,23 @@ struct StageRecord {
   std::string note;         // e.g. "150 MHz" for fabric-sim, "no accelerator"
 };
 
+// Where the accelerated calls of one stage ran, summed over a run.
+struct AccelStageSums {
+  double fabric_seconds = 0;  // twin: cycles / clock
+  double clock_hz = 0;
+  int fabric_calls = 0;       // calls that ran on the twin with cycle counts
+  int board_calls = 0;        // calls that ran on the board (no cycle counter: host time of the call)
+  double board_seconds = 0;
+  int software_calls = 0;     // calls of the stage's kernel that ran on software
+};
+
 // Accumulates per-frame stage times; Table() turns them into per-frame means.
 class StageTimer {
  public:
   void Add(Stage stage, double seconds) { sums_[static_cast<int>(stage)] += seconds; }
+  // One call of the stage's kernel: `stats` says where it ran; `host_seconds` is its host CPU time.
+  void AddAccel(Stage stage, const AccelRunStats& stats, double host_seconds);
+  const AccelStageSums& accel(Stage stage) const { return accel_[static_cast<int>(stage)]; }
   void EndFrame(double total_cpu_seconds, double wall_seconds) {
     total_ += total_cpu_seconds;
     wall_ += wall_seconds;
@@ -43,6 +58,7 @@ class StageTimer {
 
  private:
   std::array<double, kStageCount> sums_{};
+  std::array<AccelStageSums, kStageCount> accel_{};
   double total_ = 0, wall_ = 0;
   int frames_ = 0;
 };
@@ -59,7 +75,15 @@ struct StageTable {
 
 // The accelerated path of a run whose front end has no accelerator: detection and matching are "n/a (no
 // accelerator)", the ARM-side stages are the software path's host times.
-StageTable AcceleratedPlaceholder(const StageTable& software);
+StageTable AcceleratedPlaceholder(const StageTable& software, const std::string& why = "no accelerator");
+
+// The accelerated path of a run made with an accelerated front end: detection and matching in fabric time from the
+// twin (board: host time of the calls), the ARM-side stages in host CPU time of the same run. A kernel stage whose
+// calls all ran on software is n/a with `why[stage]` (e.g. "ORB accelerator not available: ...").
+StageTable AcceleratedTable(const StageTimer& timer, const std::string& detection_why, const std::string& matching_why);
+
+// software / accelerated for one stage, 0 when either is not a number.
+double SpeedUp(const StageRecord& software, const StageRecord& accelerated);
 
 void WriteStagesCsv(const std::filesystem::path& path, const std::vector<StageTable>& tables);
 void WriteStagesJson(const std::filesystem::path& path, const std::vector<StageTable>& tables, const std::string& extra_json);

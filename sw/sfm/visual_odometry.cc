@@ -30,31 +30,6 @@ Pose FromRvecTvec(const cv::Mat& rvec, const cv::Mat& tvec) {
 }
 
 
-// Uniform grid over the image for radius searches around predicted projections.
-class KeypointGrid {
- public:
-  KeypointGrid(const std::vector<cv::Point2f>& pixels, int width, int height, int cell)
-      : cell_(cell), cols_(width / cell + 1), rows_(height / cell + 1), cells_(cols_ * rows_) {
-    for (size_t i = 0; i < pixels.size(); ++i) {
-      const int cx = std::clamp(static_cast<int>(pixels[i].x) / cell_, 0, cols_ - 1);
-      const int cy = std::clamp(static_cast<int>(pixels[i].y) / cell_, 0, rows_ - 1);
-      cells_[cy * cols_ + cx].push_back(static_cast<int>(i));
-    }
-  }
-  template <typename Fn>
-  void ForEachNear(double x, double y, double r, Fn fn) const {
-    const int x0 = std::max(0, static_cast<int>((x - r) / cell_)), x1 = std::min(cols_ - 1, static_cast<int>((x + r) / cell_));
-    const int y0 = std::max(0, static_cast<int>((y - r) / cell_)), y1 = std::min(rows_ - 1, static_cast<int>((y + r) / cell_));
-    for (int cy = y0; cy <= y1; ++cy)
-      for (int cx = x0; cx <= x1; ++cx)
-        for (int i : cells_[cy * cols_ + cx]) fn(i);
-  }
-
- private:
-  int cell_, cols_, rows_;
-  std::vector<std::vector<int>> cells_;
-};
-
 double ReprojectionPx(const Camera& cam, const Pose& pose, const Eigen::Vector3d& X, const cv::Point2f& px) {
   const Eigen::Vector3d p = pose.Apply(X);
   if (p.z() <= 0) return std::numeric_limits<double>::infinity();
@@ -71,10 +46,16 @@ void VisualOdometryOptions::Check() const {
   if (min_tracked < 6) throw InputError("sfm: min_tracked must be >= 6 (PnP needs more than the minimal set)");
   if (!(pnp_reprojection_px > 0) || pnp_iterations < 10) throw InputError("sfm: bad PnP RANSAC parameters");
   if (local_map_keyframes < 1 || window_keyframes < 2) throw InputError("sfm: local map needs >= 1 keyframe, BA window >= 2");
-  if (max_keyframe_gap < 1) throw InputError("sfm: max_keyframe_gap must be >= 1");
+  if (max_keyframe_gap < 1 || keyframe_hard_gap < max_keyframe_gap) {
+    throw InputError("sfm: need 1 <= max_keyframe_gap <= keyframe_hard_gap");
+  }
+  if (!(keyframe_baseline_ratio >= 0)) throw InputError("sfm: keyframe_baseline_ratio must be >= 0");
   if (!(keyframe_tracked_ratio > 0 && keyframe_tracked_ratio < 1)) throw InputError("sfm: keyframe_tracked_ratio must be in (0,1)");
   if (!(min_parallax_deg >= 0)) throw InputError("sfm: min_parallax_deg must be >= 0");
   if (max_init_frames < 2 || max_lost_frames < 0) throw InputError("sfm: bad max_init_frames / max_lost_frames");
+  if (relocalisation_keyframes < 1) throw InputError("sfm: relocalisation_keyframes must be >= 1");
+  if (triangulation_keyframes < 1) throw InputError("sfm: triangulation_keyframes must be >= 1");
+  if (search_cell_px < 16) throw InputError("sfm: search_cell_px must be >= 16");
 }
 
 const char* ToString(FrameStatus status) {
@@ -90,19 +71,32 @@ VisualOdometry::VisualOdometry(const Camera& camera, const VisualOdometryOptions
     : camera_(camera), options_(options) {
   camera_.Check();
   options_.Check();
-  front_end_ = CreateFrontEnd(options_.front_end);
+  front_end_ = options_.front_end_factory ? options_.front_end_factory(options_.front_end) : CreateFrontEnd(options_.front_end);
+  if (!front_end_.detector || !front_end_.matcher) throw InputError("sfm: the front-end factory returned no detector/matcher");
 }
 
 Features VisualOdometry::Detect(const cv::Mat& gray) {
   ScopedTimer t(&timer_, Stage::kDetection);
   Features f;
+  const auto t0 = Clock::now();
   front_end_.detector->detectAndCompute(gray, cv::noArray(), f.keypoints, f.descriptors);
+  timer_.AddAccel(Stage::kDetection, front_end_.detector_run ? front_end_.detector_run() : AccelRunStats{}, Since(t0));
   std::vector<cv::Point2f> raw(f.keypoints.size());
   for (size_t i = 0; i < raw.size(); ++i) raw[i] = f.keypoints[i].pt;
   f.pixels = camera_.Undistort(raw);
   f.normalized.resize(f.pixels.size());
   for (size_t i = 0; i < f.pixels.size(); ++i) f.normalized[i] = camera_.Normalize(f.pixels[i]);
   return f;
+}
+
+std::vector<std::vector<cv::DMatch>> VisualOdometry::Knn(const cv::Mat& query, const cv::Mat& train) {
+  double host = 0, fabric = 0;
+  auto knn = KnnMatch(front_end_, query, train, options_.front_end.knn, &host, &fabric);
+  timer_.Add(Stage::kMatching, host);
+  if (!query.empty() && !train.empty()) {
+    timer_.AddAccel(Stage::kMatching, front_end_.matcher_run ? front_end_.matcher_run() : AccelRunStats{}, host);
+  }
+  return knn;
 }
 
 FrameStatus VisualOdometry::Process(const Frame& frame) {
@@ -120,80 +114,138 @@ FrameStatus VisualOdometry::Process(const Frame& frame) {
   result.index = frame.index;
   result.stamp = frame.stamp;
   result.name = frame.name;
+  result.segment = segment_;
   Features features = Detect(frame.gray);
+  last_frame_point_of_.assign(features.keypoints.size(), -1);
+  auto finish = [&](FrameStatus status) {
+    timer_.EndFrame(Since(start), WallSince(wall_start));
+    last_features_ = std::move(features);
+    return status;
+  };
 
   if (failed_) {
     result.status = FrameStatus::kLost;
-  } else if (!initialised_) {
     frames_.push_back(result);
-    if (TryInitialise(features, static_cast<int>(frames_.size()) - 1)) {
-      timer_.EndFrame(Since(start), WallSince(wall_start));
-      last_features_ = std::move(features);
-      return frames_.back().status;
-    }
-    if (static_cast<int>(frames_.size()) >= options_.max_init_frames) {
+    return finish(result.status);
+  }
+  if (!initialised_) {
+    frames_.push_back(result);
+    if (TryInitialise(features, static_cast<int>(frames_.size()) - 1)) return finish(frames_.back().status);
+    int waited = 0;
+    for (const FrameResult& f : frames_) waited += f.segment == segment_ && f.status != FrameStatus::kTracked;
+    if (waited >= options_.max_init_frames) {
       failed_ = true;
-      events_.push_back("initialisation failed: no usable two-view geometry in the first " + std::to_string(frames_.size()) + " frames");
+      events_.push_back("initialisation failed: no usable two-view geometry in " + std::to_string(waited) + " frames");
     }
-    timer_.EndFrame(Since(start), WallSince(wall_start));
-    last_features_ = std::move(features);
-    return frames_.back().status;
-  } else {
-    Pose predicted = last_pose_;
-    if (has_velocity_) predicted = velocity_ * last_pose_;
-    Tracked tracked = TrackLocalMap(features, predicted, options_.search_radius_px, true);
-    if (!tracked.ok) tracked = TrackLocalMap(features, predicted, options_.wide_search_radius_px, true);
-    if (!tracked.ok) tracked = TrackLocalMap(features, last_pose_, 0, false);  // no motion prior at all
-    result.matches = tracked.matches;
-    result.inliers = tracked.inliers;
-    if (!tracked.ok) {
-      result.status = FrameStatus::kLost;
-      ++lost_run_;
-      events_.push_back("frame " + std::to_string(frame.index) + " (" + frame.name + "): tracking lost (" +
-                        std::to_string(tracked.inliers) + " PnP inliers of " + std::to_string(tracked.matches) + " matches)");
-      has_velocity_ = false;
-      if (lost_run_ > options_.max_lost_frames) {
+    // A frame waiting for a re-initialisation has no pose: it counts as lost, like the frames before it.
+    if (segment_ > 0) frames_.back().status = FrameStatus::kLost;
+    return finish(frames_.back().status);
+  }
+
+  Pose predicted = last_pose_;
+  if (has_velocity_) predicted = velocity_ * last_pose_;
+  Tracked tracked;
+  {
+    const std::vector<int> local = LocalPoints();
+    for (double radius : {options_.search_radius_px, options_.wide_search_radius_px, 0.0}) {
+      // radius 0: no motion prior at all
+      tracked = TrackWith(features, SearchMap(features, local, radius > 0 ? &predicted : nullptr, radius),
+                          radius > 0 ? predicted : last_pose_, radius);
+      if (tracked.ok) break;
+    }
+  }
+  if (!tracked.ok) {
+    // Relocalisation: the points of the older keyframes of this segment, without a motion prior.
+    const MapSearch wide = SearchMap(features, RelocalisationPoints(), nullptr, 0);
+    if (wide.candidates.size() > LocalPoints().size()) {
+      tracked = TrackWith(features, wide, last_pose_, 0);
+      if (tracked.ok) {
+        events_.push_back("frame " + std::to_string(frame.index) + " (" + frame.name + "): relocalised against " +
+                          std::to_string(wide.candidates.size()) + " map points (" + std::to_string(tracked.inliers) + " inliers)");
+      }
+    }
+  }
+  result.matches = tracked.matches;
+  result.inliers = tracked.inliers;
+  if (!tracked.ok) {
+    result.status = FrameStatus::kLost;
+    ++lost_run_;
+    events_.push_back("frame " + std::to_string(frame.index) + " (" + frame.name + "): tracking lost (" +
+                      std::to_string(tracked.inliers) + " PnP inliers of " + std::to_string(tracked.matches) + " matches)");
+    frames_.push_back(result);
+    if (lost_run_ > options_.max_lost_frames) {
+      if (options_.reinitialise) {
+        StartNewSegment(frame.index);
+      } else {
         failed_ = true;
         events_.push_back("stopped: lost for more than " + std::to_string(options_.max_lost_frames) + " frames in a row");
       }
-    } else {
-      lost_run_ = 0;
-      {
-        ScopedTimer t(&timer_, Stage::kEgoMotion);
-        velocity_ = tracked.pose * last_pose_.Inverse();
-        has_velocity_ = true;
-        last_pose_ = tracked.pose;
-        last_point_of_ = tracked.point_of;
-      }
-      result.status = FrameStatus::kTracked;
-      result.pose = tracked.pose;
-      const int last_kf = static_cast<int>(map_.keyframes.size()) - 1;
-      const bool need_kf = frame.index - map_.keyframes[last_kf].frame >= options_.max_keyframe_gap ||
-                           tracked.inliers < options_.keyframe_tracked_ratio * last_keyframe_tracked_;
-      frames_.push_back(result);
-      if (need_kf) {
-        frames_.back().matches = tracked.matches;
-        InsertKeyframe(features, tracked, static_cast<int>(frames_.size()) - 1);
-        frames_.back().keyframe = true;
-        frames_.back().pose = map_.keyframes.back().pose;
-        // The BA moved the newest keyframe; the motion model follows it.
-        last_pose_ = map_.keyframes.back().pose;
-      }
-      {
-        ScopedTimer t(&timer_, Stage::kEgoMotion);
-        FrameResult& r = frames_.back();
-        r.reference_keyframe = static_cast<int>(map_.keyframes.size()) - 1;
-        r.relative = r.pose * map_.keyframes[r.reference_keyframe].pose.Inverse();
-      }
-      timer_.EndFrame(Since(start), WallSince(wall_start));
-      last_features_ = std::move(features);
-      return FrameStatus::kTracked;
     }
+    return finish(result.status);
+  }
+  lost_run_ = 0;
+  {
+    ScopedTimer t(&timer_, Stage::kEgoMotion);
+    velocity_ = tracked.pose * last_pose_.Inverse();
+    has_velocity_ = true;
+    last_pose_ = tracked.pose;
+    last_point_of_ = tracked.point_of;
+    last_frame_point_of_ = tracked.point_of;
+    anchor_frame_index_ = frame.index;
+  }
+  result.status = FrameStatus::kTracked;
+  result.pose = tracked.pose;
+  const int last_kf = static_cast<int>(map_.keyframes.size()) - 1;
+  const int gap = frame.index - map_.keyframes[last_kf].frame;
+  bool need_kf = tracked.inliers < options_.keyframe_tracked_ratio * last_keyframe_tracked_ || gap >= options_.keyframe_hard_gap;
+  if (!need_kf && gap >= options_.max_keyframe_gap) {
+    need_kf = options_.keyframe_baseline_ratio <= 0 ||
+              BaselineRatio(tracked.pose, map_.keyframes[last_kf].pose, tracked.point_of) >= options_.keyframe_baseline_ratio;
   }
   frames_.push_back(result);
-  timer_.EndFrame(Since(start), WallSince(wall_start));
-  last_features_ = std::move(features);
-  return result.status;
+  if (need_kf) {
+    InsertKeyframe(features, tracked, static_cast<int>(frames_.size()) - 1);
+    frames_.back().keyframe = true;
+    frames_.back().pose = map_.keyframes.back().pose;
+    // The BA moved the newest keyframe; the motion model follows it.
+    last_pose_ = map_.keyframes.back().pose;
+  }
+  {
+    ScopedTimer t(&timer_, Stage::kEgoMotion);
+    FrameResult& r = frames_.back();
+    r.reference_keyframe = static_cast<int>(map_.keyframes.size()) - 1;
+    r.relative = r.pose * map_.keyframes[r.reference_keyframe].pose.Inverse();
+  }
+  return finish(FrameStatus::kTracked);
+}
+
+double VisualOdometry::BaselineRatio(const Pose& pose, const Pose& keyframe, const std::vector<int>& point_of) const {
+  std::vector<double> depth;
+  for (int p : point_of) {
+    if (p >= 0) depth.push_back(pose.Apply(map_.points[p].X).z());
+  }
+  if (depth.empty()) return std::numeric_limits<double>::infinity();
+  std::nth_element(depth.begin(), depth.begin() + depth.size() / 2, depth.end());
+  return (pose.Center() - keyframe.Center()).norm() / std::max(1e-9, depth[depth.size() / 2]);
+}
+
+void VisualOdometry::StartNewSegment(int frame_index) {
+  // The old map is kept (outputs, PLY) but no longer searched or adjusted. The new segment is anchored to the last
+  // tracked pose advanced by the last motion, with the last per-frame translation as its scale: an approximation
+  // (a monocular map cannot recover the scale across a gap), which the event says.
+  anchor_pose_ = last_pose_;
+  anchor_velocity_ = velocity_;
+  has_anchor_ = true;
+  ++segment_;
+  segment_first_keyframe_ = static_cast<int>(map_.keyframes.size());
+  initialised_ = false;
+  pending_.clear();
+  skipped_.clear();
+  has_velocity_ = false;
+  lost_run_ = 0;
+  last_point_of_.clear();
+  events_.push_back("frame " + std::to_string(frame_index) + ": map lost for more than " + std::to_string(options_.max_lost_frames) +
+                    " frames, re-initialising (segment " + std::to_string(segment_) + ")");
 }
 
 bool VisualOdometry::TryInitialise(const Features& features, int frame) {
@@ -205,12 +257,13 @@ bool VisualOdometry::TryInitialise(const Features& features, int frame) {
     const size_t ref_index = attempt == 0 ? 0 : pending_.size() - 2;
     if (attempt == 1 && ref_index == 0) break;
     const Pending& ref = pending_[ref_index];
-    double knn = 0, sel = 0;
-    const std::vector<cv::DMatch> matches =
-        RatioMatch(*front_end_.matcher, ref.features.descriptors, features.descriptors, cv::Mat(), options_.front_end.ratio,
-                   options_.front_end.max_hamming, &knn, &sel);
-    timer_.Add(Stage::kMatching, knn);
-    timer_.Add(Stage::kSelection, sel);
+    std::vector<cv::DMatch> matches;
+    {
+      const auto knn = Knn(ref.features.descriptors, features.descriptors);
+      ScopedTimer t(&timer_, Stage::kSelection);
+      matches = GatedRatioMatch(knn, options_.front_end.knn, features.descriptors.rows, nullptr, options_.front_end.ratio,
+                                options_.front_end.max_hamming, &gate_stats_);
+    }
     std::vector<Eigen::Vector2d> x0, x1;
     for (const cv::DMatch& m : matches) {
       x0.push_back(ref.features.normalized[m.queryIdx]);
@@ -221,84 +274,135 @@ bool VisualOdometry::TryInitialise(const Features& features, int frame) {
     timer_.Add(Stage::kTriangulation, tv.triangulation_seconds);
     std::ostringstream msg;
     msg << "init frames " << frames_[ref.frame].index << "-" << frames_[frame].index << ": " << matches.size() << " matches, "
-        << tv.inliers << " inliers, median parallax " << tv.median_parallax_deg << " deg: " << geometry::ToString(tv.status);
+        << tv.inliers << " inliers, parallax median " << tv.median_parallax_deg << " / rank-" << options_.two_view.parallax_rank
+        << " " << tv.ranked_parallax_deg << " deg: " << geometry::ToString(tv.status);
     events_.push_back(msg.str());
     if (tv.status == geometry::TwoViewStatus::kSmallBaseline) return false;
     if (tv.status != geometry::TwoViewStatus::kOk) {
       if (attempt == 1 || pending_.size() == 2) {
         // Nothing older to fall back on: restart from the current frame.
         Pending last = pending_.back();
+        pending_.pop_back();
+        for (Pending& p : pending_) skipped_.push_back(std::move(p));
+        if (static_cast<int>(skipped_.size()) > options_.max_init_frames) skipped_.erase(skipped_.begin());
         pending_.clear();
         pending_.push_back(std::move(last));
         return false;
       }
       continue;
     }
-    // Two keyframes: the reference at the origin, the current one at unit baseline.
-    Keyframe k0{frames_[ref.frame].index, Pose{}, ref.features, std::vector<int>(ref.features.keypoints.size(), -1)};
-    Keyframe k1{frames_[frame].index, Pose{tv.R, tv.t}, features, std::vector<int>(features.keypoints.size(), -1)};
+    const int b = static_cast<int>(map_.keyframes.size());  // first keyframe of the new segment
+    // Two keyframes: the reference at the origin, the current one at unit baseline; a re-initialisation then maps
+    // this frame onto the anchor (see StartNewSegment).
+    Pose p0, p1{tv.R, tv.t};
+    if (has_anchor_) {
+      const int gap0 = frames_[ref.frame].index - anchor_frame_index_;
+      const int gap1 = frames_[frame].index - frames_[ref.frame].index;
+      Pose a = anchor_pose_;
+      for (int i = 0; i < gap0; ++i) a = anchor_velocity_ * a;
+      const double s = std::max(1e-6, anchor_velocity_.t.norm() * gap1);
+      const Eigen::Vector3d ca = a.Center();
+      p0 = a;
+      p1 = Pose{tv.R * a.R, -tv.R * a.R * ca + s * tv.t};
+    }
+    const size_t points_before = map_.points.size();
+    Keyframe k0{frames_[ref.frame].index, p0, ref.features, std::vector<int>(ref.features.keypoints.size(), -1)};
+    Keyframe k1{frames_[frame].index, p1, features, std::vector<int>(features.keypoints.size(), -1)};
     map_.keyframes.push_back(std::move(k0));
     map_.keyframes.push_back(std::move(k1));
-    const Eigen::Vector3d c1 = map_.keyframes[1].pose.Center();
+    const Eigen::Vector3d c0 = map_.keyframes[b].pose.Center(), c1 = map_.keyframes[b + 1].pose.Center();
+    const double scale = (c1 - c0).norm();
     int created = 0;
     for (size_t i = 0; i < matches.size(); ++i) {
       if (!tv.inlier[i]) continue;
-      const Eigen::Vector3d& X = tv.points[i];
-      if (geometry::ParallaxAngle(X, Eigen::Vector3d::Zero(), c1) * 180.0 / M_PI < options_.min_parallax_deg) continue;
-      if (ReprojectionPx(camera_, map_.keyframes[0].pose, X, ref.features.pixels[matches[i].queryIdx]) > 2 * options_.pnp_reprojection_px ||
-          ReprojectionPx(camera_, map_.keyframes[1].pose, X, features.pixels[matches[i].trainIdx]) > 2 * options_.pnp_reprojection_px) {
+      // tv.points are in the reference camera's frame at unit baseline.
+      const Eigen::Vector3d X = map_.keyframes[b].pose.R.transpose() * (scale * tv.points[i]) + c0;
+      if (geometry::ParallaxAngle(X, c0, c1) * 180.0 / M_PI < options_.min_parallax_deg) continue;
+      if (ReprojectionPx(camera_, map_.keyframes[b].pose, X, ref.features.pixels[matches[i].queryIdx]) > 2 * options_.pnp_reprojection_px ||
+          ReprojectionPx(camera_, map_.keyframes[b + 1].pose, X, features.pixels[matches[i].trainIdx]) > 2 * options_.pnp_reprojection_px) {
         continue;
       }
       const int p = map_.AddPoint(X);
-      map_.Observe(p, 0, matches[i].queryIdx);
-      map_.Observe(p, 1, matches[i].trainIdx);
+      map_.Observe(p, b, matches[i].queryIdx);
+      map_.Observe(p, b + 1, matches[i].trainIdx);
       ++created;
     }
     if (created < options_.two_view.min_inliers) {
       events_.push_back("init rejected: only " + std::to_string(created) + " well-conditioned points");
-      map_ = Map();
+      map_.keyframes.resize(b);
+      map_.points.resize(points_before);
       return false;
     }
+    segment_first_keyframe_ = b;
     RunLocalBundleAdjustment();
     initialised_ = true;
     // Frames between reference and current were never posed: track them against the new map now.
-    frames_[ref.frame].status = FrameStatus::kTracked;
-    frames_[ref.frame].keyframe = true;
-    frames_[ref.frame].pose = map_.keyframes[0].pose;
-    frames_[ref.frame].reference_keyframe = 0;
+    FrameResult& r0 = frames_[ref.frame];
+    r0.status = FrameStatus::kTracked;
+    r0.keyframe = true;
+    r0.pose = map_.keyframes[b].pose;
+    r0.reference_keyframe = b;
+    r0.segment = segment_;
+    const Pose rel1 = map_.keyframes[b + 1].pose * map_.keyframes[b].pose.Inverse();
     for (size_t k = ref_index + 1; k + 1 < pending_.size(); ++k) {
       const double a = static_cast<double>(k - ref_index) / static_cast<double>(pending_.size() - 1 - ref_index);
-      Pose guess;
-      guess.t = a * map_.keyframes[1].pose.t;
-      guess.R = Eigen::Quaterniond::Identity().slerp(a, Eigen::Quaterniond(map_.keyframes[1].pose.R)).toRotationMatrix();
-      Tracked t = TrackLocalMap(pending_[k].features, guess, options_.wide_search_radius_px, true);
+      Pose step;
+      step.t = a * rel1.t;
+      step.R = Eigen::Quaterniond::Identity().slerp(a, Eigen::Quaterniond(rel1.R)).toRotationMatrix();
+      const Pose guess = step * map_.keyframes[b].pose;
+      Tracked t = TrackWith(pending_[k].features,
+                            SearchMap(pending_[k].features, LocalPoints(), &guess, options_.wide_search_radius_px), guess,
+                            options_.wide_search_radius_px);
       FrameResult& r = frames_[pending_[k].frame];
       if (t.ok) {
         r.status = FrameStatus::kTracked;
         r.pose = t.pose;
-        r.reference_keyframe = 1;
-        r.relative = t.pose * map_.keyframes[1].pose.Inverse();
+        r.reference_keyframe = b + 1;
+        r.relative = t.pose * map_.keyframes[b + 1].pose.Inverse();
         r.inliers = t.inliers;
         r.matches = t.matches;
+        r.segment = segment_;
       }
     }
+    // Frames before the reference (dropped as degenerate pairs) are posed against the map, nearest first.
+    for (auto it = skipped_.rbegin(); it != skipped_.rend(); ++it) {
+      const Pose guess = map_.keyframes[b].pose;
+      Tracked t = TrackWith(it->features, SearchMap(it->features, LocalPoints(), &guess, options_.wide_search_radius_px), guess,
+                            options_.wide_search_radius_px);
+      if (!t.ok) t = TrackWith(it->features, SearchMap(it->features, LocalPoints(), nullptr, 0), guess, 0);
+      FrameResult& r = frames_[it->frame];
+      if (!t.ok) break;  // older ones overlap the map even less
+      r.status = FrameStatus::kTracked;
+      r.pose = t.pose;
+      r.reference_keyframe = b;
+      r.relative = t.pose * map_.keyframes[b].pose.Inverse();
+      r.inliers = t.inliers;
+      r.matches = t.matches;
+      r.segment = segment_;
+    }
+    skipped_.clear();
     FrameResult& cur = frames_[frame];
     cur.status = FrameStatus::kTracked;
     cur.keyframe = true;
-    cur.pose = map_.keyframes[1].pose;
-    cur.reference_keyframe = 1;
+    cur.pose = map_.keyframes[b + 1].pose;
+    cur.reference_keyframe = b + 1;
     cur.inliers = created;
+    cur.segment = segment_;
     last_pose_ = cur.pose;
     // Constant velocity per frame from the initial pair.
     const double steps = static_cast<double>(pending_.size() - 1 - ref_index);
-    const Eigen::AngleAxisd aa(map_.keyframes[1].pose.R);
+    const Pose rel = map_.keyframes[b + 1].pose * map_.keyframes[b].pose.Inverse();
+    const Eigen::AngleAxisd aa(rel.R);
     velocity_.R = Eigen::AngleAxisd(aa.angle() / steps, aa.axis()).toRotationMatrix();
-    velocity_.t = map_.keyframes[1].pose.t / steps;
+    velocity_.t = rel.t / steps;
     has_velocity_ = true;
-    last_point_of_ = map_.keyframes[1].point_of;
+    last_point_of_ = map_.keyframes[b + 1].point_of;
+    last_frame_point_of_ = last_point_of_;
     last_keyframe_tracked_ = created;
-    events_.push_back("initialised on frames " + std::to_string(frames_[ref.frame].index) + "-" + std::to_string(frames_[frame].index) +
-                      " with " + std::to_string(created) + " points");
+    anchor_frame_index_ = frames_[frame].index;
+    events_.push_back((segment_ > 0 ? "re-initialised on frames " : "initialised on frames ") + std::to_string(frames_[ref.frame].index) +
+                      "-" + std::to_string(frames_[frame].index) + " with " + std::to_string(created) + " points" +
+                      (segment_ > 0 ? " (pose and scale carried over from the last tracked frame by constant motion: approximate)" : ""));
     pending_.clear();
     return true;
   }
@@ -316,54 +420,113 @@ std::vector<int> VisualOdometry::LocalPoints() const {
   };
   for (int p : last_point_of_) add(p);
   const int n = static_cast<int>(map_.keyframes.size());
-  for (int k = std::max(0, n - options_.local_map_keyframes); k < n; ++k) {
+  for (int k = std::max(segment_first_keyframe_, n - options_.local_map_keyframes); k < n; ++k) {
     for (int p : map_.keyframes[k].point_of) add(p);
   }
   return ids;
 }
 
-VisualOdometry::Tracked VisualOdometry::TrackLocalMap(const Features& features, const Pose& predicted, double radius,
-                                                      bool use_mask) {
-  const std::vector<int> local = LocalPoints();
-  std::vector<int> candidates;
-  cv::Mat mask;
-  std::vector<cv::DMatch> matches;
-  double knn = 0, sel = 0;
-  {
-    const auto t0 = Clock::now();
-    if (use_mask) {
-      const KeypointGrid grid(features.pixels, camera_.width, camera_.height, 32);
-      std::vector<std::pair<int, cv::Point2f>> projected;
-      for (int p : local) {
-        const Eigen::Vector3d x = predicted.Apply(map_.points[p].X);
-        if (x.z() <= 0) continue;
-        const double u = camera_.fx * x.x() / x.z() + camera_.cx, v = camera_.fy * x.y() / x.z() + camera_.cy;
-        if (u < -radius || v < -radius || u > camera_.width + radius || v > camera_.height + radius) continue;
-        projected.push_back({p, cv::Point2f(static_cast<float>(u), static_cast<float>(v))});
+std::vector<int> VisualOdometry::RelocalisationPoints() const {
+  std::vector<int> ids;
+  std::vector<char> seen(map_.points.size(), 0);
+  const int n = static_cast<int>(map_.keyframes.size());
+  for (int k = n - 1; k >= std::max(segment_first_keyframe_, n - options_.relocalisation_keyframes); --k) {
+    for (int p : map_.keyframes[k].point_of) {
+      if (p >= 0 && !seen[p] && !map_.points[p].bad) {
+        seen[p] = 1;
+        ids.push_back(p);
       }
-      mask = cv::Mat::zeros(static_cast<int>(projected.size()), static_cast<int>(features.keypoints.size()), CV_8U);
-      const double r2 = radius * radius;
-      for (size_t k = 0; k < projected.size(); ++k) {
-        candidates.push_back(projected[k].first);
-        uchar* row = mask.ptr<uchar>(static_cast<int>(k));
-        const cv::Point2f c = projected[k].second;
-        grid.ForEachNear(c.x, c.y, radius, [&](int i) {
-          const float dx = features.pixels[i].x - c.x, dy = features.pixels[i].y - c.y;
-          if (dx * dx + dy * dy <= r2) row[i] = 1;
-        });
-      }
-    } else {
-      candidates = local;
     }
-    sel += Since(t0);
   }
-  cv::Mat query(static_cast<int>(candidates.size()), features.descriptors.cols, features.descriptors.type());
-  for (size_t k = 0; k < candidates.size(); ++k) map_.points[candidates[k]].descriptor.copyTo(query.row(static_cast<int>(k)));
-  matches = RatioMatch(*front_end_.matcher, query, features.descriptors, mask, options_.front_end.ratio,
-                       options_.front_end.max_hamming, &knn, &sel);
-  timer_.Add(Stage::kMatching, knn);
-  timer_.Add(Stage::kSelection, sel);
-  return SolvePose(features, matches, candidates);
+  return ids;
+}
+
+VisualOdometry::MapSearch VisualOdometry::SearchMap(const Features& features, const std::vector<int>& points,
+                                                    const Pose* predicted, double radius) {
+  MapSearch s;
+  s.candidates = points;
+  const cv::Mat& desc = features.descriptors;
+  auto rows_of = [&](const cv::Mat& from, const std::vector<int>& ids, bool map_points) {
+    cv::Mat m(static_cast<int>(ids.size()), desc.cols, desc.type());
+    for (size_t k = 0; k < ids.size(); ++k) {
+      (map_points ? map_.points[ids[k]].descriptor : from.row(ids[k])).copyTo(m.row(static_cast<int>(k)));
+    }
+    return m;
+  };
+  if (!predicted || radius <= 0) {
+    std::vector<int> all(points.size());
+    for (size_t k = 0; k < all.size(); ++k) all[k] = points[k];
+    s.knn = Knn(rows_of(desc, all, true), desc);
+    return s;
+  }
+  s.knn.assign(points.size(), {});
+  const int cell = options_.search_cell_px;
+  const int cols = (camera_.width + cell - 1) / cell, rows = (camera_.height + cell - 1) / cell;
+  std::vector<std::vector<int>> queries(static_cast<size_t>(cols * rows));  // rows of `points` per cell
+  {
+    ScopedTimer t(&timer_, Stage::kSelection);
+    for (size_t k = 0; k < points.size(); ++k) {
+      const Eigen::Vector3d x = predicted->Apply(map_.points[points[k]].X);
+      if (x.z() <= 0) continue;
+      const double u = camera_.fx * x.x() / x.z() + camera_.cx, v = camera_.fy * x.y() / x.z() + camera_.cy;
+      if (u < -radius || v < -radius || u >= camera_.width + radius || v >= camera_.height + radius) continue;
+      const int cx = std::clamp(static_cast<int>(u) / cell, 0, cols - 1), cy = std::clamp(static_cast<int>(v) / cell, 0, rows - 1);
+      queries[cy * cols + cx].push_back(static_cast<int>(k));
+    }
+  }
+  for (int cy = 0; cy < rows; ++cy) {
+    for (int cx = 0; cx < cols; ++cx) {
+      const std::vector<int>& q = queries[cy * cols + cx];
+      if (q.empty()) continue;
+      // Cells on the border also hold points projecting up to `radius` outside the image.
+      const double x0 = cx == 0 ? -2 * radius : cx * cell - radius, x1 = cx == cols - 1 ? camera_.width + 2 * radius : (cx + 1) * cell + radius;
+      const double y0 = cy == 0 ? -2 * radius : cy * cell - radius, y1 = cy == rows - 1 ? camera_.height + 2 * radius : (cy + 1) * cell + radius;
+      std::vector<int> train;
+      for (size_t i = 0; i < features.pixels.size(); ++i) {
+        const cv::Point2f& p = features.pixels[i];
+        if (p.x >= x0 && p.x < x1 && p.y >= y0 && p.y < y1) train.push_back(static_cast<int>(i));
+      }
+      if (train.empty()) continue;
+      std::vector<int> qp(q.size());
+      for (size_t k = 0; k < q.size(); ++k) qp[k] = points[q[k]];
+      auto knn = Knn(rows_of(desc, qp, true), rows_of(desc, train, false));
+      for (size_t k = 0; k < knn.size() && k < q.size(); ++k) {
+        for (cv::DMatch& m : knn[k]) {
+          m.queryIdx = q[k];
+          m.trainIdx = train[m.trainIdx];
+        }
+        s.knn[q[k]] = std::move(knn[k]);
+      }
+    }
+  }
+  return s;
+}
+
+VisualOdometry::Tracked VisualOdometry::TrackWith(const Features& features, const MapSearch& search, const Pose& predicted,
+                                                  double radius) {
+  std::vector<cv::DMatch> matches;
+  {
+    ScopedTimer t(&timer_, Stage::kSelection);
+    std::function<bool(int, int)> gate;
+    std::vector<cv::Point2f> projected;
+    if (radius > 0) {
+      projected.resize(search.candidates.size());
+      for (size_t k = 0; k < search.candidates.size(); ++k) {
+        const Eigen::Vector3d x = predicted.Apply(map_.points[search.candidates[k]].X);
+        projected[k] = x.z() > 0 ? cv::Point2f(static_cast<float>(camera_.fx * x.x() / x.z() + camera_.cx),
+                                               static_cast<float>(camera_.fy * x.y() / x.z() + camera_.cy))
+                                 : cv::Point2f(-1e9f, -1e9f);
+      }
+      const float r2 = static_cast<float>(radius * radius);
+      gate = [&](int q, int t) {
+        const float dx = features.pixels[t].x - projected[q].x, dy = features.pixels[t].y - projected[q].y;
+        return dx * dx + dy * dy <= r2;
+      };
+    }
+    matches = GatedRatioMatch(search.knn, options_.front_end.knn, features.descriptors.rows, gate, options_.front_end.ratio,
+                              options_.front_end.max_hamming, &gate_stats_);
+  }
+  return SolvePose(features, matches, search.candidates);
 }
 
 VisualOdometry::Tracked VisualOdometry::SolvePose(const Features& features, const std::vector<cv::DMatch>& matches,
@@ -423,7 +586,7 @@ void VisualOdometry::InsertKeyframe(const Features& features, const Tracked& tra
     if (std::any_of(obs.begin(), obs.end(), [&](const Observation& o) { return o.keyframe == id; })) continue;
     map_.Observe(p, id, static_cast<int>(i));
   }
-  for (int back = 1; back <= 2 && id - back >= 0; ++back) TriangulateWith(id, id - back);
+  for (int back = 1; back <= options_.triangulation_keyframes && id - back >= segment_first_keyframe_; ++back) TriangulateWith(id, id - back);
   RunLocalBundleAdjustment();
   // Later frames are compared with everything this keyframe holds, new points included (ORB-SLAM's rule).
   int tracked_now = 0;
@@ -441,31 +604,26 @@ int VisualOdometry::TriangulateWith(int new_kf, int old_kf) {
   for (size_t i = 0; i < b.point_of.size(); ++i)
     if (b.point_of[i] < 0) tb.push_back(static_cast<int>(i));
   if (qa.empty() || tb.empty()) return 0;
-  cv::Mat mask;
-  {
-    ScopedTimer t(&timer_, Stage::kEssential);
-    // x_a^T E x_b = 0 with E from the two poses: only pairs within 2 px of the epipolar line may match.
-    const Eigen::Matrix3d E = geometry::EssentialFromPoses(b.pose.Matrix(), a.pose.Matrix());
-    mask = cv::Mat::zeros(static_cast<int>(qa.size()), static_cast<int>(tb.size()), CV_8U);
-    const double thr = 2.0 / camera_.fx;
-    std::vector<Eigen::Vector3d> xb(tb.size());
-    for (size_t j = 0; j < tb.size(); ++j) xb[j] = b.features.normalized[tb[j]].homogeneous();
-    for (size_t i = 0; i < qa.size(); ++i) {
-      const Eigen::Vector3d l = E.transpose() * a.features.normalized[qa[i]].homogeneous();  // line in image b
-      const double inv = 1.0 / std::max(1e-12, std::hypot(l.x(), l.y()));
-      uchar* row = mask.ptr<uchar>(static_cast<int>(i));
-      for (size_t j = 0; j < tb.size(); ++j) row[j] = std::abs(l.dot(xb[j])) * inv < thr;
-    }
-  }
   cv::Mat query(static_cast<int>(qa.size()), a.features.descriptors.cols, a.features.descriptors.type());
   cv::Mat train(static_cast<int>(tb.size()), b.features.descriptors.cols, b.features.descriptors.type());
   for (size_t i = 0; i < qa.size(); ++i) a.features.descriptors.row(qa[i]).copyTo(query.row(static_cast<int>(i)));
   for (size_t j = 0; j < tb.size(); ++j) b.features.descriptors.row(tb[j]).copyTo(train.row(static_cast<int>(j)));
-  double knn = 0, sel = 0;
-  const std::vector<cv::DMatch> matches = RatioMatch(*front_end_.matcher, query, train, mask, options_.front_end.ratio,
-                                                     options_.front_end.max_hamming, &knn, &sel);
-  timer_.Add(Stage::kMatching, knn);
-  timer_.Add(Stage::kSelection, sel);
+  const auto knn = Knn(query, train);
+  std::vector<cv::DMatch> matches;
+  {
+    ScopedTimer t(&timer_, Stage::kSelection);
+    // x_a^T E x_b = 0 with E from the two poses: only pairs within 2 px of the epipolar line may match.
+    const Eigen::Matrix3d E = geometry::EssentialFromPoses(b.pose.Matrix(), a.pose.Matrix());
+    std::vector<Eigen::Vector3d> lines(qa.size());
+    for (size_t i = 0; i < qa.size(); ++i) {
+      const Eigen::Vector3d l = E.transpose() * a.features.normalized[qa[i]].homogeneous();  // line in image b
+      lines[i] = l / std::max(1e-12, std::hypot(l.x(), l.y()));
+    }
+    const double thr = 2.0 / camera_.fx;
+    auto gate = [&](int q, int t) { return std::abs(lines[q].dot(b.features.normalized[tb[t]].homogeneous())) < thr; };
+    matches = GatedRatioMatch(knn, options_.front_end.knn, train.rows, gate, options_.front_end.ratio, options_.front_end.max_hamming,
+                              &gate_stats_);
+  }
 
   ScopedTimer t(&timer_, Stage::kTriangulation);
   std::vector<Eigen::Vector2d> xa, xb2;
@@ -499,7 +657,7 @@ void VisualOdometry::RunLocalBundleAdjustment() {
   ScopedTimer t(&timer_, Stage::kBundleAdjustment);
   const int n = static_cast<int>(map_.keyframes.size());
   std::vector<int> window;
-  for (int k = std::max(0, n - options_.window_keyframes); k < n; ++k) window.push_back(k);
+  for (int k = std::max(segment_first_keyframe_, n - options_.window_keyframes); k < n; ++k) window.push_back(k);
   LocalBundleAdjust(&map_, window, camera_, options_.bundle_adjustment, options_.front_end.scale_factor);
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -16,6 +17,8 @@ namespace covis::sfm {
 
 struct VisualOdometryOptions {
   FrontEndOptions front_end;
+  // Builds the front end from `front_end`; empty = CreateFrontEnd. The demo injects checking wrappers here.
+  std::function<FrontEnd(const FrontEndOptions&)> front_end_factory;
   geometry::TwoViewOptions two_view;
   BundleAdjustmentOptions bundle_adjustment;
   double search_radius_px = 15;        // guided matching window around a map point's predicted projection
@@ -25,16 +28,29 @@ struct VisualOdometryOptions {
   int pnp_iterations = 200;
   int local_map_keyframes = 5;         // map points of the last N keyframes are searched in every frame
   int window_keyframes = 6;            // sliding window of the local bundle adjustment
-  int max_keyframe_gap = 3;            // at most this many frames between keyframes
+  // Keyframe rule: a frame tracking < keyframe_tracked_ratio of the last keyframe's points, or, once
+  // max_keyframe_gap frames have passed, one whose baseline to the last keyframe reaches keyframe_baseline_ratio
+  // of the median depth of its tracked points (the parallax new points will have: slow motion waits for it), or any
+  // frame keyframe_hard_gap frames after the last keyframe.
+  int max_keyframe_gap = 3;
+  double keyframe_baseline_ratio = 0.0;
+  int keyframe_hard_gap = 10;
   // New map points between keyframes: linear DLT by default, because the bundle adjustment that follows
   // minimises the same reprojection error the optimal correction would (and costs less than cv::correctMatches).
   geometry::TriangulationMethod mapping_triangulation = geometry::TriangulationMethod::kLinear;
   // New keyframe when a frame tracks fewer than this fraction of the last keyframe's map points: half of the view
   // renewed means the newest structure must be triangulated before tracking starves.
   double keyframe_tracked_ratio = 0.5;
-  double min_parallax_deg = 1.0;       // new points need this much angle between their two rays
+  int triangulation_keyframes = 2;     // a new keyframe is matched against this many previous ones for new points
+  double min_parallax_deg = 0.5;       // new points need this much angle between their two rays
   int max_init_frames = 40;            // give up initialising after this many frames
-  int max_lost_frames = 5;             // consecutive lost frames before the run stops
+  // Consecutive lost frames (each one tried against the local map, then against the points of the last
+  // relocalisation_keyframes keyframes without a motion prior) before the map is given up: then a new map segment
+  // is initialised from two views (reinitialise) or the run stops.
+  int max_lost_frames = 5;
+  bool reinitialise = true;
+  int relocalisation_keyframes = 20;
+  int search_cell_px = 128;            // cell size of the tiled map-point search
   void Check() const;
 };
 
@@ -51,6 +67,7 @@ struct FrameResult {
   int reference_keyframe = -1;
   Pose relative;          // pose relative to the reference keyframe at tracking time
   int matches = 0, inliers = 0;
+  int segment = 0;        // map segment: 0, then +1 per re-initialisation after a loss
 };
 
 class VisualOdometry {
@@ -62,7 +79,11 @@ class VisualOdometry {
   // Re-anchors every frame pose to the final (bundle-adjusted) pose of its reference keyframe.
   void Finish();
 
-  bool failed() const { return failed_; }  // lost for more than max_lost_frames in a row: the run stopped
+  // Lost for more than max_lost_frames in a row and re-initialisation disabled or impossible: the run stopped.
+  bool failed() const { return failed_; }
+  int segments() const { return segment_ + 1; }
+  // How the gated selections over unrestricted k-NN went (undecidable = dropped because k was too small to decide).
+  const GateStats& gate_stats() const { return gate_stats_; }
   const Map& map() const { return map_; }
   const std::vector<FrameResult>& frames() const { return frames_; }
   const StageTimer& timer() const { return timer_; }
@@ -70,6 +91,8 @@ class VisualOdometry {
   const FrontEnd& front_end() const { return front_end_; }
   // Matches of the last processed frame to map points (keypoint index -> map point), for visualisation.
   const Features& last_features() const { return last_features_; }
+  // Per keypoint of the last processed frame: the map point it was matched to (PnP inlier), or -1.
+  const std::vector<int>& last_point_of() const { return last_frame_point_of_; }
 
  private:
   struct Tracked {
@@ -78,14 +101,29 @@ class VisualOdometry {
     std::vector<int> point_of;  // per keypoint of the frame
     int matches = 0, inliers = 0;
   };
+  // k-NN of map points against a frame's keypoints. With a predicted pose the image is cut into cells and each
+  // cell's projected points are searched only against the keypoints within `radius` of the cell (one matcher call
+  // per cell, results in frame indices), so the radius gate afterwards is decided from the k neighbours almost
+  // always; without one, a single unrestricted search.
+  struct MapSearch {
+    std::vector<int> candidates;  // map point per query row
+    std::vector<std::vector<cv::DMatch>> knn;
+  };
   Features Detect(const cv::Mat& gray);
+  std::vector<std::vector<cv::DMatch>> Knn(const cv::Mat& query, const cv::Mat& train);
   bool TryInitialise(const Features& features, int frame);
-  Tracked TrackLocalMap(const Features& features, const Pose& predicted, double radius, bool use_mask);
+  MapSearch SearchMap(const Features& features, const std::vector<int>& points, const Pose* predicted, double radius);
+  // radius <= 0: no gate (no motion prior).
+  Tracked TrackWith(const Features& features, const MapSearch& search, const Pose& predicted, double radius);
+  void StartNewSegment(int frame);
+  // Baseline between two poses over the median depth of the given map points seen from `pose`.
+  double BaselineRatio(const Pose& pose, const Pose& keyframe, const std::vector<int>& point_of) const;
   Tracked SolvePose(const Features& features, const std::vector<cv::DMatch>& matches, const std::vector<int>& candidates);
   void InsertKeyframe(const Features& features, const Tracked& tracked, int frame);
   int TriangulateWith(int new_kf, int old_kf);
   void RunLocalBundleAdjustment();
   std::vector<int> LocalPoints() const;
+  std::vector<int> RelocalisationPoints() const;
 
   Camera camera_;
   VisualOdometryOptions options_;
@@ -96,17 +134,27 @@ class VisualOdometry {
   std::vector<std::string> events_;
   bool initialised_ = false, failed_ = false;
   int lost_run_ = 0;
+  int segment_ = 0;
+  int segment_first_keyframe_ = 0;     // keyframes of older segments are neither searched nor adjusted
+  // Carried over a re-initialisation: the pose and per-frame motion before the loss, and how many frames ago.
+  bool has_anchor_ = false;
+  Pose anchor_pose_, anchor_velocity_;
+  int anchor_frame_index_ = 0;
+  GateStats gate_stats_;
   // Initialisation candidates: the reference frame and the frames after it.
   struct Pending {
     int frame;
     Features features;
   };
   std::vector<Pending> pending_;
+  // Frames of this segment dropped from pending_ (degenerate pairs): posed against the map after initialisation.
+  std::vector<Pending> skipped_;
   Pose last_pose_, velocity_;
   bool has_velocity_ = false;
   std::vector<int> last_point_of_;
   int last_keyframe_tracked_ = 0;
   Features last_features_;
+  std::vector<int> last_frame_point_of_;
 };
 
 }  // namespace covis::sfm

@@ -1,5 +1,7 @@
 // The accuracy target on real data: kitti07-mini (160 frames, 90.6 m), Sim(3)-aligned ATE <= 0.20 m and
 // no tracking loss, with the default options (nothing tuned per sequence).
+#include <cstdlib>
+
 #include <gtest/gtest.h>
 
 #include "sw/core/data_dir.h"
@@ -13,8 +15,15 @@ TEST(KittiAccuracy, Kitti07MiniWithinTwentyCentimetres) {
   if (!dir) GTEST_SKIP() << "kitti07-mini not found under " << DataDir();
   RunOptions o;
   o.data = dir->string();
+  if (const char* out = std::getenv("COVIS_SFM_OUT")) {  // keep the run's outputs for inspection
+    o.out = out;
+    o.force = true;
+  }
   const RunReport r = RunSfm(o);
   std::printf("%s", FormatReport(r).c_str());
+  if (std::getenv("COVIS_SFM_EVENTS")) {
+    for (const std::string& e : r.events) std::printf("  event: %s\n", e.c_str());
+  }
   EXPECT_FALSE(r.failed);
   EXPECT_EQ(r.lost, 0);
   ASSERT_TRUE(r.ate.has_value());

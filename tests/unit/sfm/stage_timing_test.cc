@@ -36,9 +36,10 @@ TEST(StageTiming, MeansPerFrameAndPlaceholderMarksAcceleratedStagesNotAvailable)
   std::stringstream text;
   text << csv.rdbuf();
   EXPECT_NE(text.str().find("software,detection,host-cpu,20.000"), std::string::npos) << text.str();
-  EXPECT_NE(text.str().find("accelerated,matching,n/a,n/a,no accelerator"), std::string::npos) << text.str();
+  EXPECT_NE(text.str().find("accelerated,matching,n/a,n/a,,no accelerator"), std::string::npos) << text.str();
   EXPECT_FALSE(cv::imread((dir / "covis_stages.png").string()).empty());
-  EXPECT_NE(FormatStagesTable({sw, acc}).find("n/a (no accelerator)"), std::string::npos);
+  EXPECT_NE(FormatStagesTable({sw, acc}).find("accelerated matching: no accelerator"), std::string::npos)
+      << FormatStagesTable({sw, acc});
 }
 
 }  // namespace

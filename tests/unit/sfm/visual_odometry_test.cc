@@ -90,7 +90,11 @@ TEST(VisualOdometry, OptionsAreChecked) {
   o.front_end.ratio = 1.5;
   EXPECT_THROW(o.Check(), InputError);
   EXPECT_THROW(ParseBackend("twin"), InputError);
-  EXPECT_EQ(ParseBackend("none"), FrontEndBackend::kCpu);
+  EXPECT_EQ(ParseBackend("none"), FrontEndBackend::kOff);
+  EXPECT_EQ(ParseBackend("sim"), FrontEndBackend::kSim);
+  o = VisualOdometryOptions{};
+  o.front_end.knn = 1;  // the ratio test needs a second neighbour
+  EXPECT_THROW(o.Check(), InputError);
 }
 
 }  // namespace

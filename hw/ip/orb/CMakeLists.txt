@@ -5,3 +5,28 @@ covis_regtool(orb_level ${CMAKE_CURRENT_SOURCE_DIR}/data/orb_level.regs.json)
 
 # orb_patch_accel (engineer D): register block, RTL sources (top last), and the rotated-test ROM generator.
 covis_regtool(orb_patch ${CMAKE_CURRENT_SOURCE_DIR}/data/orb_patch.regs.json)
+# rtl/orb_brief_rom.sv and rtl/orb_brief_extent.sv are generated from the golden table by util/orb_brief_rom_gen
+# (committed so that lint, synthesis and the twins need no build step; ctest orb_brief_rom_check fails when stale).
+set(COVIS_ORB_PATCH_RTL_SOURCES
+  ${COVIS_ORB_PATCH_REG_TOP_SV}
+  ${PROJECT_SOURCE_DIR}/hw/ip/fast/rtl/fast_fifo.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rtl/orb_brief_rom.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rtl/orb_brief_extent.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rtl/orb_patch_buf.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rtl/orb_moments.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rtl/orb_harris.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rtl/orb_brief.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rtl/orb_patch_writer.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rtl/orb_patch_fetch.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rtl/orb_patch_core.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rtl/orb_patch_accel.sv
+  CACHE INTERNAL "orb_patch IP sources, top last")
+set(COVIS_ORB_PATCH_LINT_WAIVERS ${CMAKE_CURRENT_SOURCE_DIR}/lint/orb_patch_accel.vlt
+    CACHE INTERNAL "orb_patch Verilator waivers")
+
+add_executable(orb_brief_rom_gen util/orb_brief_rom_gen.cc)
+target_link_libraries(orb_brief_rom_gen PRIVATE covis_orb)
+covis_target_defaults(orb_brief_rom_gen)
+add_custom_target(orb_brief_rom_update
+  COMMAND orb_brief_rom_gen ${CMAKE_CURRENT_SOURCE_DIR}/rtl
+  COMMENT "regenerating hw/ip/orb/rtl/orb_brief_{rom,extent}.sv from covis::SteeredBriefTable()")

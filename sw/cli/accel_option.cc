@@ -30,7 +30,7 @@ std::string AccelValue(const Args& args) {
 }  // namespace
 
 std::set<std::string> WithAccelOptions(std::set<std::string> options) {
-  options.insert({"--accel", "--backend", "--accel-timeout-ms", "--reset-gpio", "--uio-root"});
+  options.insert({"--accel", "--backend", "--accel-timeout-ms", "--reset-gpio", "--uio-root", "--uio-map"});
   return options;
 }
 
@@ -53,6 +53,7 @@ drivers::AccelOptions AccelOptionsFrom(const Args& args) {
     o.board.sysfs_root = root + "/sys";
     o.board.dev_root = root + "/dev";
   }
+  o.board.use_devmem = args.GetChoice("--uio-map", {"uio", "devmem"}, "uio") == "devmem";
   if (args.Has("--reset-gpio")) {
     const std::string spec = args.Get("--reset-gpio", "");
     const size_t colon = spec.rfind(':');
@@ -109,7 +110,9 @@ const char* AccelUsage() {
          "  --backend B                 alias of --accel: auto|board|sim, or off|sw|bf|flann = --accel off\n"
          "  --accel-timeout-ms N        per accelerator call (board: wall time; sim: fabric time), default 200\n"
          "  --reset-gpio CHIP:LINE      GPIO line wired to the PL reset, pulsed after an accelerator fault\n"
-         "  --uio-root DIR              look for DIR/sys/class/uio and DIR/dev instead of / (tests, chroots)\n";
+         "  --uio-root DIR              look for DIR/sys/class/uio and DIR/dev instead of / (tests, chroots)\n"
+         "  --uio-map uio|devmem        registers through the UIO mapping (default) or /dev/mem at the sysfs address\n"
+         "                              (fallback for kernels without UIO mmap; needs root)\n";
 }
 
 const char* SearchUsage() {

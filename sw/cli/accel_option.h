@@ -9,6 +9,7 @@
 //   --accel-timeout-ms N         per accelerator call (board: wall time; sim: simulated fabric time); default 200
 //   --reset-gpio CHIP:LINE       a GPIO line wired to the PL reset, pulsed after a device fault (board)
 //   --uio-root DIR               where sysfs and /dev are (DIR/sys, DIR/dev); default / (for tests and chroots)
+//   --uio-map uio|devmem         board registers through the UIO mapping (default) or /dev/mem (UioOptions::use_devmem)
 //
 // Usage in a subcommand:
 //   covis::cli::Args args(argv, covis::cli::WithAccelOptions({"--image"}), {});
@@ -27,8 +28,8 @@
 
 namespace covis::cli {
 
-// `options` plus the accelerator options (--accel, --backend, --accel-timeout-ms, --reset-gpio, --uio-root; all
-// take a value).
+// `options` plus the accelerator options (--accel, --backend, --accel-timeout-ms, --reset-gpio, --uio-root,
+// --uio-map; all take a value).
 std::set<std::string> WithAccelOptions(std::set<std::string> options);
 // `options` plus --search (only for subcommands with two software searches).
 std::set<std::string> WithSearchOption(std::set<std::string> options);

@@ -6,11 +6,7 @@ add_library(covis_fast STATIC
 target_link_libraries(covis_fast PUBLIC covis_core)
 covis_target_defaults(covis_fast)
 
-# `covis fast`. The rtl backend needs the FAST Verilator twin (sim/fast, added after sw/); without it the backend
-# reports that it is not built.
+# `covis fast`: through the accelerated FAST API of the driver layer (drivers/fast), so --accel picks the board,
+# the PL twin or software.
 target_sources(covis PRIVATE fast_command.cc)
-target_link_libraries(covis PRIVATE covis_fast covis_hls_fast)
-if(EXISTS ${PROJECT_SOURCE_DIR}/sim/fast/CMakeLists.txt)
-  target_link_libraries(covis PRIVATE covis_sim_fast)
-  target_compile_definitions(covis PRIVATE COVIS_HAVE_FAST_TWIN=1)
-endif()
+target_link_libraries(covis PRIVATE covis_fast covis_fast_driver covis_cli_accel)

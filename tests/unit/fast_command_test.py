@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """End-to-end checks of `covis fast` (sw/fast/fast_command.cc): exit codes, error messages, CSV and overlay output,
---force, and sw == hls (== rtl when the twin is built) on the same image.
+--force, the shared --accel option (and its --backend alias), and software == the FAST accelerator in the PL twin
+(through the driver layer) on the same image, with the fallback of a too-wide image.
 
 usage: fast_command_test.py COVIS_BINARY [DATA_DIR]
 Images are generated here (PNG written with zlib) plus graf1 from DATA_DIR when it exists. Exit 0 = all pass.
@@ -77,7 +78,7 @@ def main():
         open(empty, "wb").close()
 
         rc, out = run(covis, "--help")
-        expect("help", rc == 0 and "usage: covis fast" in out and "--backend" in out, out)
+        expect("help", rc == 0 and "usage: covis fast" in out and "--accel auto|board|sim|off" in out, out)
         expect_error(covis, "missing --image", [], "missing required option --image")
         expect_error(covis, "missing file", ["--image", os.path.join(tmp, "nope.png")], "not found")
         expect_error(covis, "not an image", ["--image", text], "image")
@@ -87,28 +88,35 @@ def main():
         expect_error(covis, "threshold not a number", ["--image", noise, "--threshold", "x"], "integer")
         expect_error(covis, "bad backend", ["--image", noise, "--backend", "gpu"], "gpu")
         expect_error(covis, "unknown option", ["--image", noise, "--bogus"], "unknown option --bogus")
-        expect_error(covis, "too wide for hls", ["--image", wide, "--backend", "hls"], "maximum")
-        expect_error(covis, "too wide for rtl", ["--image", wide, "--backend", "rtl"], "maximum")
-        rc, out = run(covis, "--image", wide, "--backend", "sw")
-        expect("too wide is fine for sw", rc == 0, out)
+        expect_error(covis, "kernel-level backend moved to cosim", ["--image", noise, "--backend", "hls"], "covis cosim")
+        expect_error(covis, "--accel and --backend disagree", ["--image", noise, "--accel", "sim", "--backend", "sw"],
+                     "disagree")
+        rc, out = run(covis, "--image", wide, "--accel", "off")
+        expect("too wide is fine in software", rc == 0 and "ran on software" in out, out)
+        rc, out = run(covis, "--image", wide, "--accel", "sim")
+        expect("too wide for the twin falls back with a warning",
+               rc == 0 and "exceeds the IP's limits" in out and "ran on software" in out, out)
+        rc, out = run(covis, "--image", noise)
+        expect("auto without a board runs in software and says so", rc == 0 and "FAST ran in software" in out, out)
 
         csv = {}
-        for backend in ("sw", "hls", "rtl"):
-            path = os.path.join(tmp, "noise_%s.csv" % backend)
-            rc, out = run(covis, "--image", noise, "--threshold", "30", "--backend", backend, "--csv", path)
-            if backend == "rtl" and rc == 2 and "not built" in out:
-                print("SKIP rtl backend: " + out.strip())
-                continue
-            expect("noise " + backend + " runs", rc == 0 and os.path.exists(path), out)
+        for name, args in (("off", ["--accel", "off"]), ("sw alias", ["--backend", "sw"]), ("sim", ["--accel", "sim"]),
+                           ("sim alias", ["--backend=sim"])):
+            path = os.path.join(tmp, "noise_%s.csv" % name.replace(" ", "_"))
+            rc, out = run(covis, "--image", noise, "--threshold", "30", *args, "--csv", path)
+            expect("noise " + name + " runs", rc == 0 and os.path.exists(path), out)
             if rc == 0:
                 lines = read_csv(path)
-                csv[backend] = lines
-                expect("noise %s csv header" % backend, lines[0] == "x,y,score", lines[0])
-                expect("noise %s count in summary" % backend, (" %d corners" % (len(lines) - 1)) in out, out)
-        expect("noise has corners", len(csv.get("sw", [])) > 10, str(len(csv.get("sw", []))))
-        for backend in ("hls", "rtl"):
-            if backend in csv:
-                expect("noise sw == " + backend, csv[backend] == csv["sw"])
+                csv[name] = lines
+                expect("noise %s csv header" % name, lines[0] == "x,y,score", lines[0])
+                expect("noise %s count in summary" % name, (" %d corners" % (len(lines) - 1)) in out, out)
+                if name.startswith("sim"):
+                    expect("noise %s ran on the twin with cycles" % name,
+                           "ran on sim" in out and "simulated fabric cycles" in out, out)
+        expect("noise has corners", len(csv.get("off", [])) > 10, str(len(csv.get("off", []))))
+        for name in ("sw alias", "sim", "sim alias"):
+            if name in csv:
+                expect("noise off == " + name, csv[name] == csv["off"])
 
         overlay = os.path.join(tmp, "overlay.png")
         rc, out = run(covis, "--image", noise, "--out", overlay)
@@ -120,7 +128,7 @@ def main():
         expect_error(covis, "no overwrite without --force", ["--image", noise, "--out", overlay], "--force")
         rc, out = run(covis, "--image", noise, "--out", overlay, "--force")
         expect("overwrite with --force", rc == 0, out)
-        expect_error(covis, "existing csv refused", ["--image", noise, "--csv", os.path.join(tmp, "noise_sw.csv")],
+        expect_error(covis, "existing csv refused", ["--image", noise, "--csv", os.path.join(tmp, "noise_off.csv")],
                      "exists")
         expect_error(covis, "bad overlay extension", ["--image", noise, "--out", os.path.join(tmp, "x.txt")],
                      "extension")
@@ -129,10 +137,11 @@ def main():
 
         graf = os.path.join(data_dir, "oxford-graf", "graf1.png") if data_dir else ""
         if graf and os.path.exists(graf):
-            a, b = os.path.join(tmp, "g_sw.csv"), os.path.join(tmp, "g_hls.csv")
-            rc1, out1 = run(covis, "--image", graf, "--csv", a)
-            rc2, out2 = run(covis, "--image", graf, "--backend", "hls", "--csv", b)
-            expect("graf1 sw == hls", rc1 == 0 and rc2 == 0 and read_csv(a) == read_csv(b), out1 + out2)
+            a, b = os.path.join(tmp, "g_sw.csv"), os.path.join(tmp, "g_sim.csv")
+            rc1, out1 = run(covis, "--image", graf, "--accel", "off", "--csv", a)
+            rc2, out2 = run(covis, "--image", graf, "--accel", "sim", "--csv", b)
+            expect("graf1 software == twin", rc1 == 0 and rc2 == 0 and "ran on sim" in out2 and
+                   read_csv(a) == read_csv(b), out1 + out2)
         else:
             print("SKIP graf1: real data not found under " + (data_dir or "(no data dir given)"))
 

@@ -2,6 +2,7 @@
 // interface and the AxiDma driver, on the loopback top (MM2S stream fed back into S2MM).
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <random>
 
 #include "drivers/device/axi_dma.h"
@@ -63,6 +64,44 @@ TEST(PlTwin, LoopbackCopiesThroughDdrStreamAndBack) {
   std::printf("twin speed: %.2f M simulated cycles/s (host CPU time), %llu cycles, %.3f ms fabric time at %.0f MHz\n",
               c.CyclesPerSecond() / 1e6, static_cast<unsigned long long>(c.cycles), c.FabricSeconds() * 1e3,
               c.clock_hz / 1e6);
+}
+
+TEST(PlTwin, ThousandOpenCloseCyclesLeakNothing) {
+  // Platform, devices and buffers created and destroyed 1000 times, some buffers outliving their platform, every
+  // tenth round with a transfer; afterwards no file descriptor is left open (LeakSanitizer checks the heap in the
+  // sanitizer build) and a platform's whole DMA region can be handed out again in one piece.
+  SimOptions o = Loopback();
+  o.twin.ddr.size_bytes = 64 << 10;
+  size_t fds = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator("/proc/self/fd")) ++fds;
+  std::unique_ptr<DmaBuffer> survivor;
+  for (int i = 0; i < 1000; ++i) {
+    Loop loop(o);
+    auto src = loop.platform.Allocate(512, 64);
+    auto dst = loop.platform.Allocate(512, 64);
+    if (i % 10 == 0) {
+      src->data()[0] = static_cast<uint8_t>(i);
+      src->SyncForDevice();
+      loop.dma.StartS2mm(*dst, 512);
+      loop.dma.StartMm2s(*src, 512);
+      ASSERT_EQ(loop.dma.WaitS2mm(1ms), 512u);
+      dst->SyncForCpu();
+      ASSERT_EQ(dst->data()[0], static_cast<uint8_t>(i));
+    }
+    survivor = std::move(src);  // destroyed in the next round, after its platform
+    auto whole_after = [&] {
+      dst.reset();
+      survivor.reset();
+      return loop.platform.Allocate(o.twin.ddr.size_bytes, 64);
+    };
+    if (i % 100 == 99) {
+      ASSERT_EQ(whole_after()->bus_address(), loop.platform.dma_region().bus_base);
+    }
+  }
+  survivor.reset();
+  size_t after = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator("/proc/self/fd")) ++after;
+  EXPECT_EQ(after, fds);
 }
 
 TEST(PlTwin, BuffersNeedExplicitSync) {

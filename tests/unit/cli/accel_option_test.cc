@@ -74,6 +74,9 @@ TEST(AccelOptionTest, TimeoutRootAndResetLine) {
   EXPECT_EQ(o.board.sysfs_root, "/tmp/fake/sys");
   EXPECT_EQ(o.board.dev_root, "/tmp/fake/dev");
   EXPECT_TRUE(static_cast<bool>(o.reset_line));
+  EXPECT_FALSE(o.board.use_devmem);
+  EXPECT_TRUE(AccelOptionsFrom(Parse({"--uio-map", "devmem"})).board.use_devmem);
+  EXPECT_THROW(AccelOptionsFrom(Parse({"--uio-map", "mmap"})), InputError);
   EXPECT_THROW(AccelOptionsFrom(Parse({"--accel-timeout-ms", "0"})), InputError);
   EXPECT_THROW(AccelOptionsFrom(Parse({"--accel-timeout-ms", "ten"})), InputError);
   EXPECT_THROW(AccelOptionsFrom(Parse({"--reset-gpio", "54"})), InputError);
@@ -98,7 +101,7 @@ TEST(AccelOptionTest, SearchIsOnlyAcceptedWhereAsked) {
 TEST(AccelOptionTest, UsageNamesEveryOption) {
   const std::string usage = std::string(AccelUsage()) + SearchUsage();
   for (const char* name : {"--accel auto|board|sim|off", "--backend", "--accel-timeout-ms", "--reset-gpio",
-                           "--uio-root", "--search bf|flann"}) {
+                           "--uio-root", "--uio-map uio|devmem", "--search bf|flann"}) {
     EXPECT_NE(usage.find(name), std::string::npos) << name;
   }
 }

@@ -72,6 +72,10 @@ class FakeBoard {
     SizedFile(root_ / "dev" / "udmabuf0", size);
   }
 
+  // <root>/dev/mem as a sparse regular file covering physical addresses [0, end): what the /dev/mem fallback maps.
+  void AddDevMem(uint64_t end) { SizedFile(root_ / "dev" / "mem", end); }
+  fs::path devmem() const { return root_ / "dev" / "mem"; }
+
   UioOptions options() const {
     UioOptions o;
     o.sysfs_root = (root_ / "sys").string();

@@ -207,6 +207,78 @@ TEST(UioPlatform, ThousandOpenCloseCyclesLeakNothing) {
   EXPECT_EQ(OpenFds(), fds);
 }
 
+TEST(UioPlatform, DevMemFallbackMapsThePhysicalAddress) {
+  // use_devmem: the registers come from <dev_root>/mem at the address sysfs reports (map0/addr), not from the UIO
+  // node's mapping; the UIO node still carries the interrupt.
+  FakeBoard board;
+  board.AddUio(0, "fast_accel", 0x4000'0000, 0x1'0000);
+  board.AddDevMem(0x4001'0000);
+  UioOptions o = board.options();
+  o.use_devmem = true;
+  UioPlatform platform(o);
+  auto dev = platform.Open("fast_accel");
+  dev->Write32(0x10, 0x1234'5678);
+  const int fd = ::open(board.devmem().c_str(), O_RDWR);
+  ASSERT_GE(fd, 0);
+  uint32_t v = 0;
+  ASSERT_EQ(::pread(fd, &v, 4, 0x4000'0010), 4);
+  EXPECT_EQ(v, 0x1234'5678u);
+  v = 0x4D41'5443;
+  ASSERT_EQ(::pwrite(fd, &v, 4, 0x4000'0058), 4);
+  ::close(fd);
+  EXPECT_EQ(dev->Read32(0x58), 0x4D41'5443u);
+  // The UIO node's own mapping was not written.
+  const int uio = ::open(board.dev(0).c_str(), O_RDONLY);
+  ASSERT_GE(uio, 0);
+  ASSERT_EQ(::pread(uio, &v, 4, 0x10), 4);
+  ::close(uio);
+  EXPECT_EQ(v, 0u);
+  EXPECT_FALSE(dev->WaitInterrupt(0us));
+}
+
+TEST(UioPlatform, DevMemFallbackWithoutDevMemNamesTheFile) {
+  FakeBoard board;
+  board.AddUio(0, "fast_accel", 0x4000'0000, 0x1'0000);
+  UioOptions o = board.options();
+  o.use_devmem = true;
+  UioPlatform platform(o);
+  const std::string error = ErrorOf([&] { platform.Open("fast_accel"); });
+  EXPECT_NE(error.find(board.devmem().string()), std::string::npos) << error;
+  EXPECT_NE(error.find("needs root"), std::string::npos) << error;
+}
+
+TEST(UioPlatform, ThousandDevMemOpenCloseCyclesLeakNothing) {
+  FakeBoard board;
+  board.AddUio(0, "fast_accel", 0x4000'0000, 0x1'0000);
+  board.AddDevMem(0x4001'0000);
+  UioOptions o = board.options();
+  o.use_devmem = true;
+  const size_t fds = OpenFds();
+  for (int i = 0; i < 1000; ++i) {
+    UioPlatform platform(o);
+    auto accel = platform.Open("fast_accel");
+    accel->Write32(0, static_cast<uint32_t>(i));
+  }
+  EXPECT_EQ(OpenFds(), fds);
+}
+
+TEST(UioPlatform, ThousandBufferCyclesReturnTheWholeRegion) {
+  // Every buffer goes back to the u-dma-buf region when it is destroyed: after 1000 rounds of allocations the
+  // whole region can be handed out again in one piece.
+  FakeBoard board;
+  board.AddUdmabuf(0x1F00'0000, 1 << 20);
+  UioPlatform platform(board.options());
+  for (int i = 0; i < 1000; ++i) {
+    auto a = platform.Allocate(4096 + static_cast<size_t>(i), 64);
+    auto b = platform.Allocate(256 * 1024, 4096);
+    a->SyncForDevice();
+    b->SyncForCpu();
+  }
+  auto whole = platform.Allocate(1 << 20, 64);
+  EXPECT_EQ(whole->bus_address(), 0x1F00'0000u);
+  EXPECT_THROW(platform.Allocate(64, 64), DeviceError);
+}
+
 TEST(UioPlatform, OptionsAreChecked) {
   UioOptions o;
   o.udmabuf = "../etc";

@@ -19,7 +19,7 @@ target_include_directories(covis_sim_match PRIVATE
   ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/covis_sim_match_rtl.dir/Vmatch_accel.dir)
 covis_target_defaults(covis_sim_match)
 
-# `covis cosim match` and the matcher's "sim" backend live in the executable (the registration must not be
-# dropped by the linker, see sw/match/engine_registry.h).
-target_sources(covis PRIVATE match_sim_registration.cc match_cosim.cc)
+# `covis cosim match` lives in the executable. The matcher's "sim" backend is the driver on the PL twin, registered
+# by drivers/match/match_engine_registration.cc.
+target_sources(covis PRIVATE match_cosim.cc)
 target_link_libraries(covis PRIVATE covis_sim_match covis_hls_match covis_match covis_recognize)

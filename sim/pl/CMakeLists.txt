@@ -1,6 +1,6 @@
 # The PL twin: Verilated PL tops (hw/top/rtl) + the PS side in C++ (GP0 master, DDR model on HP0, IRQ_F2P).
 set(_pl_rtl ${PROJECT_SOURCE_DIR}/hw/top/rtl)
-set(_pl_vargs -Wall -O3 --x-assign fast --x-initial fast)
+set(_pl_vargs -Wall -O3 --x-assign fast --x-initial fast -I${_pl_rtl})
 
 # Our C++ (full warnings).
 add_library(covis_sim_pl STATIC ddr_model.cc pl_twin.cc)
@@ -28,4 +28,22 @@ if(COVIS_FAST_RTL_SOURCES AND EXISTS ${PROJECT_SOURCE_DIR}/hw/ip/fast/rtl/fast_a
             ${_pl_rtl}/pl_fast_top.sv
     TOP_MODULE pl_fast_top PREFIX Vpl_fast_top
     VERILATOR_ARGS ${_pl_vargs})
+endif()
+
+# The matcher top needs the matcher IP (hw/ip/match); its build parameters are those of the matcher's own twin
+# (COVIS_MATCH_TWIN_LANES / _TRAIN_WORDS, sim/match), so both twins model the same IP.
+if(COVIS_MATCH_RTL_SOURCES AND EXISTS ${_pl_rtl}/pl_match_top.sv)
+  if(NOT DEFINED COVIS_MATCH_TWIN_LANES)
+    set(COVIS_MATCH_TWIN_LANES 32)
+  endif()
+  if(NOT DEFINED COVIS_MATCH_TWIN_TRAIN_WORDS)
+    set(COVIS_MATCH_TWIN_TRAIN_WORDS 4096)
+  endif()
+  target_sources(covis_sim_pl_models PRIVATE pl_match_twin.cc)
+  target_compile_definitions(covis_sim_pl_models PUBLIC COVIS_TWIN_HAS_MATCH)
+  verilate(covis_sim_pl_models
+    SOURCES ${COVIS_MATCH_LINT_WAIVERS} ${COVIS_MATCH_RTL_SOURCES} ${_pl_rtl}/axil_xbar.sv ${_pl_rtl}/axis_dma.sv
+            ${_pl_rtl}/pl_match_top.sv
+    TOP_MODULE pl_match_top PREFIX Vpl_match_top
+    VERILATOR_ARGS ${_pl_vargs} -GLANES=${COVIS_MATCH_TWIN_LANES} -GTRAIN_WORDS=${COVIS_MATCH_TWIN_TRAIN_WORDS})
 endif()

@@ -12,5 +12,8 @@ std::unique_ptr<PlTwin> CreateLoopbackTwin(const PlTwinOptions& options);
 #ifdef COVIS_TWIN_HAS_FAST
 std::unique_ptr<PlTwin> CreateFastTwin(const PlTwinOptions& options);
 #endif
+#ifdef COVIS_TWIN_HAS_MATCH
+std::unique_ptr<PlTwin> CreateMatchTwin(const PlTwinOptions& options);
+#endif
 
 }  // namespace covis::sim

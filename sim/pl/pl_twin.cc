@@ -34,17 +34,24 @@ const char* AxiRespName(AxiResp resp) {
 }
 
 std::vector<std::string> AvailableTwinTops() {
+  std::vector<std::string> tops;
 #ifdef COVIS_TWIN_HAS_FAST
-  return {"fast", "loopback"};
-#else
-  return {"loopback"};
+  tops.push_back("fast");
 #endif
+#ifdef COVIS_TWIN_HAS_MATCH
+  tops.push_back("match");
+#endif
+  tops.push_back("loopback");
+  return tops;
 }
 
 std::unique_ptr<PlTwin> CreatePlTwin(const PlTwinOptions& options) {
   options.Check();
 #ifdef COVIS_TWIN_HAS_FAST
   if (options.top == "fast") return CreateFastTwin(options);
+#endif
+#ifdef COVIS_TWIN_HAS_MATCH
+  if (options.top == "match") return CreateMatchTwin(options);
 #endif
   return CreateLoopbackTwin(options);
 }

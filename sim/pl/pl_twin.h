@@ -21,7 +21,7 @@ struct TwinSlot {
 };
 
 struct PlTwinOptions {
-  std::string top = "fast";      // which PL top: "fast" (FAST accelerator + DMA) or "loopback" (DMA only)
+  std::string top = "fast";      // which PL top: "fast" (FAST + DMA + framer), "match" (matcher + DMA), "loopback"
   double clock_hz = 150e6;       // FCLK_CLK0; only converts cycles to fabric time
   int dma_length_bits = 23;      // width of the DMA length registers (PG021 c_sg_length_width, 8..26)
   DdrOptions ddr;
@@ -61,7 +61,7 @@ class PlTwin {
   double wall_seconds_ = 0.0;
 };
 
-// The tops compiled into this build ("loopback" always; "fast" when the FAST RTL is present).
+// The tops compiled into this build ("loopback" always; "fast" / "match" when that IP's RTL is present).
 std::vector<std::string> AvailableTwinTops();
 // InputError for an unknown top.
 std::unique_ptr<PlTwin> CreatePlTwin(const PlTwinOptions& options);

@@ -6,7 +6,8 @@ if(TARGET covis_sim_match)
     LABELS cosim
     TIMEOUT 900)
   covis_add_gtest(matcher_sim_backend_test
-    SOURCES match/matcher_sim_backend_test.cc ../../sim/match/match_sim_registration.cc ../unit/match/real_descriptors.cc
-    LIBS covis_sim_match covis_match
+    SOURCES match/matcher_sim_backend_test.cc ../../drivers/match/match_engine_registration.cc
+            ../unit/match/real_descriptors.cc
+    LIBS covis_match_driver covis_match
     LABELS cosim)
 endif()

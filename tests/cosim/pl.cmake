@@ -4,3 +4,7 @@ covis_add_gtest(pl_twin_test SOURCES pl/pl_twin_test.cc LIBS covis_device LABELS
 if(TARGET covis_fast_regs AND EXISTS ${PROJECT_SOURCE_DIR}/hw/top/rtl/pl_fast_top.sv)
   covis_add_gtest(fast_driver_test SOURCES pl/fast_driver_test.cc LIBS covis_fast_driver LABELS cosim TIMEOUT 600)
 endif()
+if(TARGET covis_match_driver AND EXISTS ${PROJECT_SOURCE_DIR}/hw/top/rtl/pl_match_top.sv)
+  covis_add_gtest(match_driver_test SOURCES pl/match_driver_test.cc ../unit/match/real_descriptors.cc
+                  LIBS covis_match_driver LABELS cosim TIMEOUT 600)
+endif()

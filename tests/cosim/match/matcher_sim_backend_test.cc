@@ -1,5 +1,5 @@
-// covis::Matcher with backend "sim": the Verilator twin behind cv::DescriptorMatcher, registered by
-// sim/match/match_sim_registration.cc (compiled into this test as into the covis executable).
+// covis::Matcher with backend "sim": the matcher driver on the PL twin behind cv::DescriptorMatcher, registered by
+// drivers/match/match_engine_registration.cc (compiled into this test as into the covis executable).
 #include <gtest/gtest.h>
 #include <opencv2/features2d.hpp>
 

@@ -5,8 +5,8 @@
 // Patch row r (0..8) is buffer words {slot, 6r} and {slot, 6r + 1}, read in one cycle from the two buffer copies;
 // pixel column c (0..8) is byte off + c of those 16 bytes. One gradient position per clock: for each centre row
 // (1..7) three row registers are loaded into column shift registers that slide one pixel per clock across the 7
-// centre columns, while the next row is read. 49 positions + row loads + a 3-cycle shared 27x27 multiplier for the
-// final combination: about 60 cycles per keypoint, against 18 memory beats; one position per clock keeps the
+// centre columns, while the next row is read. 49 positions + row loads + 5 cycles on a shared 28x28 multiplier for
+// the final combination: about 64 cycles per keypoint, against 18 memory beats; one position per clock keeps the
 // engine to three small multipliers (Harris runs on the 2N candidates, still well inside the describe budget).
 module orb_harris (
   input  logic        clk_i,
@@ -78,23 +78,23 @@ module orb_harris (
   logic signed [23:0] xx_q, yy_q, xy_q;
   logic signed [31:0] a_q, b_q, c_q;
 
-  // Final combination on one shared multiplier: ab, c^2, (a + b)^2.
-  logic [1:0]         mul_step_q;
-  logic signed [27:0] mul_x, mul_y;
-  logic signed [55:0] mul_p;
-  logic signed [63:0] ab_q, cc_q, det, score;
+  // Final combination on one shared, registered multiplier: ab, c^2, (a + b)^2 in three consecutive cycles, then
+  // 25 (ab - c^2) and the difference in two more register stages (each step one DSP cascade or one 64-bit add
+  // chain between flip-flops).
+  logic [2:0]         mul_step_q;
+  logic signed [27:0] sum_q, mul_x, mul_y;
+  logic signed [55:0] mul_p_q;
+  logic signed [63:0] ab_q, cc_q, ss_q, det25_q, det;
   logic               done_q;
   logic [63:0]        score_q;
 
   always_comb begin
     unique case (mul_step_q)
-      2'd0: begin mul_x = 28'(a_q); mul_y = 28'(b_q); end
-      2'd1: begin mul_x = 28'(c_q); mul_y = 28'(c_q); end
-      default: begin mul_x = 28'(a_q + b_q); mul_y = 28'(a_q + b_q); end
+      3'd0: begin mul_x = 28'(a_q); mul_y = 28'(b_q); end
+      3'd1: begin mul_x = 28'(c_q); mul_y = 28'(c_q); end
+      default: begin mul_x = sum_q; mul_y = sum_q; end
     endcase
-    mul_p = 56'(mul_x * mul_y);
     det = ab_q - cc_q;
-    score = (det <<< 4) + (det <<< 3) + det - 64'(mul_p);
   end
 
   always_ff @(posedge clk_i) begin
@@ -124,8 +124,12 @@ module orb_harris (
       b_q <= '0;
       c_q <= '0;
       mul_step_q <= '0;
+      sum_q <= '0;
+      mul_p_q <= '0;
       ab_q <= '0;
       cc_q <= '0;
+      ss_q <= '0;
+      det25_q <= '0;
       done_q <= 1'b0;
       score_q <= '0;
     end else begin
@@ -200,15 +204,22 @@ module orb_harris (
           // Wait for the last products to reach the sums.
           if (!g_valid_q && !p_valid_q) begin
             state_q <= HMul;
-            mul_step_q <= 2'd0;
+            mul_step_q <= '0;
+            sum_q <= 28'(a_q + b_q);
           end
         end
         HMul: begin
-          mul_step_q <= mul_step_q + 2'd1;
-          if (mul_step_q == 2'd0) ab_q <= 64'(mul_p);
-          if (mul_step_q == 2'd1) cc_q <= 64'(mul_p);
-          if (mul_step_q == 2'd2) begin
-            score_q <= score;
+          // step k multiplies operand pair k (k < 3); its product is in mul_p_q at step k + 1.
+          mul_step_q <= mul_step_q + 3'd1;
+          mul_p_q <= 56'(mul_x * mul_y);
+          if (mul_step_q == 3'd1) ab_q <= 64'(mul_p_q);
+          if (mul_step_q == 3'd2) cc_q <= 64'(mul_p_q);
+          if (mul_step_q == 3'd3) begin
+            ss_q <= 64'(mul_p_q);
+            det25_q <= (det <<< 4) + (det <<< 3) + det;
+          end
+          if (mul_step_q == 3'd4) begin
+            score_q <= det25_q - ss_q;
             done_q <= 1'b1;
             state_q <= HIdle;
           end

@@ -3,6 +3,26 @@
 # data/*.regs.json, RTL in rtl/ (lint waivers in lint/).
 covis_regtool(orb_level ${CMAKE_CURRENT_SOURCE_DIR}/data/orb_level.regs.json)
 
+# orb_level_accel: the FAST IP's line buffer, score and NMS are instantiated, not copied (hw/ip/fast).
+set(COVIS_ORB_LEVEL_RTL_SOURCES
+  ${COVIS_ORB_LEVEL_REG_TOP_SV}
+  ${PROJECT_SOURCE_DIR}/hw/ip/fast/rtl/fast_line_buffer.sv
+  ${PROJECT_SOURCE_DIR}/hw/ip/fast/rtl/fast_score.sv
+  ${PROJECT_SOURCE_DIR}/hw/ip/fast/rtl/fast_nms.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rtl/orb_fifo.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rtl/orb_sdp_ram.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rtl/orb_axi_reader.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rtl/orb_row_writer.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rtl/orb_axi_write_mux.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rtl/orb_packer.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rtl/orb_blur7.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rtl/orb_resize.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rtl/orb_level_core.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rtl/orb_level_accel.sv
+  CACHE INTERNAL "orb_level IP sources, top last")
+set(COVIS_ORB_LEVEL_LINT_WAIVERS ${CMAKE_CURRENT_SOURCE_DIR}/lint/orb_level_accel.vlt
+    CACHE INTERNAL "orb_level Verilator waivers")
+
 # orb_patch_accel (engineer D): register block, RTL sources (top last), and the rotated-test ROM generator.
 covis_regtool(orb_patch ${CMAKE_CURRENT_SOURCE_DIR}/data/orb_patch.regs.json)
 # rtl/orb_brief_rom.sv and rtl/orb_brief_extent.sv are generated from the golden table by util/orb_brief_rom_gen

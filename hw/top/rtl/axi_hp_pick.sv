@@ -13,20 +13,25 @@ module axi_hp_pick #(
 );
   logic          held_q;
   logic [SW-1:0] held_sel_q, last_q;
-  logic [SW-1:0] pick, cand;
+  // The requester after last_q in circular order, without a modulo (a divider in synthesis): walk k = N .. 1 so
+  // that the nearest one after last_q is assigned last.
   logic          pick_valid;
+  logic [SW-1:0] pick;
+  logic [SW:0]   cand;
   always_comb begin
     pick_valid = 1'b0;
     pick = '0;
     cand = '0;
     for (int k = N; k >= 1; k--) begin
-      cand = SW'((32'(last_q) + 32'(k)) % N);
-      if (req_i[cand]) begin
+      cand = {1'b0, last_q} + (SW+1)'(k);
+      if (cand >= (SW+1)'(N)) cand = cand - (SW+1)'(N);
+      if (req_i[SW'(cand)]) begin
         pick_valid = 1'b1;
-        pick = cand;
+        pick = SW'(cand);
       end
     end
   end
+
   // A held request is shown regardless of req_i: the master keeps VALID up until the handshake anyway.
   assign sel_o   = held_q ? held_sel_q : pick;
   assign valid_o = held_q || pick_valid;

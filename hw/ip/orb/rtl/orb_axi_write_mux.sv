@@ -40,18 +40,21 @@ module orb_axi_write_mux #(
   logic [7:0]    outstanding_q;
   logic          err_q;
 
-  // Round-robin pick: the first requester after the last one granted.
+  // Round-robin pick: the requester after last_q in circular order, without a modulo (a divider in synthesis): walk k = N .. 1 so
+  // that the nearest one after last_q is assigned last.
   logic          pick_valid;
-  logic [SW-1:0] pick, cand;
+  logic [SW-1:0] pick;
+  logic [SW:0]   cand;
   always_comb begin
     pick_valid = 1'b0;
     pick = '0;
     cand = '0;
     for (int k = N; k >= 1; k--) begin
-      cand = SW'((32'(last_q) + 32'(k)) % N);
-      if (req_i[cand]) begin
+      cand = {1'b0, last_q} + (SW+1)'(k);
+      if (cand >= (SW+1)'(N)) cand = cand - (SW+1)'(N);
+      if (req_i[SW'(cand)]) begin
         pick_valid = 1'b1;
-        pick = cand;
+        pick = SW'(cand);
       end
     end
   end

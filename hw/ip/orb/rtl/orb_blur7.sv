@@ -27,20 +27,24 @@ module orb_blur7 (
 
   // ---------------------------------------------------------------- stage 0 -> 1: vertical tap selection
   // Output row yo = y - 3; tap d (0..6 for offsets -3..3) reads row r = reflect101(yo + d - 3), which is
-  // j = y - r lines above the newest.
+  // j = y - r lines above the newest: 6 - d inside, 2y + d - 6 where the tap crosses the top (y + d < 6) and
+  // 2(y - h) + d - 4 where it crosses the bottom (y + d > h + 5). Only small numbers near the borders: one
+  // 13-bit difference y - h and 3-4 bit arithmetic per tap.
   logic [7*3-1:0] vsel_d, vsel_q;
   logic           vval_d, vval_q;
   logic [11:0]    x1_q;
+  logic [13:0]    ymh;  // y - h, two's complement
+  assign ymh = {1'b0, y_i} - {1'b0, h_i};
   always_comb begin
-    int yi, hm1, r;
-    yi = $signed({19'b0, y_i});
-    hm1 = $signed({19'b0, h_i}) - 1;
     vsel_d = '0;
     for (int d = 0; d < 7; d++) begin
-      r = yi - 6 + d;
-      if (r < 0) r = -r;
-      if (r > hm1) r = 2 * hm1 - r;
-      vsel_d[3*d +: 3] = 3'(yi - r);
+      if ({1'b0, y_i} + 14'(d) < 14'd6) begin
+        vsel_d[3*d +: 3] = 3'({y_i[1:0], 1'b0} + 3'(d) - 3'd6);
+      end else if ($signed(ymh) + $signed(14'(d)) > 14'sd5) begin
+        vsel_d[3*d +: 3] = 3'({ymh[1:0], 1'b0} + 3'(d) - 3'd4);
+      end else begin
+        vsel_d[3*d +: 3] = 3'(6 - d);
+      end
     end
   end
   assign vval_d = y_i >= 13'd3 && y_i < h_i + 13'd3;
@@ -93,16 +97,22 @@ module orb_blur7 (
   logic [3:0]      hv_q;
   logic [4*12-1:0] hx_q;
   logic [7*3-1:0]  hsel_d, hsel_q;
+  // Tap d: slot 6 - d inside, 2xo + d where it crosses the left border (xo + d < 3), 2(xo - w) + d + 2 where it
+  // crosses the right one (xo + d > w + 2).
+  logic [11:0] xo;
+  logic [12:0] xmw;  // xo - w, two's complement
+  assign xo  = hx_q[2*12 +: 12];
+  assign xmw = {1'b0, xo} - {1'b0, w_i};
   always_comb begin
-    int xo, wm1, c;
-    xo = $signed({20'b0, hx_q[2*12 +: 12]});
-    wm1 = $signed({20'b0, w_i}) - 1;
     hsel_d = '0;
     for (int d = 0; d < 7; d++) begin
-      c = xo + d - 3;
-      if (c < 0) c = -c;
-      if (c > wm1) c = 2 * wm1 - c;
-      hsel_d[3*d +: 3] = 3'(3 + xo - c);
+      if ({1'b0, xo} + 13'(d) < 13'd3) begin
+        hsel_d[3*d +: 3] = 3'({xo[1:0], 1'b0} + 3'(d));
+      end else if ($signed(xmw) + $signed(13'(d)) > 13'sd2) begin
+        hsel_d[3*d +: 3] = 3'({xmw[1:0], 1'b0} + 3'(d) + 3'd2);
+      end else begin
+        hsel_d[3*d +: 3] = 3'(6 - d);
+      end
     end
   end
 

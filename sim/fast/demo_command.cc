@@ -1,4 +1,4 @@
-// `covis demo`: FAST on a generated scene through golden, HLS C-sim and the RTL twin, printing the check table.
+// `covis demo-fast`: FAST on a generated scene through golden, HLS C-sim and the RTL twin, printing the check table.
 #include <chrono>
 #include <iostream>
 #include <string>
@@ -17,7 +17,7 @@ namespace covis::sim {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: covis demo [--size WxH] [--threshold T] [--seed S] [--backpressure SEED] [--out overlay.png]\n"
+    "usage: covis demo-fast [--size WxH] [--threshold T] [--seed S] [--backpressure SEED] [--out overlay.png]\n"
     "Draws a scene (shapes on a shaded background, noise; no file needed), runs FAST-9 with NMS through the\n"
     "golden model, the HLS C-simulation and the RTL on the Verilator twin, and prints whether all three agree\n"
     "bit-exactly, with the twin's cycle count. Exit code 1 on a mismatch.\n"
@@ -25,7 +25,8 @@ constexpr const char* kUsage =
     "  --threshold T        FAST threshold 0..255 (default 20)\n"
     "  --seed S             scene seed (default 1)\n"
     "  --backpressure SEED  seeded random TVALID gaps (30%) and TREADY back-pressure (50%) on the twin's streams\n"
-    "  --out FILE           write the scene with the corners drawn (PNG)\n";
+    "  --out FILE           write the scene with the corners drawn (PNG)\n"
+    "The main demo (synthetic sequence through SfM with the kernels on the twin) is `covis demo`.\n";
 
 cv::Size ParseSize(const std::string& text) {
   const size_t x = text.find('x');
@@ -66,7 +67,7 @@ int RunDemo(const std::vector<std::string>& argv) {
     throw InputError("--size " + args.Get("--size", "") + ": the FAST RTL takes at most " + std::to_string(max_width) +
                      "x" + std::to_string(kFastMaxHeight));
   }
-  std::cout << "covis demo: FAST-9/16 + 3x3 NMS, t = " << threshold << ", generated scene " << size.width << "x"
+  std::cout << "covis demo-fast: FAST-9/16 + 3x3 NMS, t = " << threshold << ", generated scene " << size.width << "x"
             << size.height << " (seed " << seed << ")"
             << (args.Has("--backpressure") ? ", twin streams with seeded gaps and back-pressure" : "") << "\n"
             << "golden = sw/fast (equal to cv::FAST), HLS = hls/fast C-simulation, RTL = hw/ip/fast on the "
@@ -97,5 +98,5 @@ int RunDemo(const std::vector<std::string>& argv) {
 }  // namespace
 }  // namespace covis::sim
 
-COVIS_CLI_COMMAND("demo", "FAST on a generated scene through golden, HLS and the RTL twin (check table)",
+COVIS_CLI_COMMAND("demo-fast", "FAST on a generated scene through golden, HLS and the RTL twin (check table)",
                   covis::sim::RunDemo);

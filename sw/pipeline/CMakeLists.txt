@@ -3,6 +3,11 @@
 add_library(covis_pipeline STATIC
   cosim_orb.cc
   cosim_matcher.cc
+  demo.cc
 )
-target_link_libraries(covis_pipeline PUBLIC covis_core covis_orb covis_match covis_fast_driver covis_accel)
+target_link_libraries(covis_pipeline
+  PUBLIC covis_core covis_orb covis_match covis_fast_driver covis_accel covis_sfm covis_synth)
 covis_target_defaults(covis_pipeline)
+
+target_sources(covis PRIVATE demo_command.cc)
+target_link_libraries(covis PRIVATE covis_pipeline covis_cli_accel)

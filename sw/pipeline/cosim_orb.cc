@@ -4,6 +4,8 @@
 #include <iostream>
 #include <sstream>
 
+#include <opencv2/imgproc.hpp>
+
 #include "drivers/fast/accelerated_fast.h"
 #include "sw/core/error.h"
 #include "sw/fast/fast9.h"
@@ -56,7 +58,15 @@ std::string CompareFeatures(const OrbFeatures& hw, const OrbFeatures& golden) {
 
 }  // namespace
 
-CosimOrb::CosimOrb(const OrbOptions& options, const drivers::AccelOptions& accel) : options_(options) {
+DetectorHardware ParseDetectorHardware(const std::string& name) {
+  if (name == "auto") return DetectorHardware::kAuto;
+  if (name == "orb") return DetectorHardware::kOrbIp;
+  if (name == "fast") return DetectorHardware::kFastIp;
+  throw InputError("detector hardware '" + name + "': expected auto, orb or fast");
+}
+
+CosimOrb::CosimOrb(const OrbOptions& options, const drivers::AccelOptions& accel, DetectorHardware which)
+    : options_(options) {
   if (accel.backend != drivers::AccelBackend::kSim && accel.backend != drivers::AccelBackend::kBoard) {
     throw InputError(std::string("cosim ORB: --accel ") + drivers::AccelBackendName(accel.backend) +
                      " has no hardware to check; use sim (the twin) or board");
@@ -66,11 +76,35 @@ CosimOrb::CosimOrb(const OrbOptions& options, const drivers::AccelOptions& accel
   backend_name_ = drivers::AccelBackendName(accel.backend);
   OrbOptions hw = options_;
   hw.backend = accel.backend == drivers::AccelBackend::kSim ? OrbBackendKind::kSim : OrbBackendKind::kBoard;
-  std::string why;
-  try {
-    orb_hw_ = Orb::create(hw);
-  } catch (const DeviceError& e) {
-    why = e.what();
+  std::string why = "not asked for";
+  if (which != DetectorHardware::kFastIp) {
+    try {
+      orb_hw_ = Orb::create(hw);
+      if (which == DetectorHardware::kAuto) {
+        // An accelerator that is linked but cannot run here (no twin top, no bitstream) shows up only at the first
+        // extraction; probe on a small generated image. A probe that runs but differs is a mismatch, not a reason
+        // to fall back: it goes through the same check as every frame.
+        cv::Mat probe(120, 160, CV_8UC1);
+        cv::randu(probe, 0, 256);
+        cv::GaussianBlur(probe, probe, cv::Size(5, 5), 1.5);
+        std::vector<cv::KeyPoint> k;
+        cv::Mat d;
+        orb_hw_->detectAndCompute(probe, cv::noArray(), k, d, false);
+        // A driver that fell back to software (no twin top, a device fault) answers with the golden result.
+        const AccelRunStats probe_run = OrbLastRun(*orb_hw_);
+        if (probe_run.backend != backend_name_) {
+          throw DeviceError("the probe extraction ran on '" + probe_run.backend + "', not " + backend_name_);
+        }
+        const std::string diff = CompareFeatures(orb_hw_->lastFeatures(), ExtractOrbGolden(probe, cv::Mat(), options_));
+        if (!diff.empty()) throw CosimMismatch("cosim ORB: probe image: the ORB accelerator differs from the golden model: " + diff);
+      }
+    } catch (const CosimMismatch&) {
+      throw;
+    } catch (const std::exception& e) {
+      if (which == DetectorHardware::kOrbIp) throw DeviceError(std::string("cosim ORB: ORB accelerator: ") + e.what());
+      orb_hw_.release();
+      why = e.what();
+    }
   }
   if (orb_hw_) {
     hardware_ = "ORB accelerator (" + backend_name_ + "): pyramid, FAST, Harris, orientation and rBRIEF on the fabric";

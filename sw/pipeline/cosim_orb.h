@@ -26,11 +26,17 @@ class AcceleratedFast;
 
 namespace covis::pipeline {
 
+// Which hardware the detector uses: the ORB accelerator, the FAST IP per level, or (auto) the ORB accelerator when
+// it answers a probe extraction on a small generated image and the FAST IP otherwise.
+enum class DetectorHardware { kAuto, kOrbIp, kFastIp };
+DetectorHardware ParseDetectorHardware(const std::string& name);  // "auto" | "orb" | "fast"; InputError otherwise
+
 class CosimOrb : public cv::Feature2D {
  public:
   // `accel.backend` must be sim or board (InputError otherwise). options.backend is ignored: the hardware and the
-  // golden side choose their own.
-  CosimOrb(const OrbOptions& options, const drivers::AccelOptions& accel);
+  // golden side choose their own. kOrbIp without a working ORB accelerator: DeviceError.
+  CosimOrb(const OrbOptions& options, const drivers::AccelOptions& accel,
+           DetectorHardware which = DetectorHardware::kAuto);
   ~CosimOrb() override;
 
   // Detection only (useProvidedKeypoints = false; InputError otherwise): the VO never describes given keypoints.

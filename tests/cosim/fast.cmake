@@ -6,9 +6,9 @@ covis_add_gtest(fast_twin_test SOURCES fast/fast_twin_test.cc LIBS covis_sim_fas
 covis_add_gtest(fast_twin_sweep_test SOURCES fast/fast_twin_sweep_test.cc LIBS covis_sim_fast LABELS slow
                 TIMEOUT 3600)
 
-# The CLI front ends of the same check: `covis demo` (generated scene, no data needed) and `covis cosim fast`.
-add_test(NAME covis_demo_cli COMMAND covis demo --size 160x120 --threshold 15 --backpressure 3)
-set_tests_properties(covis_demo_cli PROPERTIES LABELS cosim PASS_REGULAR_EXPRESSION "PASS: golden, HLS and RTL agree")
+# The CLI front ends of the same check: `covis demo-fast` (generated scene, no data needed) and `covis cosim fast`.
+add_test(NAME covis_demo_fast_cli COMMAND covis demo-fast --size 160x120 --threshold 15 --backpressure 3)
+set_tests_properties(covis_demo_fast_cli PROPERTIES LABELS cosim PASS_REGULAR_EXPRESSION "PASS: golden, HLS and RTL agree")
 add_test(NAME covis_cosim_fast_cli COMMAND covis cosim fast --data ${COVIS_DATA_DIR} --limit 2 --threshold 30)
 set_tests_properties(covis_cosim_fast_cli PROPERTIES LABELS cosim
                      PASS_REGULAR_EXPRESSION "2 image\\(s\\), 0 mismatch\\(es\\)"

@@ -262,9 +262,29 @@ module orb_patch_fetch (
   assign kpf_push = r_fire && tag_head.kind == KindKp;
   assign kpf_wdata = {!(tag_head.odd && m_rlast_i), m_rdata_i[55:32], m_rdata_i[23:0]};
 
-  assign buf_we_o = r_fire && tag_head.kind == KindBuf;
-  assign buf_waddr_o = {tag_head.slot, 8'({tag_head.row, 2'b00} + {1'b0, tag_head.row, 1'b0} + {5'd0, r_word})};
-  assign buf_wdata_o = m_rdata_i;
+  // The buffer write is registered (the address adder after the tag FIFO's read is the longest path otherwise);
+  // a slot is marked complete from this stage, so its last word is in the RAM before the compute side can read.
+  logic        bw_valid_q, bw_last_q, bw_slot_q;
+  logic [8:0]  bw_addr_q;
+  logic [63:0] bw_data_q;
+  always_ff @(posedge clk_i) begin
+    if (rst_i) begin
+      bw_valid_q <= 1'b0;
+      bw_last_q <= 1'b0;
+      bw_slot_q <= 1'b0;
+      bw_addr_q <= '0;
+      bw_data_q <= '0;
+    end else begin
+      bw_valid_q <= r_fire && tag_head.kind == KindBuf;
+      bw_last_q <= r_fire && tag_head.kind == KindBuf && tag_head.last_kp && m_rlast_i;
+      bw_slot_q <= tag_head.slot;
+      bw_addr_q <= {tag_head.slot, 8'({tag_head.row, 2'b00} + {1'b0, tag_head.row, 1'b0} + {5'd0, r_word})};
+      bw_data_q <= m_rdata_i;
+    end
+  end
+  assign buf_we_o = bw_valid_q;
+  assign buf_waddr_o = bw_addr_q;
+  assign buf_wdata_o = bw_data_q;
 
   logic       mom_done, mom_slot;
   logic [31:0] mom_m10, mom_m01;
@@ -370,8 +390,8 @@ module orb_patch_fetch (
         r_first_q <= m_rlast_i;
         r_word_q <= r_word + 3'd1;
         if (m_rresp_i != 2'b00) rd_err_q <= 1'b1;
-        if (tag_head.last_kp && m_rlast_i) data_q[tag_head.slot] <= 1'b1;
       end
+      if (bw_last_q) data_q[bw_slot_q] <= 1'b1;
       if (mom_done) begin
         mom_q[mom_slot] <= 1'b1;
         if (mom_slot) begin

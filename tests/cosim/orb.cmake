@@ -22,3 +22,11 @@ if(TARGET covis_sim_orb)
   set_tests_properties(covis_cosim_orb_full_backpressure PROPERTIES LABELS slow TIMEOUT 3600
                        PASS_REGULAR_EXPRESSION "30 image\\(s\\), 0 mismatch\\(es\\)")
 endif()
+
+# covis orb on the twin: the CLI path (--accel sim through covis::Orb's registered backend) prints the fabric time.
+if(TARGET covis_sim_orb)
+  add_test(NAME covis_orb_accel_sim_cli COMMAND covis orb --image ${COVIS_DATA_DIR}/opencv-box/box.png --accel sim)
+  set_tests_properties(covis_orb_accel_sim_cli PROPERTIES LABELS cosim TIMEOUT 300
+                       PASS_REGULAR_EXPRESSION "sim backend.*simulated fabric time: [0-9]+ cycles.*level0.stream="
+                       SKIP_REGULAR_EXPRESSION "image file not found")
+endif()

@@ -29,14 +29,5 @@ endif()
 target_sources(covis PRIVATE recognize_command.cc)
 target_link_libraries(covis PRIVATE covis_recognize)
 
-# "accel" search on the match_accel twin: sim/ is added after sw/, so the twin is attached to the executable at the
-# end of the configure, when covis_sim_match exists (twin_search.cc registers itself, so it is compiled into the
-# executable rather than a static library the linker could drop it from).
-set(COVIS_RECOGNIZE_TWIN_SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/twin_search.cc CACHE INTERNAL "")
-function(covis_recognize_attach_twin)
-  if(TARGET covis_sim_match AND TARGET covis_match)
-    target_sources(covis PRIVATE ${COVIS_RECOGNIZE_TWIN_SOURCE})
-    target_link_libraries(covis PRIVATE covis_sim_match)
-  endif()
-endfunction()
-cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL covis_recognize_attach_twin)
+# The "accel" search is covis::Matcher with its sim / board engine, which the executable gets from drivers/match
+# (the engine registration is compiled into it there); nothing to attach here.

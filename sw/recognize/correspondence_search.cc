@@ -65,12 +65,16 @@ CorrespondenceSearchRegistration::CorrespondenceSearchRegistration(const std::st
 std::unique_ptr<CorrespondenceSearch> CreateExactMatcherSearch() {
   throw InputError("correspondence search 'exact' needs covis::Matcher (sw/match), which this build does not have");
 }
+std::unique_ptr<CorrespondenceSearch> CreateAcceleratedMatcherSearch(const std::string&) {
+  throw InputError("correspondence search 'accel' needs covis::Matcher (sw/match), which this build does not have");
+}
 #endif
 
 std::vector<std::string> CorrespondenceSearchBackends() {
   std::vector<std::string> names = {"flann"};
 #ifdef COVIS_RECOGNIZE_HAVE_MATCHER
   names.push_back("exact");
+  names.push_back("accel");
 #endif
   for (const auto& [name, factory] : Registry()) names.push_back(name);
   return names;
@@ -80,6 +84,8 @@ std::unique_ptr<CorrespondenceSearch> CreateCorrespondenceSearch(const std::stri
   if (backend == "flann") return CreateFlannSearch();
 #ifdef COVIS_RECOGNIZE_HAVE_MATCHER
   if (backend == "exact") return CreateExactMatcherSearch();
+  if (backend == "accel") return CreateAcceleratedMatcherSearch("sim");
+  if (backend.rfind("accel:", 0) == 0) return CreateAcceleratedMatcherSearch(backend.substr(6));
 #endif
   if (auto it = Registry().find(backend); it != Registry().end()) return it->second();
   std::string names;

@@ -8,6 +8,8 @@
 
 #include <opencv2/core.hpp>
 
+#include "sw/core/accel_stats.h"
+
 namespace covis {
 
 // One scene descriptor and its nearest model descriptor.
@@ -19,7 +21,7 @@ struct DescriptorMatch {
 
 // The correspondence search of correspondence grouping: the nearest model descriptor of every scene descriptor.
 // Backends: "flann" (PCL's KdTreeFLANN, as PCL's tutorial), "exact" and "accel" (covis::Matcher's exact software
-// and accelerator backends).
+// engine and its accelerator backend: "accel" = "accel:sim", the Verilator twin; "accel:board"; "accel:auto").
 class CorrespondenceSearch {
  public:
   virtual ~CorrespondenceSearch() = default;
@@ -34,6 +36,8 @@ class CorrespondenceSearch {
   virtual std::optional<double> LastFabricMs() const { return std::nullopt; }
   // Clock [MHz] LastFabricMs() assumes; nullopt for software backends.
   virtual std::optional<double> FabricClockMhz() const { return std::nullopt; }
+  // What the last Nearest() cost as the Matcher reports it (backend, cycles, phases); nullopt when not a Matcher.
+  virtual std::optional<AccelRunStats> LastRun() const { return std::nullopt; }
 };
 
 // PCL's KdTreeFLANN (one randomised kd-tree, exact search as PCL configures it).
@@ -43,15 +47,21 @@ std::unique_ptr<CorrespondenceSearch> CreateFlannSearch();
 // covis_match.
 std::unique_ptr<CorrespondenceSearch> CreateExactMatcherSearch();
 
-// Backends that live outside covis_recognize (the accelerator twin in the executables that link covis_sim_match)
-// register a factory under their name; register from a source compiled into the executable itself, so the linker
-// keeps it. A factory throws DeviceError when its device is not reachable.
+// covis::Matcher with backend "sim" (twin), "board" or "auto" (board when present, else exact software). The
+// Matcher finds its sim / board engines in its engine registry (drivers/match registers them in the executables
+// that link it); without them the first search throws. InputError for another name or a build without sw/match.
+std::unique_ptr<CorrespondenceSearch> CreateAcceleratedMatcherSearch(const std::string& backend);
+
+// Further backends that live outside covis_recognize register a factory under their name; register from a source
+// compiled into the executable itself, so the linker keeps it. A factory throws DeviceError when its device is not
+// reachable.
 using CorrespondenceSearchFactory = std::function<std::unique_ptr<CorrespondenceSearch>()>;
 struct CorrespondenceSearchRegistration {
   CorrespondenceSearchRegistration(const std::string& name, CorrespondenceSearchFactory factory);
 };
 
-// Backend by name; throws InputError listing the backends this build has for an unknown or unavailable one.
+// Backend by name ("flann", "exact", "accel", "accel:sim|board|auto", or a registered one); throws InputError
+// listing the backends this build has for an unknown or unavailable one.
 std::unique_ptr<CorrespondenceSearch> CreateCorrespondenceSearch(const std::string& backend);
 
 // Names CreateCorrespondenceSearch accepts in this build.

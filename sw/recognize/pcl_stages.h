@@ -38,7 +38,10 @@ struct FrontEnd {
   pcl::PointCloud<pcl::SHOT352>::Ptr descriptors;
   double normals_ms = 0;      // kd-tree build + normal estimation
   double sampling_ms = 0;     // uniform sampling
-  double descriptors_ms = 0;  // SHOT352
+  double descriptors_ms = 0;  // SHOT352 (with its reference frames)
+  // SHOT's radius searches that ran on the tree, and those answered from the reference frames' searches
+  // (ShotOptions::share_neighbourhoods; both 0 without it).
+  uint64_t radius_searches = 0, radius_searches_reused = 0;
 };
 
 PclCloud::Ptr ToPcl(const Cloud& cloud);

@@ -68,6 +68,7 @@ std::string RecognitionJson(const RecognitionResult& r, const std::string& model
     << ", \"scene_descriptors\": " << Num(t.scene_descriptors) << ", \"search\": " << Num(t.search)
     << ", \"reference_frames\": " << Num(t.reference_frames) << ", \"grouping\": " << Num(t.grouping)
     << ", \"clustering\": " << Num(t.clustering) << ", \"icp\": " << Num(t.icp) << ", \"total\": " << Num(t.total) << "}";
+  j << ",\n  \"wall_ms_total\": " << Num(t.wall_total);
   if (t.search_fabric_ms)
     j << ",\n  \"search_fabric_ms_simulated\": " << Num(*t.search_fabric_ms) << ", \"fabric_clock_mhz\": "
       << Num(t.fabric_clock_mhz.value_or(0));

@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "sw/cli/accel_option.h"
 #include "sw/cli/args.h"
 #include "sw/cli/command.h"
 #include "sw/core/data_dir.h"
@@ -30,16 +31,42 @@ const char* kPipelineHelp =
     "                        Hough 0.03 / 10 or GC 0.001 / 25)\n"
     "  --grouping hough|gc   Hough 3-D voting on BOARD frames (default) or geometric consistency\n"
     "  --search flann|exact|accel  correspondence search: PCL KdTreeFLANN (default), covis::Matcher exact\n"
-    "                        software on u8-quantised SHOT, or the match accelerator (Verilator twin here)\n"
-    "  --accel none|sim      shorthand: sim = --search accel\n"
+    "                        software on u8-quantised SHOT (bf is a synonym), or the match accelerator\n"
+    "                        (covis::Matcher sim backend: the matcher driver on the PL twin)\n"
+    "  --accel sim|board|auto|off  the shared accelerator option: sim / board = --search accel on the twin / the\n"
+    "                        board; auto = the board when present, else the exact software search; off = the\n"
+    "                        software search of --search (default flann). --backend is its alias (also bf|flann)\n"
+    "  --accel-timeout-ms N, --reset-gpio CHIP:LINE, --uio-root DIR   as for every kernel command\n"
     "  --model-ss R --scene-ss R --descr-rad R --rf-rad R --cg-size R --cg-thresh N   override one parameter\n"
     "  --resolution          radii in units of the model's resolution instead of metres\n"
     "  --icp                 refine each instance with ICP (5 iterations, 5 mm)\n"
     "  --threads N           OpenMP threads for normals / SHOT / reference frames (default 0 = one per core)\n";
 
-const std::set<std::string> kPipelineOptions = {"--params", "--grouping", "--search", "--accel", "--model-ss",
-                                                "--scene-ss", "--descr-rad", "--rf-rad", "--cg-size", "--cg-thresh",
-                                                "--threads"};
+const std::set<std::string> kPipelineOptions = cli::WithAccelOptions({"--params", "--grouping", "--search", "--model-ss",
+                                                                    "--scene-ss", "--descr-rad", "--rf-rad", "--cg-size",
+                                                                    "--cg-thresh", "--threads"});
+
+// --search and the shared --accel / --backend option -> the correspondence search backend name.
+std::string SearchFrom(const cli::Args& args) {
+  std::string search = args.GetChoice("--search", {"flann", "exact", "bf", "accel"}, "flann");
+  if (search == "bf") search = "exact";
+  const std::string backend = args.Get("--backend", "");
+  if (backend == "bf" || backend == "flann") {
+    const std::string wanted = backend == "bf" ? "exact" : "flann";
+    if (args.Has("--search") && search != wanted) throw InputError("--backend " + backend + " contradicts --search " + search);
+    search = wanted;
+  }
+  const drivers::AccelOptions accel = cli::AccelOptionsFrom(args);  // also installs the engines' timeout / twin settings
+  if (!args.Has("--accel") && !args.Has("--backend")) return search == "accel" ? "accel:sim" : search;
+  if (accel.backend == drivers::AccelBackend::kOff) {
+    if (search == "accel") throw InputError("--search accel contradicts --accel off");
+    return search;
+  }
+  if (args.Has("--search") && search != "accel") {
+    throw InputError(std::string("--accel ") + drivers::AccelBackendName(accel.backend) + " contradicts --search " + search);
+  }
+  return std::string("accel:") + drivers::AccelBackendName(accel.backend);
+}
 
 RecognizerOptions ParsePipeline(const cli::Args& args) {
   const Grouping grouping = args.GetChoice("--grouping", {"hough", "gc"}, "hough") == "hough" ? Grouping::kHough
@@ -52,11 +79,7 @@ RecognizerOptions ParsePipeline(const cli::Args& args) {
     o.cg_size = 0.01;  // the tutorial's GC settings are its Hough ones
     o.cg_threshold = 5;
   }
-  o.search = args.GetChoice("--search", {"flann", "exact", "accel"}, "flann");
-  if (args.GetChoice("--accel", {"none", "sim"}, "none") == "sim") {
-    if (args.Has("--search") && o.search != "accel") throw InputError("--accel sim contradicts --search " + o.search);
-    o.search = "accel";
-  }
+  o.search = SearchFrom(args);
   o.model.sampling_radius = args.GetDouble("--model-ss", o.model.sampling_radius);
   o.scene.sampling_radius = args.GetDouble("--scene-ss", o.scene.sampling_radius);
   o.model.shot_radius = o.scene.shot_radius = args.GetDouble("--descr-rad", o.model.shot_radius);
@@ -94,10 +117,11 @@ std::string Summary(const RecognitionResult& r) {
       << "]\n  t = [" << in.t.transpose() << "]\n";
   }
   const StageTimes& t = r.times;
-  o << "host CPU ms: model normals " << t.model_normals << ", scene normals " << t.scene_normals << ", model sampling "
+  o << "host CPU time [ms] (process, all threads): model normals " << t.model_normals << ", scene normals " << t.scene_normals << ", model sampling "
     << t.model_sampling << ", scene sampling " << t.scene_sampling << ", model SHOT " << t.model_descriptors
     << ", scene SHOT " << t.scene_descriptors << ", search " << t.search << ", clustering " << t.clustering
-    << " (reference frames " << t.reference_frames << "), icp " << t.icp << ", total " << t.total << "\n";
+    << " (reference frames " << t.reference_frames << "), icp " << t.icp << ", total " << t.total
+    << "; elapsed (wall) " << t.wall_total << "\n";
   if (t.search_fabric_ms)
     o << "search fabric time (simulated, twin cycles @ " << t.fabric_clock_mhz.value_or(0) << " MHz): " << *t.search_fabric_ms << " ms\n";
   return o.str();
@@ -147,7 +171,8 @@ int RunBenchRecognize(const std::vector<std::string>& argv) {
                  "  match accelerator's twin (its search column is simulated fabric time at 150 MHz; every other\n"
                  "  stage is host CPU time of that run); also the exact software search (covis::Matcher bf)\n"
                  "  --model M --scene S   default: <data>/pcl/milk.pcd in <data>/pcl/milk_cartoon_all_small_clorox.pcd\n"
-                 "  --paths LIST          comma-separated subset of flann,exact,accel (default: those this build has)\n"
+                 "  --paths LIST          comma-separated subset of flann,exact,accel (default: all three; accel is the\n"
+                 "                        twin, accel:board the board)\n"
                  "  --accel-runs N        runs of the accelerated path (default 1: the twin simulates slowly on the\n"
                  "                        host and its cycle count does not vary between runs)\n"
               << kPipelineHelp
@@ -158,7 +183,8 @@ int RunBenchRecognize(const std::vector<std::string>& argv) {
   options.insert({"--model", "--scene", "--runs", "--accel-runs", "--out", "--paths"});
   cli::Args args(argv, options, {"--force", "--resolution", "--icp"});
   if (!args.Positional().empty()) throw InputError("unexpected argument '" + args.Positional()[0] + "'");
-  if (args.Has("--search") || args.Has("--accel")) throw InputError("bench recognize runs every path; use --paths");
+  if (args.Has("--search") || args.Has("--accel") || args.Has("--backend"))
+    throw InputError("bench recognize runs every path; use --paths");
   RecognizerOptions o = ParsePipeline(args);
   const fs::path model_file = args.Get("--model", (DataDir() / "pcl/milk.pcd").string());
   const fs::path scene_file = args.Get("--scene", (DataDir() / "pcl/milk_cartoon_all_small_clorox.pcd").string());
@@ -170,12 +196,14 @@ int RunBenchRecognize(const std::vector<std::string>& argv) {
   if (args.Has("--paths")) {
     std::stringstream ss(args.Get("--paths", ""));
     for (std::string p; std::getline(ss, p, ',');) {
-      if (p != "flann" && p != "exact" && p != "accel") throw InputError("--paths: unknown path '" + p + "'");
+      if (p != "flann" && p != "exact" && p != "accel" && p != "accel:sim" && p != "accel:board")
+        throw InputError("--paths: unknown path '" + p + "' (flann, exact, accel, accel:board)");
       paths.push_back(p);
     }
   } else {
     for (const auto& b : CorrespondenceSearchBackends())
       if (b == "flann" || b == "exact" || b == "accel") paths.push_back(b);
+    cli::AccelOptionsFrom(args);  // the twin's settings for the Matcher's sim engine
   }
   if (paths.empty() || paths[0] != "flann") paths.insert(paths.begin(), "flann");  // the reference column
   const fs::path out = args.Get("--out", "");
@@ -194,7 +222,8 @@ int RunBenchRecognize(const std::vector<std::string>& argv) {
     const bool fabric = search->LastFabricMs().has_value();
     std::vector<std::vector<double>> stage_runs;
     RecognitionResult last;
-    const int path_runs = paths[p] == "accel" ? accel_runs : runs;
+    const bool accelerated = paths[p].rfind("accel", 0) == 0;
+    const int path_runs = accelerated ? accel_runs : runs;
     for (int i = 0; i < path_runs; ++i) {
       last = Recognize(model, scene, o, search.get());
       stage_runs.push_back(StageValues(last, fabric));
@@ -203,8 +232,11 @@ int RunBenchRecognize(const std::vector<std::string>& argv) {
     if (last.times.search_fabric_ms)
       std::snprintf(label, sizeof(label), "fabric @%.0f MHz (simulated)", last.times.fabric_clock_mhz.value_or(0));
     else
-      std::snprintf(label, sizeof(label), "host CPU");
-    const std::string name = paths[p] == "flann" ? "software (flann)" : paths[p] == "exact" ? "software (exact bf)" : "accelerated (twin)";
+      std::snprintf(label, sizeof(label), "host CPU time");
+    const std::string name = paths[p] == "flann"   ? "software (flann)"
+                             : paths[p] == "exact" ? "software (exact bf)"
+                             : paths[p] == "accel:board" ? "accelerated (board)"
+                                                         : "accelerated (twin)";
     columns.push_back({name, label, MedianStages(stage_runs)});
     std::cerr << name << ": " << last.model_keypoints << " / " << last.scene_keypoints << " keypoints, "
               << last.correspondences << " correspondences, " << last.instances.size() << " instance(s)";
@@ -214,12 +246,16 @@ int RunBenchRecognize(const std::vector<std::string>& argv) {
           << last.scene_keypoints << "], \"correspondences\": " << last.correspondences << ", \"instances\": "
           << last.instances.size() << ", \"instance_correspondences\": "
           << (last.instances.empty() ? 0 : last.instances[0].correspondences) << ", \"host_search_ms_median_run\": "
-          << columns.back().ms[6] << "}";
+          << columns.back().ms[6] << ", \"search_backend\": \"" << last.search_backend << "\", \"wall_ms_last_run\": "
+          << last.times.wall_total;
+    if (last.times.search_fabric_ms) extra << ", \"search_fabric_ms\": " << *last.times.search_fabric_ms;
+    extra << "}";
   }
   extra << "},\n";
   const std::string table = StageTableMarkdown(columns);
-  std::cout << "median of " << runs << " runs (accelerated path: " << accel_runs << "); every stage is host CPU time of this machine except a search column\n"
-               "labelled fabric (the twin's counted cycles at the stated clock)\n\n" << table;
+  std::cout << "median of " << runs << " runs (accelerated path: " << accel_runs << "); every stage is host CPU time of this\n"
+               "process (all threads summed, so it does not grow with the machine's load) except a search column labelled\n"
+               "fabric (the twin's counted cycles at the stated clock)\n\n" << table;
   if (!out.empty()) {
     WriteText(out / "recognize_stages.md", table);
     WriteText(out / "recognize_stages.csv", StageTableCsv(columns));

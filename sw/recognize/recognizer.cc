@@ -17,6 +17,7 @@
 
 #include "sw/core/error.h"
 #include "sw/recognize/pcl_stages.h"
+#include "sw/sfm/cpu_clock.h"
 
 namespace covis {
 namespace {
@@ -25,7 +26,8 @@ using recognize_detail::FrontEnd;
 using recognize_detail::PclCloud;
 using recognize_detail::PointT;
 using RfCloud = pcl::PointCloud<pcl::ReferenceFrame>;
-using Clock = std::chrono::steady_clock;
+// CPU time of the process (all threads): the machine is shared, and CPU seconds do not grow with its load.
+using Clock = sfm::ProcessCpuClock;
 double MsSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 void CheckPositive(double v, const char* name) {
@@ -145,6 +147,7 @@ RecognitionResult Recognize(const Cloud& model, const Cloud& scene, const Recogn
     search = own_search.get();
   }
   RecognizerOptions o = options_in;
+  const auto wall0 = std::chrono::steady_clock::now();
   RecognitionResult r;
   r.model_points = model.size();
   r.scene_points = scene.size();
@@ -251,6 +254,7 @@ RecognitionResult Recognize(const Cloud& model, const Cloud& scene, const Recogn
   }
   t.total = t.resolution + t.model_normals + t.scene_normals + t.model_sampling + t.scene_sampling +
             t.model_descriptors + t.scene_descriptors + t.search + t.clustering + t.icp;
+  t.wall_total = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wall0).count();
   return r;
 }
 

@@ -54,7 +54,8 @@ struct RecognizedInstance {
   double icp_fitness = 0;  // PCL's ICP fitness score (mean squared distance) when refined
 };
 
-// Host CPU time of each stage [ms] (steady clock, this process); the columns of seed 000's table.
+// Host CPU time of each stage [ms]: CPU time of this process, all threads summed (so a stage on N busy threads
+// counts N times its elapsed time); the columns of seed 000's table. wall_total is the elapsed time of the call.
 struct StageTimes {
   double resolution = 0;  // model resolution (resolution-relative mode only)
   double model_normals = 0, scene_normals = 0;  // include building the cloud's kd-tree (reused by later stages)
@@ -67,6 +68,7 @@ struct StageTimes {
   double icp = 0;
   double rms = 0;               // the error measure above (not part of the seed's pipeline, not in `total`)
   double total = 0;             // sum of the pipeline stages (resolution .. icp)
+  double wall_total = 0;        // elapsed (wall) time of the whole Recognize call, rms included
   std::optional<double> search_fabric_ms;  // simulated fabric time of the search (accelerator backends)
   std::optional<double> fabric_clock_mhz;
 };

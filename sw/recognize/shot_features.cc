@@ -6,6 +6,7 @@
 #include <string>
 
 #include <pcl/features/normal_3d_omp.h>
+#include <pcl/features/shot_lrf_omp.h>
 #include <pcl/features/shot_omp.h>
 #include <pcl/filters/uniform_sampling.h>
 #include <pcl/search/kdtree.h>
@@ -13,7 +14,9 @@
 
 #include "sw/core/error.h"
 #include "sw/recognize/pcl_stages.h"
+#include "sw/recognize/shared_radius_search.h"
 #include "sw/recognize/shot_features.h"
+#include "sw/sfm/cpu_clock.h"
 
 namespace covis {
 
@@ -58,7 +61,8 @@ cv::Mat ShotFeatures::FiniteDescriptors(std::vector<int>* rows) const {
 namespace recognize_detail {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+// CPU time of the process (all threads): the machine is shared, and CPU seconds do not grow with its load.
+using Clock = sfm::ProcessCpuClock;
 double MsSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 }  // namespace
@@ -144,8 +148,27 @@ FrontEnd RunFrontEnd(PclCloud::Ptr cloud, const ShotOptions& options, const Orga
   shot.setInputCloud(f.keypoints);
   shot.setInputNormals(f.normals);
   shot.setSearchSurface(cloud);
-  shot.setSearchMethod(f.tree);  // the tree already indexes the surface, so PCL does not rebuild it
-  shot.compute(*f.descriptors);
+  if (options.share_neighbourhoods) {
+    // The reference frames SHOT would estimate internally (same estimator, radius, keypoints and surface), but on
+    // the shared tree and with their neighbourhoods kept for the descriptor (shared_radius_search.h).
+    auto shared = std::make_shared<SharedRadiusSearch<PointT>>(f.tree);
+    pcl::SHOTLocalReferenceFrameEstimationOMP<PointT, pcl::ReferenceFrame> lrf;
+    lrf.setNumberOfThreads(static_cast<unsigned>(options.threads));
+    lrf.setRadiusSearch(options.shot_radius);
+    lrf.setInputCloud(f.keypoints);
+    lrf.setSearchSurface(cloud);
+    lrf.setSearchMethod(shared);
+    pcl::PointCloud<pcl::ReferenceFrame>::Ptr frames(new pcl::PointCloud<pcl::ReferenceFrame>);
+    lrf.compute(*frames);
+    shot.setInputReferenceFrames(frames);
+    shot.setSearchMethod(shared);
+    shot.compute(*f.descriptors);
+    f.radius_searches = shared->searched();
+    f.radius_searches_reused = shared->reused();
+  } else {
+    shot.setSearchMethod(f.tree);  // the tree already indexes the surface, so PCL does not rebuild it
+    shot.compute(*f.descriptors);
+  }
   f.descriptors_ms = MsSince(t0);
   if (f.descriptors->size() != f.keypoints->size())
     throw std::runtime_error("SHOT352 returned " + std::to_string(f.descriptors->size()) + " descriptors for " +

@@ -22,6 +22,11 @@ struct ShotOptions {
   // (pcl::search::OrganizedNeighbor, what PCL's tutorial gets by loading the organised scene) instead of the kd-tree.
   // Several times faster on a 640 x 480 frame; the neighbours can differ from the exact 3-D k-NN near depth edges.
   bool organized_normals = true;
+  // Estimate SHOT's reference frames outside PCL's SHOTEstimation on the shared kd-tree and answer the descriptor's
+  // radius searches from theirs (PCL's own route builds a second tree over the surface and searches every
+  // neighbourhood twice). Same estimator, radius and neighbours; only the neighbour order can differ, which moves
+  // descriptor values in their last bits.
+  bool share_neighbourhoods = true;
   void Check() const;             // throws InputError naming the bad value
 
   static ShotOptions TutorialModel();  // 10 / 0.01 / 0.02

@@ -1,6 +1,7 @@
-// The accelerated path of correspondence grouping: the correspondence search on the match_accel twin must return
-// exactly what covis::Matcher's exact software search returns on the same quantised SHOT352, and the milk carton must
-// be found through it. Fabric time is the twin's cycle count at 150 MHz (simulated, printed for the record).
+// The accelerated path of correspondence grouping: the correspondence search through covis::Matcher's "sim" backend
+// (the matcher driver on the PL twin, registered by drivers/match) must return exactly what covis::Matcher's exact
+// software search returns on the same quantised SHOT352, and the milk carton must be found through it. Fabric time
+// is the twin's cycle count at 150 MHz as the Matcher reports it (simulated, printed for the record).
 #include <cmath>
 #include <iostream>
 #include <map>
@@ -9,8 +10,8 @@
 #include <gtest/gtest.h>
 
 #include "sw/core/data_dir.h"
+#include "sw/core/error.h"
 #include "sw/recognize/recognizer.h"
-#include "sw/recognize/twin_search.h"
 
 namespace covis {
 namespace {
@@ -29,7 +30,9 @@ TEST(RecognizeAccel, AccelIsRegisteredInThisBinary) {
   bool found = false;
   for (const auto& b : CorrespondenceSearchBackends()) found = found || b == "accel";
   EXPECT_TRUE(found);
-  EXPECT_EQ(CreateCorrespondenceSearch("accel")->Name(), "accel");
+  EXPECT_EQ(CreateCorrespondenceSearch("accel")->Name(), "accel:sim");
+  EXPECT_EQ(CreateCorrespondenceSearch("accel:board")->Name(), "accel:board");
+  EXPECT_THROW(CreateCorrespondenceSearch("accel:gpu"), InputError);
 }
 
 // Records what the pipeline asked the twin and what it answered, so one (slow) twin run serves both checks.
@@ -45,6 +48,7 @@ class RecordingSearch final : public CorrespondenceSearch {
   }
   std::optional<double> LastFabricMs() const override { return inner_->LastFabricMs(); }
   std::optional<double> FabricClockMhz() const override { return inner_->FabricClockMhz(); }
+  std::optional<AccelRunStats> LastRun() const override { return inner_->LastRun(); }
   cv::Mat model_, scene_;
   std::vector<DescriptorMatch> matches_;
 
@@ -57,7 +61,7 @@ class RecordingSearch final : public CorrespondenceSearch {
 TEST(RecognizeAccel, MilkFoundThroughTheTwinWhichEqualsExactSearch) {
   const auto d = Load();
   if (!d) GTEST_SKIP() << "real data not found under " << DataDir();
-  RecordingSearch twin(CreateTwinSearch(150e6));
+  RecordingSearch twin(CreateCorrespondenceSearch("accel"));
   const RecognitionResult r = Recognize(d->model, d->scene, RecognizerOptions::Tutorial(), &twin);
   std::cout << "accel: " << r.model_keypoints << " / " << r.scene_keypoints << " keypoints, " << r.correspondences
             << " correspondences, " << r.instances.size() << " instance(s)";
@@ -66,7 +70,10 @@ TEST(RecognizeAccel, MilkFoundThroughTheTwinWhichEqualsExactSearch) {
               << in.t.norm() * 1e3 << " mm, rms " << in.rms << "]";
   std::cout << "; search fabric " << r.times.search_fabric_ms.value_or(-1) << " ms (simulated @"
             << r.times.fabric_clock_mhz.value_or(0) << " MHz), host " << r.times.search << " ms\n";
-  EXPECT_EQ(r.search_backend, "accel");
+  EXPECT_EQ(r.search_backend, "accel:sim");
+  ASSERT_TRUE(twin.LastRun().has_value());
+  EXPECT_EQ(twin.LastRun()->backend, "sim");
+  EXPECT_GT(twin.LastRun()->fabric_cycles, 0u);
   ASSERT_EQ(r.instances.size(), 1u);
   EXPECT_LT(RotationAngle(r.instances[0].R) * 57.29577951308232, 2.0);
   EXPECT_LT(r.instances[0].t.norm(), 0.005);

@@ -1,6 +1,8 @@
 #include "sw/recognize/shot_features.h"
 
+#include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -71,6 +73,36 @@ TEST(ShotFeatures, RealMilkModelTutorialCountsAndThreadIndependence) {
   // Each descriptor is computed independently of the others, so the thread count must not change a bit of it.
   EXPECT_EQ(cv::norm(one.FiniteDescriptors(), two.FiniteDescriptors(), cv::NORM_INF), 0.0);
   for (int i = 0; i < one.Count(); ++i) ASSERT_EQ(one.keypoints[i], two.keypoints[i]);
+}
+
+// SHOT's reference frames estimated outside PCL's SHOTEstimation on the shared tree, their neighbourhoods reused by
+// the descriptor: the same descriptors as PCL's own route up to the order of float sums.
+TEST(ShotFeatures, SharedNeighbourhoodsGiveTheSameDescriptors) {
+  const auto model = FindDataFile("pcl/milk.pcd");
+  if (!model) GTEST_SKIP() << "real data not found under " << DataDir();
+  ShotOptions o = ShotOptions::TutorialModel();
+  o.threads = 1;
+  o.share_neighbourhoods = true;
+  const ShotFeatures shared = ComputeShotFeatures(*model, o);
+  o.share_neighbourhoods = false;
+  const ShotFeatures own = ComputeShotFeatures(*model, o);
+  ASSERT_EQ(shared.Count(), own.Count());
+  EXPECT_EQ(shared.finite, own.finite);
+  for (int i = 0; i < own.Count(); ++i) ASSERT_EQ(shared.keypoints[i], own.keypoints[i]);
+  const cv::Mat a = shared.FiniteDescriptors(), b = own.FiniteDescriptors();
+  int differ = 0;
+  double worst = 0;
+  for (int r = 0; r < a.rows; ++r) {
+    const double d = cv::norm(a.row(r), b.row(r), cv::NORM_INF);
+    differ += d > 1e-4;
+    worst = std::max(worst, d);
+  }
+  std::cout << "SHOT rows differing by > 1e-4, shared vs PCL's own neighbourhood searches: " << differ << " / " << a.rows
+            << " (largest difference " << worst << ")\n";
+  // Float sums in another order move the last bits only (measured 1.8e-7); a flipped reference frame or another
+  // neighbour set moves a row by ~1e-1.
+  EXPECT_EQ(differ, 0);
+  EXPECT_LT(worst, 1e-5);
 }
 
 }  // namespace

@@ -219,14 +219,14 @@ int RunBenchRecognize(const std::vector<std::string>& argv) {
         << ", \"threads\": " << o.model.threads << ",\n  \"results\": {";
   for (std::size_t p = 0; p < paths.size(); ++p) {
     std::unique_ptr<CorrespondenceSearch> search = CreateCorrespondenceSearch(paths[p]);
-    const bool fabric = search->LastFabricMs().has_value();
     std::vector<std::vector<double>> stage_runs;
     RecognitionResult last;
     const bool accelerated = paths[p].rfind("accel", 0) == 0;
     const int path_runs = accelerated ? accel_runs : runs;
     for (int i = 0; i < path_runs; ++i) {
       last = Recognize(model, scene, o, search.get());
-      stage_runs.push_back(StageValues(last, fabric));
+      // Fabric time exists only after a search that ran on the accelerator (the Matcher reports it per call).
+      stage_runs.push_back(StageValues(last, last.times.search_fabric_ms.has_value()));
     }
     char label[96];
     if (last.times.search_fabric_ms)

@@ -5,6 +5,11 @@
 #include "drivers/accel/accel.h"
 #include "drivers/fast/fast_driver.h"
 #include "regs/fast_regs.h"
+#include "sim/pl/pl_twin.h"
+#if COVIS_HAVE_MATCH_DRIVER
+#include "drivers/match/match_driver.h"
+#include "regs/match_regs.h"
+#endif
 #include "sw/cli/accel_option.h"
 #include "sw/cli/command.h"
 #include "sw/core/error.h"
@@ -30,15 +35,30 @@ void Describe(Platform& platform, std::ostream& out) {
   }
   // Identity of the IPs this build has drivers for.
   for (const auto& info : list) {
-    if (info.name != "fast_accel") continue;
-    try {
-      FastDriver fast(platform, FastDriverOptions{});
-      out << "  fast_accel: ID " << Hex(regs::fast::kIdValue) << " (FAST), version " << Hex(fast.version())
-          << ", MAX_WIDTH " << fast.max_width() << ", max height " << regs::fast::kMaxHeight
-          << "; driver speaks major " << regs::fast::kVersionMajor << ": usable\n";
-    } catch (const DeviceError& e) {
-      out << "  fast_accel: NOT usable: " << e.what() << "\n";
+    if (info.name == "fast_accel") {
+      try {
+        FastDriver fast(platform, FastDriverOptions{});
+        out << "  fast_accel: ID " << Hex(regs::fast::kIdValue) << " (FAST), version " << Hex(fast.version())
+            << ", MAX_WIDTH " << fast.max_width() << ", max height " << regs::fast::kMaxHeight
+            << "; driver speaks major " << regs::fast::kVersionMajor << ": usable\n";
+      } catch (const DeviceError& e) {
+        out << "  fast_accel: NOT usable: " << e.what() << "\n";
+      }
     }
+#if COVIS_HAVE_MATCH_DRIVER
+    if (info.name == "match_accel") {
+      try {
+        MatchDriver match(platform, MatchDriverOptions{});
+        out << "  match_accel: ID " << Hex(regs::match::kIdValue) << " (MATC), version " << Hex(match.version())
+            << ", LANES " << match.lanes() << ", TRAIN_WORDS " << match.train_words() << " (on chip: "
+            << match.TileRows(covis::match::Metric::kHamming, 32) << " ORB rows, "
+            << match.TileRows(covis::match::Metric::kSquaredL2U8, 352) << " SHOT352 rows); driver speaks major "
+            << regs::match::kVersionMajor << ": usable\n";
+      } catch (const DeviceError& e) {
+        out << "  match_accel: NOT usable: " << e.what() << "\n";
+      }
+    }
+#endif
   }
   const DmaRegion region = platform.dma_region();
   out << "  DMA memory: " << Hex(region.bus_base) << " + " << region.size << " bytes\n";
@@ -48,8 +68,8 @@ int RunInfo(const std::vector<std::string>& argv) {
   cli::Args args(argv, cli::WithAccelOptions({}), {"--help"});
   if (args.Flag("--help")) {
     std::cout << "usage: covis info [--accel auto|board|sim|off] [options]\n\n"
-                 "Lists the accelerators the backend has (board: UIO names, bus addresses, sysfs nodes; sim: the\n"
-                 "twin's built-in PL), with their ID/VERSION registers and parameters.\n\noptions:\n"
+                 "Lists the accelerators the backend has (board: UIO names, bus addresses, sysfs nodes; sim: every\n"
+                 "PL top of the twin in this build), with their ID/VERSION registers and parameters.\n\noptions:\n"
               << cli::AccelUsage();
     return 0;
   }
@@ -61,12 +81,16 @@ int RunInfo(const std::vector<std::string>& argv) {
     return 0;
   }
   if (options.backend == AccelBackend::kSim) {
-    SimPlatform twin(options.sim);
-    out << "backend: sim (Verilator twin of the PL, '" << options.sim.twin.top << "' top, "
-        << options.sim.twin.clock_hz / 1e6 << " MHz fabric clock, DMA length register " << options.sim.twin.dma_length_bits
-        << " bits, DDR " << options.sim.twin.ddr.bytes_per_cycle << " B/cycle, read latency "
-        << options.sim.twin.ddr.read_latency_cycles << " cycles)\n";
-    Describe(twin, out);
+    // Every PL top this build has: each accelerator's driver picks its own top.
+    for (const std::string& top : sim::AvailableTwinTops()) {
+      SimOptions o = options.sim;
+      o.twin.top = top;
+      SimPlatform twin(o);
+      out << "backend: sim (Verilator twin of the PL, '" << top << "' top, " << o.twin.clock_hz / 1e6
+          << " MHz fabric clock, DMA length register " << o.twin.dma_length_bits << " bits, DDR "
+          << o.twin.ddr.bytes_per_cycle << " B/cycle, read latency " << o.twin.ddr.read_latency_cycles << " cycles)\n";
+      Describe(twin, out);
+    }
     return 0;
   }
   UioPlatform board(options.board);

@@ -26,6 +26,11 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/hw/top/rtl/pl_fast_top.sv AND TARGET covis_fast_
   set_tests_properties(covis_info_sim PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION
     "fast_accel +0x40000000.*fast_dma +0x40010000.*fast_framer +0x40020000.*ID 0x46415354 \\(FAST\\), version 0x0001[0-9a-f]+, MAX_WIDTH [0-9]+.*usable")
 endif()
+if(EXISTS ${PROJECT_SOURCE_DIR}/hw/top/rtl/pl_match_top.sv AND TARGET covis_match_driver)
+  add_test(NAME covis_info_sim_match COMMAND covis info --accel sim)
+  set_tests_properties(covis_info_sim_match PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION
+    "'match' top.*match_accel +0x40000000.*match_dma +0x40010000.*match_accel: ID 0x4d415443 \\(MATC\\), version 0x000[0-9a-f]+, LANES [0-9]+, TRAIN_WORDS [0-9]+.*usable")
+endif()
 add_test(NAME covis_info_no_board COMMAND covis info --uio-root ${CMAKE_CURRENT_BINARY_DIR}/no-board)
 set_tests_properties(covis_info_no_board PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "auto -> software \\(no UIO devices")
 add_test(NAME covis_info_board_absent COMMAND covis info --accel board --uio-root ${CMAKE_CURRENT_BINARY_DIR}/no-board)

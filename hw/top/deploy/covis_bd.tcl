@@ -6,7 +6,11 @@
 #   slot 0 fast_accel   (HLS export of hls/fast, or the RTL of hw/ip/fast packaged as IP)
 #   slot 1 fast_dma     (AXI DMA, simple mode, length register 23 bits, MM2S 8-bit, S2MM 32-bit)
 #   slot 2 fast_framer  (hw/top/rtl/axis_video_framer.sv packaged as IP)
-# IRQ_F2P[0] = fast_accel interrupt, IRQ_F2P[1] = fast_dma s2mm_introut (the device-tree overlay matches).
+#   slot 3 match_accel  (HLS export of hls/match, or hw/ip/match packaged as IP; what pl_match_top.sv models)
+#   slot 4 match_dma    (AXI DMA, simple mode, length register 23 bits, MM2S 64-bit, S2MM 64-bit)
+# IRQ_F2P[0] = fast_accel interrupt, [1] = fast_dma s2mm_introut, [2] = match_accel, [3] = match_dma s2mm_introut
+# (the device-tree overlay matches). The twin models each accelerator in a top of its own (slot 0 and 1 there);
+# the drivers find devices by UIO name, so the addresses may differ between the twin and the board.
 
 set part [lindex $argv 0]
 set ip_repo [lindex $argv 1]
@@ -49,31 +53,54 @@ set_property -dict [list \
   CONFIG.c_s2mm_burst_size {16} \
 ] $dma
 set framer [create_bd_cell -type ip -vlnv covis:user:axis_video_framer:1.0 fast_framer]
+set match [create_bd_cell -type ip -vlnv covis:hls:match_accel:1.0 match_accel]
+set match_dma [create_bd_cell -type ip -vlnv xilinx.com:ip:axi_dma match_dma]
+set_property -dict [list \
+  CONFIG.c_include_sg {0} \
+  CONFIG.c_sg_length_width {23} \
+  CONFIG.c_m_axi_mm2s_data_width {64} \
+  CONFIG.c_m_axis_mm2s_tdata_width {64} \
+  CONFIG.c_m_axi_s2mm_data_width {64} \
+  CONFIG.c_s_axis_s2mm_tdata_width {64} \
+  CONFIG.c_mm2s_burst_size {16} \
+  CONFIG.c_s2mm_burst_size {16} \
+] $match_dma
 
 # Control: GP0 -> interconnect -> the three register windows.
 apply_bd_automation -rule xilinx.com:bd_rule:axi4 -config {Master "/ps7/M_AXI_GP0" Clk "/ps7/FCLK_CLK0 (150 MHz)"} [get_bd_intf_pins fast_accel/s_axi_control]
 apply_bd_automation -rule xilinx.com:bd_rule:axi4 -config {Master "/ps7/M_AXI_GP0" Clk "/ps7/FCLK_CLK0 (150 MHz)"} [get_bd_intf_pins dma/S_AXI_LITE]
 apply_bd_automation -rule xilinx.com:bd_rule:axi4 -config {Master "/ps7/M_AXI_GP0" Clk "/ps7/FCLK_CLK0 (150 MHz)"} [get_bd_intf_pins fast_framer/s_axi]
-# Data: both DMA masters -> HP0.
+apply_bd_automation -rule xilinx.com:bd_rule:axi4 -config {Master "/ps7/M_AXI_GP0" Clk "/ps7/FCLK_CLK0 (150 MHz)"} [get_bd_intf_pins match_accel/s_axi_control]
+apply_bd_automation -rule xilinx.com:bd_rule:axi4 -config {Master "/ps7/M_AXI_GP0" Clk "/ps7/FCLK_CLK0 (150 MHz)"} [get_bd_intf_pins match_dma/S_AXI_LITE]
+# Data: every DMA master -> HP0 (one 64-bit port shared, as the twin's DDR model assumes per top).
 apply_bd_automation -rule xilinx.com:bd_rule:axi4 -config {Slave "/ps7/S_AXI_HP0" Clk "/ps7/FCLK_CLK0 (150 MHz)"} [get_bd_intf_pins dma/M_AXI_MM2S]
 apply_bd_automation -rule xilinx.com:bd_rule:axi4 -config {Slave "/ps7/S_AXI_HP0" Clk "/ps7/FCLK_CLK0 (150 MHz)"} [get_bd_intf_pins dma/M_AXI_S2MM]
+apply_bd_automation -rule xilinx.com:bd_rule:axi4 -config {Slave "/ps7/S_AXI_HP0" Clk "/ps7/FCLK_CLK0 (150 MHz)"} [get_bd_intf_pins match_dma/M_AXI_MM2S]
+apply_bd_automation -rule xilinx.com:bd_rule:axi4 -config {Slave "/ps7/S_AXI_HP0" Clk "/ps7/FCLK_CLK0 (150 MHz)"} [get_bd_intf_pins match_dma/M_AXI_S2MM]
 
 # Streams: DMA MM2S -> framer -> FAST src; FAST corners -> DMA S2MM.
 connect_bd_intf_net [get_bd_intf_pins dma/M_AXIS_MM2S] [get_bd_intf_pins fast_framer/in]
 connect_bd_intf_net [get_bd_intf_pins fast_framer/out] [get_bd_intf_pins fast_accel/src]
 connect_bd_intf_net [get_bd_intf_pins fast_accel/corners] [get_bd_intf_pins dma/S_AXIS_S2MM]
+# Matcher: DMA MM2S (train + query rows) -> match src; match knn (result beats) -> DMA S2MM.
+connect_bd_intf_net [get_bd_intf_pins match_dma/M_AXIS_MM2S] [get_bd_intf_pins match_accel/src]
+connect_bd_intf_net [get_bd_intf_pins match_accel/knn] [get_bd_intf_pins match_dma/S_AXIS_S2MM]
 
-# Interrupts: IRQ_F2P[0] = FAST done, [1] = DMA S2MM.
+# Interrupts: IRQ_F2P[0] = FAST done, [1] = FAST DMA S2MM, [2] = matcher done, [3] = matcher DMA S2MM.
 set irq [create_bd_cell -type ip -vlnv xilinx.com:ip:xlconcat irq_concat]
-set_property CONFIG.NUM_PORTS {2} $irq
+set_property CONFIG.NUM_PORTS {4} $irq
 connect_bd_net [get_bd_pins fast_accel/interrupt] [get_bd_pins irq_concat/In0]
 connect_bd_net [get_bd_pins dma/s2mm_introut] [get_bd_pins irq_concat/In1]
+connect_bd_net [get_bd_pins match_accel/interrupt] [get_bd_pins irq_concat/In2]
+connect_bd_net [get_bd_pins match_dma/s2mm_introut] [get_bd_pins irq_concat/In3]
 connect_bd_net [get_bd_pins irq_concat/dout] [get_bd_pins ps7/IRQ_F2P]
 
 # Fixed addresses (the driver finds devices by name, but the overlay and docs list these).
 assign_bd_address -offset 0x40000000 -range 64K [get_bd_addr_segs fast_accel/s_axi_control/Reg]
 assign_bd_address -offset 0x40010000 -range 64K [get_bd_addr_segs dma/S_AXI_LITE/Reg]
 assign_bd_address -offset 0x40020000 -range 64K [get_bd_addr_segs fast_framer/s_axi/reg0]
+assign_bd_address -offset 0x40030000 -range 64K [get_bd_addr_segs match_accel/s_axi_control/Reg]
+assign_bd_address -offset 0x40040000 -range 64K [get_bd_addr_segs match_dma/S_AXI_LITE/Reg]
 
 validate_bd_design
 save_bd_design

@@ -151,12 +151,24 @@ TEST(MatchDriver, EmptySetsAndBadRequests) {
 void ExpectFallback(const std::function<void(SimPlatform&)>& inject, const std::string& reason_part,
                     AccelOptions options = Sim()) {
   options.timeout = 1ms;  // 200 x 300 Hamming needs about 3,000 cycles = 0.02 ms
+  options.log = true;     // the warning is part of the contract: checked below
   AcceleratedMatch accel(options);
   const cv::Mat q = test::RandomDescriptors(200, 32, 256, 5), t = test::RandomDescriptors(300, 32, 256, 6);
+  testing::internal::CaptureStderr();
   ASSERT_EQ(Accelerated(accel, Metric::kHamming, q, t, 2), Golden(Metric::kHamming, q, t, 2));
   ASSERT_EQ(accel.last_backend(), "sim") << accel.last_fallback_reason();
+  const std::string announce = testing::internal::GetCapturedStderr();
+  EXPECT_NE(announce.find("matcher ran on the sim accelerator"), std::string::npos) << announce;
   inject(Twin(accel));
+  const uint64_t before = Twin(accel).Counters()->cycles;
+  testing::internal::CaptureStderr();
   EXPECT_EQ(Accelerated(accel, Metric::kHamming, q, t, 2), Golden(Metric::kHamming, q, t, 2));
+  const std::string warning = testing::internal::GetCapturedStderr();
+  // One warning naming the fault and the PL reset; the wait ended within the timeout (1 ms = 150,000 cycles per
+  // wait, a few waits at most), not in a process hang.
+  EXPECT_NE(warning.find("warning: matcher accelerator failed"), std::string::npos) << warning;
+  EXPECT_NE(warning.find("PL reset (sim)"), std::string::npos) << warning;
+  EXPECT_LT(Twin(accel).Counters()->cycles - before, 1'000'000u);
   EXPECT_EQ(accel.last_backend(), "software");
   EXPECT_EQ(accel.Name(), "software");
   EXPECT_EQ(accel.LastRunStats().backend, "software");

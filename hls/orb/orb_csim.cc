@@ -214,7 +214,7 @@ OrbLevelCsimOutput RunOrbLevelOnImage(const cv::Mat& level, int threshold, int e
   out.corner_count = result.corner_count;
   out.cycles = result.cycles;
   std::vector<uint32_t> records(result.corner_count);
-  std::memcpy(records.data(), memory.At(regs.corner_addr), 4 * records.size());
+  if (!records.empty()) std::memcpy(records.data(), memory.At(regs.corner_addr), 4 * records.size());
   out.corners = UnpackOrbCorners(records.data(), records.size());
   out.blurred = memory.GetImage(regs.blur_addr, regs.blur_stride, level.cols, level.rows);
   if (next_size.width > 0) out.next = memory.GetImage(regs.next_addr, regs.next_stride, next_size.width, next_size.height);

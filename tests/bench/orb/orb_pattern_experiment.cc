@@ -92,6 +92,32 @@ class PatternOrb : public cv::Feature2D {
   const Table* table_;
 };
 
+// cv::ORB itself, optionally with its angles rounded to the 64 bin centres before it computes the descriptors: with
+// cv::ORB's own keypoints and blur, this isolates what the angle quantiser alone costs.
+class CvOrbBinned : public cv::Feature2D {
+ public:
+  CvOrbBinned(int nfeatures, int bins) : orb_(cv::ORB::create(nfeatures)), bins_(bins) {}
+  void detectAndCompute(cv::InputArray image, cv::InputArray mask, std::vector<cv::KeyPoint>& keypoints,
+                        cv::OutputArray descriptors, bool) override {
+    orb_->detect(image, keypoints, mask);
+    if (bins_ > 0) {
+      const double step = 360.0 / bins_;
+      for (auto& kp : keypoints) {
+        const double b = std::fmod(std::nearbyint(kp.angle / step), bins_);
+        kp.angle = static_cast<float>(b * step);
+      }
+    }
+    orb_->compute(image, keypoints, descriptors);
+  }
+  int descriptorSize() const override { return 32; }
+  int descriptorType() const override { return CV_8U; }
+  int defaultNorm() const override { return cv::NORM_HAMMING; }
+
+ private:
+  cv::Ptr<cv::ORB> orb_;
+  int bins_;  // 0: cv::ORB's own float angles
+};
+
 cv::Mat Load(const std::string& relative) {
   const auto path = covis::FindDataFile(relative);
   if (!path) throw covis::InputError(relative + " not found under " + covis::DataDir().string());
@@ -108,17 +134,33 @@ double Median(std::vector<double> v) {
 
 int main(int argc, char** argv) {
   cv::setNumThreads(1);
+  // usage: orb_pattern_experiment [SEEDS] [--bins-only]
   const int seeds = argc > 1 ? std::atoi(argv[1]) : 5;
+  const bool bins_only = argc > 2 && std::string(argv[2]) == "--bins-only";
+  if (seeds < 1) {
+    std::cerr << "usage: orb_pattern_experiment [SEEDS >= 1] [--bins-only]\n";
+    return 2;
+  }
   try {
     const Table sym64 = SymmetricTable(64), sym32 = SymmetricTable(32), sym16 = SymmetricTable(16);
     struct Variant {
       const char* name;
       const Table* table;
+      int cv_orb;  // 0: covis keypoints + `table`; 1: cv::ORB; 2: cv::ORB with angles rounded to `bins` bins
+      int bins;
     };
-    const Variant variants[] = {{"learned (contract)", nullptr},
-                                {"symmetric, 4 orbits x 64", &sym64},
-                                {"symmetric, 8 orbits x 32", &sym32},
-                                {"symmetric, 16 orbits x 16", &sym16}};
+    const Variant all[] = {{"learned (contract)", nullptr, 0, 0},
+                           {"symmetric, 4 orbits x 64", &sym64, 0, 0},
+                           {"symmetric, 8 orbits x 32", &sym32, 0, 0},
+                           {"symmetric, 16 orbits x 16", &sym16, 0, 0},
+                           {"reference: cv::ORB", nullptr, 1, 0},
+                           {"reference: cv::ORB, angles rounded to 64 bins", nullptr, 2, 64},
+                           {"reference: cv::ORB, angles rounded to 128 bins", nullptr, 2, 128},
+                           {"reference: cv::ORB, angles rounded to 256 bins", nullptr, 2, 256}};
+    // --bins-only: just the cv::ORB rows (how much each angle resolution costs, without the rest).
+    std::vector<Variant> variants;
+    for (const Variant& v : all)
+      if (!bins_only || v.cv_orb == 2) variants.push_back(v);
     const cv::Mat g1 = Load("oxford-graf/graf1.png");
     std::vector<cv::Mat> gk;
     std::vector<cv::Matx33d> hk;
@@ -131,7 +173,9 @@ int main(int argc, char** argv) {
     std::printf("| pattern | graf 1->2 correct | 1->3 | 1->4 | sum | H error sum (px, median of %d seeds) | KITTI gap 1 "
                 "median rot. err (deg) | gap 5 |\n|---|---|---|---|---|---|---|---|\n", seeds);
     for (const Variant& v : variants) {
-      PatternOrb graf_orb(1000, v.table);
+      PatternOrb covis_graf(1000, v.table);
+      CvOrbBinned cv_graf(1000, v.cv_orb == 2 ? v.bins : 0);
+      cv::Feature2D& graf_orb = v.cv_orb ? static_cast<cv::Feature2D&>(cv_graf) : covis_graf;
       int correct[3];
       double h_sum = 0;
       for (int k = 0; k < 3; ++k) {
@@ -139,7 +183,9 @@ int main(int argc, char** argv) {
         correct[k] = q.correct;
         h_sum += q.homography_error_px;
       }
-      PatternOrb kitti_orb(2000, v.table);
+      PatternOrb covis_kitti(2000, v.table);
+      CvOrbBinned cv_kitti(2000, v.cv_orb == 2 ? v.bins : 0);
+      cv::Feature2D& kitti_orb = v.cv_orb ? static_cast<cv::Feature2D&>(cv_kitti) : covis_kitti;
       double med[2];
       for (int g = 0; g < 2; ++g) {
         const int gap = g == 0 ? 1 : 5;

@@ -40,7 +40,9 @@ const char* kPipelineHelp =
     "  --model-ss R --scene-ss R --descr-rad R --rf-rad R --cg-size R --cg-thresh N   override one parameter\n"
     "  --resolution          radii in units of the model's resolution instead of metres\n"
     "  --icp                 refine each instance with ICP (5 iterations, 5 mm)\n"
-    "  --threads N           OpenMP threads for normals / SHOT / reference frames (default 0 = one per core)\n";
+    "  --threads N           OpenMP threads for normals / SHOT / reference frames (default 0 = one per core)\n"
+    "  --own-shot-searches   let PCL's SHOT estimate its reference frames with its own second kd-tree and searches\n"
+    "                        (the default shares them with the descriptor; for A/B timing)\n";
 
 const std::set<std::string> kPipelineOptions = cli::WithAccelOptions({"--params", "--grouping", "--search", "--model-ss",
                                                                     "--scene-ss", "--descr-rad", "--rf-rad", "--cg-size",
@@ -88,6 +90,7 @@ RecognizerOptions ParsePipeline(const cli::Args& args) {
   o.cg_threshold = args.GetDouble("--cg-thresh", o.cg_threshold);
   o.model.threads = o.scene.threads = args.GetInt("--threads", 0);
   o.use_cloud_resolution = args.Flag("--resolution");
+  o.model.share_neighbourhoods = o.scene.share_neighbourhoods = !args.Flag("--own-shot-searches");
   o.icp = args.Flag("--icp");
   o.Check();
   return o;
@@ -142,7 +145,7 @@ int RunRecognize(const std::vector<std::string>& argv) {
   }
   std::set<std::string> options = kPipelineOptions;
   options.insert({"--model", "--scene", "--out", "--json"});
-  cli::Args args(argv, options, {"--force", "--resolution", "--icp"});
+  cli::Args args(argv, options, {"--force", "--resolution", "--icp", "--own-shot-searches"});
   if (!args.Positional().empty()) throw InputError("unexpected argument '" + args.Positional()[0] + "'");
   const RecognizerOptions o = ParsePipeline(args);
   const fs::path model_file = args.Require("--model"), scene_file = args.Require("--scene");
@@ -181,7 +184,7 @@ int RunBenchRecognize(const std::vector<std::string>& argv) {
   }
   std::set<std::string> options = kPipelineOptions;
   options.insert({"--model", "--scene", "--runs", "--accel-runs", "--out", "--paths"});
-  cli::Args args(argv, options, {"--force", "--resolution", "--icp"});
+  cli::Args args(argv, options, {"--force", "--resolution", "--icp", "--own-shot-searches"});
   if (!args.Positional().empty()) throw InputError("unexpected argument '" + args.Positional()[0] + "'");
   if (args.Has("--search") || args.Has("--accel") || args.Has("--backend"))
     throw InputError("bench recognize runs every path; use --paths");

@@ -15,7 +15,7 @@ constexpr const char* kUsage =
     "usage: covis demo [--out DIR] [--force] [--frames N] [--size WxH] [--seed S] [--accel sim|board|off]\n"
     "Renders the project's own synthetic sequence (a textured room seen along a known path, no download), runs\n"
     "monocular SfM on it with the kernels on the accelerators' Verilator twin, compares every hardware result with\n"
-    "the golden software on every frame (exit 1 and a message naming the frame and the first difference if one\n"
+    "the golden software on every frame (exit 1 and a FAIL line naming the kernel and the first difference if one\n"
     "differs), and writes a report folder:\n"
     "  DIR/demo.md          what ran where, cosimulation counts, fabric cycles, ATE, the per-stage table\n"
     "  DIR/stages.{csv,json,png}  per-stage mean per frame: software path (host CPU) and accelerated path\n"

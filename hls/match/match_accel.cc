@@ -1,13 +1,18 @@
 #include "hls/match/match_accel.h"
 
-// Architecture (docs/kernels/match.md): query-stationary lanes. kMatchLanes queries sit in lane-local query
-// stores; every train word is read once per batch and broadcast to all lanes, each of which keeps its own sorted
-// k-best list. The train set stays in on-chip memory between calls (flags.keep_train).
+// Architecture (docs/kernels/match.md), mirrored from the RTL: query-stationary lanes, train broadcast. Hamming
+// runs kMatchLanes queries per batch, one 256-bit train row per step; squared L2 runs kMatchL2Lanes queries per
+// batch, one 256-bit train word (32 bytes) per step, and computes |q|^2 + |t|^2 - 2 q.t with |t|^2 stored per
+// train row at load time and |q|^2 per query at query load. Rows sit in whole 256-bit words of four 64-bit banks.
+// The train set stays on chip between calls (flags.keep_train).
+//
+// The RTL overlaps loading the next batch and emitting the previous one with the scan; this source runs the
+// phases of a batch one after the other (its `cycles` output counts them that way). Both give the same beats.
 
 namespace {
 
-// Train memory: four 64-bit banks so that a load writes one word per beat and a Hamming scan reads 256 bits.
 ap_uint<64> g_train[4][kMatchTrainWords];
+MatchNorm g_norm[kMatchTrainWords];
 bool g_have_train = false;
 bool g_train_l2 = false;
 unsigned g_train_dims = 0;
@@ -23,22 +28,32 @@ popcount:
   return n;
 }
 
-unsigned SquaredDiff8(ap_uint<64> q, ap_uint<64> t) {
+// Sum of the squared bytes of one beat (the norm unit).
+unsigned SquaredBytes8(ap_uint<64> v) {
   unsigned sum = 0;
 squares:
   for (int i = 0; i < 8; ++i) {
 #pragma HLS UNROLL
-    const unsigned a = static_cast<unsigned>(q.range(8 * i + 7, 8 * i));
-    const unsigned b = static_cast<unsigned>(t.range(8 * i + 7, 8 * i));
-    const unsigned d = a > b ? a - b : b - a;
-    sum += d * d;
+    const unsigned a = static_cast<unsigned>(v.range(8 * i + 7, 8 * i));
+    sum += a * a;
   }
   return sum;
 }
 
-// Sorted insertion, all slots in parallel (as the RTL's stage D): slot j takes the candidate if it is the first
-// slot strictly greater than it, the previous slot's entry if both are greater, else keeps its own. Slots at or
-// beyond k hold distance 0 and therefore never change.
+// Dot product of the eight bytes of one bank (the RTL's DSP48 products of one lane and their adder tree).
+unsigned Dot8(ap_uint<64> q, ap_uint<64> t) {
+  unsigned sum = 0;
+products:
+  for (int i = 0; i < 8; ++i) {
+#pragma HLS UNROLL
+    sum += static_cast<unsigned>(q.range(8 * i + 7, 8 * i)) * static_cast<unsigned>(t.range(8 * i + 7, 8 * i));
+  }
+  return sum;
+}
+
+// Sorted insertion, all slots in parallel (match_kbest): slot j takes the candidate if it is the first slot
+// strictly greater than it, the previous slot's entry if both are greater, else keeps its own. Slots at or beyond
+// k hold distance 0 and therefore never change.
 void Insert(MatchDist dist[kMatchMaxK], MatchIdx idx[kMatchMaxK], MatchDist cand, MatchIdx cand_idx) {
   bool le[kMatchMaxK];
 #pragma HLS ARRAY_PARTITION variable = le complete
@@ -80,6 +95,7 @@ void match_accel(hls::stream<MatchBeat>& src, hls::stream<MatchBeat>& knn, ap_ui
 #pragma HLS INTERFACE mode = s_axilite port = return bundle = control
 #pragma HLS ARRAY_PARTITION variable = g_train dim = 1 complete
 #pragma HLS BIND_STORAGE variable = g_train type = ram_2p impl = bram
+#pragma HLS BIND_STORAGE variable = g_norm type = ram_2p impl = bram
 
   const unsigned nt = static_cast<unsigned>(n_train);
   const unsigned nq = static_cast<unsigned>(n_query);
@@ -102,8 +118,9 @@ void match_accel(hls::stream<MatchBeat>& src, hls::stream<MatchBeat>& knn, ap_ui
   } else if (nt == 0) {
     err |= kMatchStatusBadNTrain;
   }
-  const unsigned words = l2 ? (d + 7) / 8 : 4;
-  if (err == 0 && !keep && static_cast<uint64_t>(nt) * words > static_cast<uint64_t>(kMatchTrainWords64)) {
+  const unsigned rw = l2 ? (d + 31) / 32 : 1;  // 256-bit words per row
+  const unsigned beats = 4 * rw;               // stream beats per row
+  if (err == 0 && !keep && static_cast<uint64_t>(nt) * rw > static_cast<uint64_t>(kMatchTrainWords)) {
     err |= kMatchStatusTrainTooLarge;
   }
   if (err != 0) {
@@ -116,15 +133,24 @@ void match_accel(hls::stream<MatchBeat>& src, hls::stream<MatchBeat>& knn, ap_ui
   unsigned rows = nt;
   if (!keep) {
     g_have_train = false;
+    unsigned norm = 0, b = 0, row = 0;
   load_train:
-    for (unsigned w = 0; w < nt * words; ++w) {
+    for (unsigned w = 0; w < nt * beats; ++w) {
 #pragma HLS PIPELINE II = 1
 #pragma HLS LOOP_TRIPCOUNT min = 4 max = 16384
       const MatchBeat beat = src.read();
-      if (beat.last) err |= kMatchStatusFraming;  // TLAST belongs to the last query word
+      if (beat.last) err |= kMatchStatusFraming;  // TLAST belongs to the last query beat
       g_train[w % 4][w / 4] = beat.data;
+      norm = (b == 0 ? 0u : norm) + SquaredBytes8(beat.data);
+      if (b + 1 == beats) {
+        g_norm[row] = norm;
+        ++row;
+        b = 0;
+      } else {
+        ++b;
+      }
     }
-    iterations += nt * words;
+    iterations += nt * beats;
     g_have_train = true;
     g_train_l2 = l2;
     g_train_dims = d;
@@ -133,35 +159,46 @@ void match_accel(hls::stream<MatchBeat>& src, hls::stream<MatchBeat>& knn, ap_ui
     rows = g_train_rows;
   }
 
-  // Lane state: query store (bank b holds 64-bit word 4a+b at address a), accumulator, k-best list.
-  ap_uint<64> qmem[kMatchLanes][4][kMatchQueryDepth];
+  // Lane state. Hamming lanes: the 256-bit query in four words. L2 lanes: the query store (bank b of word a holds
+  // beat 4a+b) and |q|^2. Lanes l < kMatchL2Lanes share their k-best list between the two metrics.
+  ap_uint<64> hq[kMatchLanes][4];
+#pragma HLS ARRAY_PARTITION variable = hq complete dim = 0
+  ap_uint<64> qmem[kMatchL2Lanes][4][kMatchQueryDepth];
 #pragma HLS ARRAY_PARTITION variable = qmem dim = 1 complete
 #pragma HLS ARRAY_PARTITION variable = qmem dim = 2 complete
-#pragma HLS BIND_STORAGE variable = qmem type = ram_1p impl = lutram
+#pragma HLS BIND_STORAGE variable = qmem type = ram_2p impl = bram
+  MatchNorm qn[kMatchL2Lanes];
+  unsigned acc[kMatchL2Lanes];
+#pragma HLS ARRAY_PARTITION variable = qn complete
+#pragma HLS ARRAY_PARTITION variable = acc complete
   MatchDist best_d[kMatchLanes][kMatchMaxK];
   MatchIdx best_i[kMatchLanes][kMatchMaxK];
-  MatchDist acc[kMatchLanes];
 #pragma HLS ARRAY_PARTITION variable = best_d complete dim = 0
 #pragma HLS ARRAY_PARTITION variable = best_i complete dim = 0
-#pragma HLS ARRAY_PARTITION variable = acc complete
 
-  const unsigned steps = l2 ? words : 1;  // scan steps per train row: L2 one 64-bit word, Hamming 256 bits
+  const unsigned lanes = l2 ? static_cast<unsigned>(kMatchL2Lanes) : static_cast<unsigned>(kMatchLanes);
 batches:
-  for (unsigned q0 = 0; q0 < nq; q0 += kMatchLanes) {
+  for (unsigned q0 = 0; q0 < nq; q0 += lanes) {
 #pragma HLS LOOP_TRIPCOUNT min = 1 max = 1024
-    const unsigned nb = nq - q0 < static_cast<unsigned>(kMatchLanes) ? nq - q0 : static_cast<unsigned>(kMatchLanes);
+    const unsigned nb = nq - q0 < lanes ? nq - q0 : lanes;
     const bool final_batch = q0 + nb == nq;
 
-    unsigned lane = 0, c = 0;
+    unsigned lane = 0, c = 0, norm = 0;
   load_queries:
-    for (unsigned w = 0; w < nb * words; ++w) {
+    for (unsigned w = 0; w < nb * beats; ++w) {
 #pragma HLS PIPELINE II = 1
-#pragma HLS LOOP_TRIPCOUNT min = 4 max = 1408
+#pragma HLS LOOP_TRIPCOUNT min = 4 max = 528
       const MatchBeat beat = src.read();
-      const bool expect_last = final_batch && w + 1 == nb * words;
+      const bool expect_last = final_batch && w + 1 == nb * beats;
       if (static_cast<bool>(beat.last) != expect_last) err |= kMatchStatusFraming;
-      qmem[lane][c % 4][c / 4] = beat.data;
-      if (c + 1 == words) {
+      if (l2) {
+        qmem[lane][c % 4][c / 4] = beat.data;
+        norm = (c == 0 ? 0u : norm) + SquaredBytes8(beat.data);
+        if (c + 1 == beats) qn[lane] = norm;
+      } else {
+        hq[lane][c] = beat.data;
+      }
+      if (c + 1 == beats) {
         c = 0;
         ++lane;
       } else {
@@ -177,41 +214,42 @@ batches:
         best_d[l][j] = static_cast<unsigned>(j) < kk ? MatchDist(MatchDist::kMask) : MatchDist(0);
         best_i[l][j] = 0;
       }
-      acc[l] = 0;
     }
 
-    unsigned t = 0, step = 0, addr64 = 0;
+    unsigned t = 0, step = 0;
   scan:
-    for (unsigned s = 0; s < rows * steps; ++s) {
+    for (unsigned s = 0; s < rows * rw; ++s) {
 #pragma HLS PIPELINE II = 1
-#pragma HLS LOOP_TRIPCOUNT min = 1 max = 16384
+#pragma HLS LOOP_TRIPCOUNT min = 1 max = 4096
       ap_uint<64> tw[4];
 #pragma HLS ARRAY_PARTITION variable = tw complete
-      if (l2) {
-        tw[0] = g_train[addr64 % 4][addr64 / 4];
-      } else {
-        for (int b = 0; b < 4; ++b) {
+      for (int b = 0; b < 4; ++b) {
 #pragma HLS UNROLL
-          tw[b] = g_train[b][t];
-        }
+        tw[b] = g_train[b][s];  // rows are contiguous: word s is word `step` of row t
       }
       const bool first = step == 0;
-      const bool last = step + 1 == steps;
-    lanes:
-      for (int l = 0; l < kMatchLanes; ++l) {
+      const bool last = step + 1 == rw;
+      if (l2) {
+      l2_lanes:
+        for (int l = 0; l < kMatchL2Lanes; ++l) {
 #pragma HLS UNROLL
-        unsigned part;
-        if (l2) {
-          part = SquaredDiff8(qmem[l][step % 4][step / 4], tw[0]);
-        } else {
-          part = Popcount64(qmem[l][0][0] ^ tw[0]) + Popcount64(qmem[l][1][0] ^ tw[1]) +
-                 Popcount64(qmem[l][2][0] ^ tw[2]) + Popcount64(qmem[l][3][0] ^ tw[3]);
+          const unsigned part = Dot8(qmem[l][0][step], tw[0]) + Dot8(qmem[l][1][step], tw[1]) +
+                                Dot8(qmem[l][2][step], tw[2]) + Dot8(qmem[l][3][step], tw[3]);
+          acc[l] = (first ? 0u : acc[l]) + part;
+          if (last) {
+            const unsigned dist = static_cast<unsigned>(qn[l]) + static_cast<unsigned>(g_norm[t]) - 2u * acc[l];
+            Insert(best_d[l], best_i[l], MatchDist(dist), MatchIdx(t));
+          }
         }
-        const MatchDist dist = (first ? 0u : static_cast<unsigned>(acc[l])) + part;
-        acc[l] = dist;
-        if (last) Insert(best_d[l], best_i[l], dist, MatchIdx(t));
+      } else {
+      ham_lanes:
+        for (int l = 0; l < kMatchLanes; ++l) {
+#pragma HLS UNROLL
+          const unsigned dist = Popcount64(hq[l][0] ^ tw[0]) + Popcount64(hq[l][1] ^ tw[1]) +
+                                Popcount64(hq[l][2] ^ tw[2]) + Popcount64(hq[l][3] ^ tw[3]);
+          Insert(best_d[l], best_i[l], MatchDist(dist), MatchIdx(t));
+        }
       }
-      ++addr64;
       if (last) {
         step = 0;
         ++t;
@@ -224,7 +262,7 @@ batches:
   emit:
     for (unsigned o = 0; o < nb * kk; ++o) {
 #pragma HLS PIPELINE II = 1
-#pragma HLS LOOP_TRIPCOUNT min = 1 max = 128
+#pragma HLS LOOP_TRIPCOUNT min = 1 max = 104
       MatchBeat beat;
       const MatchDist dist = best_d[out_lane][rank];
       if (static_cast<uint64_t>(dist) == MatchDist::kMask) {
@@ -244,7 +282,7 @@ batches:
         ++rank;
       }
     }
-    iterations += nb * words + rows * steps + nb * kk;
+    iterations += nb * beats + rows * rw + nb * kk;
   }
 
   status = err;

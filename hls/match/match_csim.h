@@ -4,8 +4,8 @@
 // inline part is plain C++ (no HLS types, no covis libraries) so the twin and the driver include it alone.
 //
 // Input stream `src` (64-bit beats): n_train train rows (skipped with keep_train), then n_query query rows. A row
-// is WordsPerRow() beats; byte j of the row sits in bits [8*(j%8)+7 : 8*(j%8)] of beat j/8; bytes past `dims` are
-// zero (for Hamming the row is always 4 beats = 256 bits). TLAST is set on the last query beat only.
+// is WordsPerRow() beats = whole 256-bit words (Hamming 1, L2 ceil(dims/32)); byte j of the row sits in bits
+// [8*(j%8)+7 : 8*(j%8)] of beat j/8; bytes past `dims` are zero. TLAST is set on the last query beat only.
 // Output stream `knn`: for each query in order, k beats {distance (bits 63..32), train index (bits 31..0)};
 // a slot without neighbour is all ones (index -1, distance 0xFFFFFFFF). TUSER marks rank 0, TLAST the last beat.
 
@@ -23,14 +23,15 @@ inline constexpr int kHammingMaxBytes = 32;
 inline constexpr int kHammingWords = 4;
 inline constexpr uint64_t kNoNeighbourBeat = ~uint64_t{0};
 
-inline int WordsPerRow(Metric metric, int dims) {
-  return metric == Metric::kHamming ? kHammingWords : (dims + 7) / 8;
-}
+// 256-bit words per row in the train memory (and per query in an L2 lane's store): the L2 lanes take 32 bytes per
+// clock, so rows are padded to whole words.
+inline int RowWords256(Metric metric, int dims) { return metric == Metric::kHamming ? 1 : (dims + 31) / 32; }
+
+// 64-bit stream beats per row.
+inline int WordsPerRow(Metric metric, int dims) { return 4 * RowWords256(metric, dims); }
 
 // Rows a train memory of `train_words` 256-bit words holds for this metric and size.
-inline int TileRows(Metric metric, int dims, int train_words) {
-  return 4 * train_words / WordsPerRow(metric, dims);
-}
+inline int TileRows(Metric metric, int dims, int train_words) { return train_words / RowWords256(metric, dims); }
 
 // Appends rows [first, first + count) of `view` as beats.
 inline void PackRows(const DescriptorView& view, Metric metric, int first, int count, std::vector<uint64_t>* out) {

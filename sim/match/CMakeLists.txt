@@ -1,9 +1,12 @@
 # The Verilator twin of match_accel: the RTL of hw/ip/match driven through its AXI4-Lite and AXI4-Stream ports.
-# The build parameters are those of the default IP (LANES 32, TRAIN_WORDS 4096); the twin reads them
-# back from the LANES / TRAIN_WORDS registers, so a rebuild with other values needs no code change.
-set(COVIS_MATCH_TWIN_LANES 32 CACHE STRING "LANES of the verilated match_accel (even, >= 2)")
+# The build parameters are those of the default IP (LANES 26 Hamming lanes, L2_LANES 12, TRAIN_WORDS 4096); the twin
+# reads them back from the LANES / L2_LANES / TRAIN_WORDS registers, so a rebuild with other values needs no code
+# change (small values verilate and simulate faster, e.g. -DCOVIS_MATCH_TWIN_LANES=4 -DCOVIS_MATCH_TWIN_L2_LANES=2).
+set(COVIS_MATCH_TWIN_LANES 26 CACHE STRING "LANES (Hamming lanes) of the verilated match_accel (>= L2_LANES)")
+set(COVIS_MATCH_TWIN_L2_LANES 12 CACHE STRING "L2_LANES of the verilated match_accel (even, >= 2)")
 set(COVIS_MATCH_TWIN_TRAIN_WORDS 4096 CACHE STRING "TRAIN_WORDS of the verilated match_accel")
-set(COVIS_MATCH_TWIN_PARAMS -GLANES=${COVIS_MATCH_TWIN_LANES} -GTRAIN_WORDS=${COVIS_MATCH_TWIN_TRAIN_WORDS})
+set(COVIS_MATCH_TWIN_PARAMS -GLANES=${COVIS_MATCH_TWIN_LANES} -GL2_LANES=${COVIS_MATCH_TWIN_L2_LANES}
+    -GTRAIN_WORDS=${COVIS_MATCH_TWIN_TRAIN_WORDS})
 
 # The verilated model in a library of its own: generated code gets no -Wall -Wextra.
 add_library(covis_sim_match_rtl STATIC)

@@ -215,6 +215,7 @@ MatchTwin::MatchTwin(const MatchTwinOptions& options) {
   }
   i.lanes = impl_->Read(regs::kLanes);
   i.train_words = impl_->Read(regs::kTrainWords);
+  i.l2_lanes = impl_->Read(regs::kL2Lanes);
 }
 
 MatchTwin::~MatchTwin() = default;
@@ -259,12 +260,13 @@ MatchTwinRun MatchTwin::Run(Metric metric, const DescriptorView& query, const De
     src.clear();
     match::hw::PackRows(train, metric, first, n, &src);
     match::hw::PackRows(query, metric, 0, query.rows, &src);
-    // Cycle model (docs/kernels/match.md) with generous slack for gaps and stalls.
-    const double lanes = c.info.lanes;
+    // Cycle model without overlap (docs/kernels/match.md; the IP overlaps loads and emits with the scan, so this
+    // bounds it from above), with generous slack for gaps and stalls.
+    const double lanes = metric == Metric::kHamming ? c.info.lanes : c.info.l2_lanes;
     const double batches = std::ceil(query.rows / lanes);
-    const double steps = metric == Metric::kHamming ? 1.0 : words;
+    const double steps = match::hw::RowWords256(metric, dims);
     const double ideal = static_cast<double>(n) * words + query.rows * static_cast<double>(words) +
-                         batches * (n * steps + 8.0) + static_cast<double>(query.rows) * k;
+                         batches * (n * steps + 16.0) + static_cast<double>(query.rows) * k;
     const double slack = 1.0 / ((1.0 - c.options.src_gap_probability) * (1.0 - c.options.knn_stall_probability));
     const uint64_t timeout = c.options.timeout_cycles > 0 ? c.options.timeout_cycles
                                                           : static_cast<uint64_t>(16.0 * ideal * slack) + 100000;

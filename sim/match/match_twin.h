@@ -37,7 +37,7 @@ struct MatchTwinRun {
 
 // Build parameters of the verilated instance, read from its registers.
 struct MatchTwinInfo {
-  uint32_t id = 0, version = 0, lanes = 0, train_words = 0;
+  uint32_t id = 0, version = 0, lanes = 0, train_words = 0, l2_lanes = 0;  // lanes = Hamming lanes
 };
 
 // One verilated match_accel. Not thread-safe; one instance per thread.

@@ -6,8 +6,9 @@
 // beat). ap_done rises only after the last result beat has been accepted. Port names follow a Vitis HLS export
 // of hls/match/match_accel.cc so that one driver serves both.
 module match_accel #(
-  parameter int unsigned LANES       = 32,
-  parameter int unsigned TRAIN_WORDS = 4096
+  parameter int unsigned LANES       = 26,    // Hamming lanes
+  parameter int unsigned TRAIN_WORDS = 4096,
+  parameter int unsigned L2_LANES    = 12     // squared-L2 lanes (even, <= LANES)
 ) (
   input  logic        ap_clk,
   input  logic        ap_rst_n,
@@ -50,7 +51,8 @@ module match_accel #(
 
   match_reg_top #(
     .LANES      (LANES),
-    .TRAIN_WORDS(TRAIN_WORDS)
+    .TRAIN_WORDS(TRAIN_WORDS),
+    .L2_LANES   (L2_LANES)
   ) u_reg (
     .clk_i           (ap_clk),
     .rst_i           (!ap_rst_n),
@@ -90,7 +92,8 @@ module match_accel #(
   );
 
   match_core #(
-    .Lanes     (LANES),
+    .HamLanes  (LANES),
+    .L2Lanes   (L2_LANES),
     .TrainWords(TRAIN_WORDS)
   ) u_core (
     .clk_i        (ap_clk),

@@ -4,3 +4,5 @@ covis_add_gtest(sfm_test
 covis_add_gtest(sfm_depth_test SOURCES sfm/two_view_depth_test.cc LIBS covis_sfm LABELS unit)
 # The full kitti07-mini run (160 frames) takes minutes on a loaded 2-core machine: not in the default set.
 covis_add_gtest(sfm_kitti_test SOURCES sfm/kitti_accuracy_test.cc LIBS covis_sfm LABELS slow TIMEOUT 1800)
+# Default options on real sequences other than KITTI (7-Scenes redkitchen, 200 frames): slow, like the KITTI run.
+covis_add_gtest(sfm_real_test SOURCES sfm/real_sequence_test.cc LIBS covis_sfm LABELS slow TIMEOUT 1800)

@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <cstdio>
+
 #include <gtest/gtest.h>
 
 #include "sw/core/error.h"
@@ -34,6 +36,7 @@ TEST(VisualOdometry, RecoversTheSyntheticTrajectory) {
   o.force = true;
   o.colmap = true;
   const RunReport r = RunSfm(o);
+  std::printf("%s", FormatReport(r).c_str());  // the synthetic row of docs/benchmarks.md
   EXPECT_FALSE(r.failed);
   EXPECT_EQ(r.lost, 0) << FormatReport(r);
   ASSERT_TRUE(r.ate.has_value());
@@ -80,6 +83,70 @@ TEST(VisualOdometry, ReportsLossInsteadOfInventingPoses) {
   wrong.name = "small";
   wrong.gray = cv::Mat(100, 100, CV_8U, cv::Scalar(0));
   EXPECT_THROW(vo.Process(wrong), InputError);
+}
+
+TEST(VisualOdometry, ReinitialisesANewSegmentAfterALossOrStopsWhenTold) {
+  for (const bool reinit : {true, false}) {
+    auto seq = OpenSequence(SyntheticSequence().string());
+    VisualOdometryOptions o;
+    o.reinitialise = reinit;
+    VisualOdometry vo(ReadCalibration(SyntheticSequence() / "calibration.yaml"), o);
+    cv::RNG rng(7);
+    int index = 0;
+    while (auto f = seq->Next()) {
+      if (f->index == 20) {
+        // A covered lens for longer than max_lost_frames: the map cannot be recovered by relocalisation.
+        for (int i = 0; i <= o.max_lost_frames + 1; ++i) {
+          Frame noise;
+          noise.index = index++;
+          noise.stamp = noise.index / 30.0;
+          noise.name = "noise";
+          noise.gray.create(480, 640, CV_8U);
+          rng.fill(noise.gray, cv::RNG::UNIFORM, 0, 256);
+          EXPECT_EQ(vo.Process(noise), FrameStatus::kLost);
+        }
+      }
+      f->index = index++;
+      vo.Process(*f);
+    }
+    vo.Finish();
+    int tracked_after = 0;
+    for (const FrameResult& r : vo.frames()) tracked_after += r.segment == 1 && r.status == FrameStatus::kTracked;
+    if (reinit) {
+      EXPECT_FALSE(vo.failed());
+      EXPECT_EQ(vo.segments(), 2);
+      EXPECT_GT(tracked_after, 20) << "frames after the re-initialisation must be tracked again";
+      bool reported = false;
+      for (const auto& e : vo.events()) reported |= e.find("re-initialised") != std::string::npos;
+      EXPECT_TRUE(reported);
+    } else {
+      EXPECT_TRUE(vo.failed());
+      EXPECT_EQ(vo.segments(), 1);
+      EXPECT_EQ(vo.frames().back().status, FrameStatus::kLost);
+    }
+  }
+}
+
+TEST(VisualOdometry, GatedSelectionIsExactOrConservative) {
+  // Query 0: best overall is outside the gate, the gated best (train 2) is in the list with a gated second -> exact.
+  // Query 1: one gated neighbour, the list is full: accepted only if it beats ratio x the k-th distance.
+  // Query 2: no gated neighbour in a full list -> undecidable, dropped.
+  const std::vector<std::vector<cv::DMatch>> knn = {
+      {{0, 1, 5.f}, {0, 2, 10.f}, {0, 3, 30.f}, {0, 4, 40.f}},
+      {{1, 5, 10.f}, {1, 1, 20.f}, {1, 6, 50.f}, {1, 7, 60.f}},
+      {{2, 1, 10.f}, {2, 6, 20.f}, {2, 7, 30.f}, {2, 8, 40.f}},
+  };
+  auto gate = [](int q, int t) { return q == 0 ? (t == 2 || t == 3) : q == 1 ? t == 5 : t == 0; };
+  GateStats stats;
+  const auto m = GatedRatioMatch(knn, 4, 9, gate, 0.8, 64, &stats);
+  ASSERT_EQ(m.size(), 2u);
+  EXPECT_EQ(m[0].trainIdx, 2);  // 10 <= 0.8 * 30
+  EXPECT_EQ(m[1].trainIdx, 5);  // 10 <= 0.8 * 60 (the second gated row is at least 60 away)
+  EXPECT_EQ(stats.undecidable, 1);
+  // A tighter ratio makes query 1 undecidable rather than accepted.
+  GateStats tight;
+  EXPECT_EQ(GatedRatioMatch(knn, 4, 9, gate, 0.1, 64, &tight).size(), 0u);
+  EXPECT_EQ(tight.undecidable, 2);
 }
 
 TEST(VisualOdometry, OptionsAreChecked) {

@@ -1,6 +1,6 @@
 # ORB cosimulation: golden == HLS C-sim == RTL of both ORB IPs in the PL twin through the ORB driver. The default run
-# (Only when the PL twin has its "orb" top, sim/pl/pl_orb_twin.cc: without it the twin cannot run the IPs.)
 # (label cosim) checks two real images and the faults; `covis cosim orb` over the whole data set is labelled slow.
+# Only when the PL twin has its "orb" top (sim/pl/pl_orb_twin.cc): without it the twin cannot run the IPs.
 if(TARGET covis_sim_orb AND EXISTS ${PROJECT_SOURCE_DIR}/sim/pl/pl_orb_twin.cc)
   covis_add_gtest(orb_twin_test SOURCES orb/orb_twin_test.cc LIBS covis_sim_orb covis_orb_accel LABELS cosim
                   TIMEOUT 900)

@@ -8,6 +8,7 @@
 
 #include <opencv2/features2d.hpp>
 
+#include "sw/cli/accel_option.h"
 #include "sw/cli/args.h"
 #include "sw/cli/command.h"
 #include "sw/core/error.h"
@@ -20,14 +21,13 @@ namespace covis {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: covis match --query A --train B [--backend auto|board|sim|bf|flann] [--k 2] [--ratio R]\n"
+    "usage: covis match --query A --train B [--accel auto|board|sim|off] [--search bf|flann] [--k 2] [--ratio R]\n"
     "                   [--cross-check] [--csv matches.csv] [--force] [--nfeatures 1000] [--norm hamming|l2|l2sqr]\n"
     "                   [--scale 384] [--checks 32] [--lsh T,K,P] [--trees 4]\n"
     "\n"
-    "Exact (or, with --backend flann, approximate) k-nearest-neighbour matching of the descriptors of A against B.\n"
+    "Exact (or, with --search flann, approximate) k-nearest-neighbour matching of the descriptors of A against B.\n"
     "A and B are images (ORB, 256-bit, is computed) or feature files written by `covis orb --save` (cv::FileStorage\n"
     "with a 'descriptors' matrix and optionally 'keypoints'; .yml, .yml.gz, .xml, .json).\n"
-    "  --backend B     auto (board if present, else bf), board, sim (Verilator twin), bf (exact software), flann\n"
     "  --k N           neighbours per query, 1..4 (default 2)\n"
     "  --ratio R       Lowe's ratio test: keep a query's best match when d1 < R * d2 (needs k >= 2), R in (0, 1]\n"
     "  --cross-check   keep only mutual best matches (A->B best is B->A best)\n"
@@ -112,13 +112,14 @@ std::vector<int> ParseIntList(const std::string& text, size_t count, const std::
 int RunMatchCommand(const std::vector<std::string>& argv) {
   for (const auto& a : argv) {
     if (a == "--help" || a == "-h") {
-      std::cout << kUsage;
+      std::cout << kUsage << cli::AccelUsage() << cli::SearchUsage();
       return 0;
     }
   }
   const cli::Args args(argv,
-                       {"--query", "--train", "--backend", "--k", "--ratio", "--csv", "--nfeatures", "--norm",
-                        "--scale", "--checks", "--lsh", "--trees"},
+                       cli::WithSearchOption(cli::WithAccelOptions(
+                           {"--query", "--train", "--k", "--ratio", "--csv", "--nfeatures", "--norm", "--scale",
+                            "--checks", "--lsh", "--trees"})),
                        {"--cross-check", "--force"});
   if (!args.Positional().empty()) throw InputError("unexpected argument '" + args.Positional()[0] + "'");
   const std::string query_path = args.Require("--query");
@@ -140,7 +141,10 @@ int RunMatchCommand(const std::vector<std::string>& argv) {
   if (nfeatures < 1 || nfeatures > 100000) throw InputError("--nfeatures must be in 1..100000, got " + std::to_string(nfeatures));
 
   match::MatcherOptions options;
-  options.backend = match::ParseBackend(args.GetChoice("--backend", {"auto", "board", "sim", "bf", "flann"}, "auto"));
+  // --accel picks the accelerator (auto|board|sim) or none (off -> the --search software engine, bf or flann);
+  // --backend auto|board|sim|bf|flann is the alias the issue texts use.
+  const drivers::AccelOptions accel = cli::AccelOptionsFrom(args);
+  options.backend = match::ParseBackend(cli::KernelBackendName(accel, cli::SoftwareSearchFrom(args)));
   options.quantize.scale = args.GetDouble("--scale", options.quantize.scale);
   options.flann.checks = args.GetInt("--checks", options.flann.checks);
   options.flann.kdtree_trees = args.GetInt("--trees", options.flann.kdtree_trees);

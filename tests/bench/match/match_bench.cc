@@ -1,6 +1,8 @@
 // Matcher benchmarks on real descriptors: the exact SIMD engine (bf) against cv::BFMatcher and FLANN (LSH for ORB,
 // randomized kd-trees for SHOT352), with recall (top-1 equal to exact search) as counters. Host CPU time, one
 // thread (cv::setNumThreads(1)): the bf engine is single-threaded, like the ARM fallback it stands for.
+// BM_Fabric* (when the Verilator twin is built) run the same searches on match_accel's twin: their counters
+// `cycles` / `fabric_ms` are simulated fabric time at 150 MHz, transfers included; their own time is the simulator's.
 //
 //   build-*/tests/bench/match_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <cstdio>
@@ -19,6 +21,9 @@
 #include "sw/match/matcher.h"
 #include "sw/match/quantize.h"
 #include "sw/recognize/shot_features.h"
+#ifdef COVIS_MATCH_BENCH_TWIN
+#include "sim/match/match_twin.h"
+#endif
 
 namespace covis::match {
 namespace {
@@ -216,6 +221,49 @@ void BM_ShotQuantisedRecall(benchmark::State& state) {
   SetFloatRecall(state, ToDMatches(engine->Search(ViewOf(qq, "query"), 1)), p.exact_float);
   state.counters["saturated"] = static_cast<double>(stats.saturated_high) / stats.values;
 }
+
+#ifdef COVIS_MATCH_BENCH_TWIN
+// The same search on the twin of match_accel (ideal host: no stream gaps); checked equal to the golden model.
+void FabricRun(benchmark::State& state, Metric metric, const cv::Mat& q, const cv::Mat& t, int k) {
+  sim::MatchTwin twin;
+  sim::MatchTwinRun run;
+  for (auto _ : state) run = twin.Run(metric, ViewOf(q, "q"), ViewOf(t, "t"), k);
+  if (!(run.result == GoldenKnn(metric, q, t, k))) return state.SkipWithError("twin result != golden");
+  state.counters["cycles"] = static_cast<double>(run.stats.cycles);
+  state.counters["fabric_ms"] = 1e3 * run.stats.FabricSeconds(150e6);
+  state.counters["tiles"] = run.stats.runs;
+  state.counters["lanes"] = metric == Metric::kHamming ? twin.info().lanes : twin.info().l2_lanes;
+}
+
+void BM_FabricOrb(benchmark::State& state) {
+  const Pair& p = OrbPair(static_cast<int>(state.range(0)));
+  if (!p.ok) return state.SkipWithError("real data missing");
+  FabricRun(state, Metric::kHamming, p.query, p.train, 2);
+  SetShape(state, p);
+}
+
+// Exactly 1000 x 1000 (ORB may find fewer features): the cycle goal.
+void BM_FabricHamming1000(benchmark::State& state) {
+  cv::Mat q(1000, 32, CV_8UC1), t(1000, 32, CV_8UC1);
+  cv::randu(q, 0, 256);
+  cv::randu(t, 0, 256);
+  FabricRun(state, Metric::kHamming, q, t, 2);
+}
+
+void BM_FabricShot(benchmark::State& state) {
+  const Pair& p = ShotPair();
+  if (!p.ok) return state.SkipWithError("real data missing");
+  const QuantizeOptions qo;
+  const cv::Mat q = QuantizeU8(p.query, qo), t = QuantizeU8(p.train, qo);
+  FabricRun(state, Metric::kSquaredL2U8, q, t, 1);
+  SetShape(state, p);
+  SetFloatRecall(state, ToDMatches(GoldenKnn(Metric::kSquaredL2U8, q, t, 1)), p.exact_float);
+}
+
+BENCHMARK(BM_FabricOrb)->Arg(1000)->Arg(2000)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FabricHamming1000)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FabricShot)->Iterations(1)->Unit(benchmark::kMillisecond);
+#endif
 
 BENCHMARK(BM_OrbBf)->Arg(1000)->Arg(2000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OrbCvBFMatcher)->Arg(1000)->Arg(2000)->Unit(benchmark::kMillisecond);

@@ -47,3 +47,23 @@ if(COVIS_MATCH_RTL_SOURCES AND EXISTS ${_pl_rtl}/pl_match_top.sv)
     TOP_MODULE pl_match_top PREFIX Vpl_match_top
     VERILATOR_ARGS ${_pl_vargs} -GLANES=${COVIS_MATCH_TWIN_LANES} -GTRAIN_WORDS=${COVIS_MATCH_TWIN_TRAIN_WORDS})
 endif()
+
+# The ORB top needs orb_level (hw/ip/orb); orb_patch joins it when its RTL is in the build (PL_ORB_HAS_PATCH, slot 1),
+# otherwise the crossbar answers slot 1 with DECERR.
+if(COVIS_ORB_LEVEL_RTL_SOURCES AND EXISTS ${_pl_rtl}/pl_orb_top.sv)
+  set(_orb_srcs ${COVIS_ORB_LEVEL_LINT_WAIVERS} ${COVIS_ORB_LEVEL_RTL_SOURCES})
+  set(_orb_vargs ${_pl_vargs} -I${_pl_rtl})
+  if(COVIS_ORB_PATCH_RTL_SOURCES)
+    list(APPEND _orb_srcs ${COVIS_ORB_PATCH_LINT_WAIVERS} ${COVIS_ORB_PATCH_RTL_SOURCES})
+    list(APPEND _orb_vargs +define+PL_ORB_HAS_PATCH)
+    target_compile_definitions(covis_sim_pl_models PUBLIC COVIS_TWIN_ORB_HAS_PATCH)
+  endif()
+  list(REMOVE_DUPLICATES _orb_srcs)
+  target_sources(covis_sim_pl_models PRIVATE pl_orb_twin.cc)
+  target_compile_definitions(covis_sim_pl_models PUBLIC COVIS_TWIN_HAS_ORB)
+  verilate(covis_sim_pl_models
+    SOURCES ${PROJECT_SOURCE_DIR}/hw/top/lint/pl_orb_top.vlt ${_orb_srcs} ${_pl_rtl}/axil_xbar.sv
+            ${_pl_rtl}/axi_hp_pick.sv ${_pl_rtl}/axi_hp_id_fifo.sv ${_pl_rtl}/axi_hp_arbiter.sv ${_pl_rtl}/pl_orb_top.sv
+    TOP_MODULE pl_orb_top PREFIX Vpl_orb_top
+    VERILATOR_ARGS ${_orb_vargs})
+endif()

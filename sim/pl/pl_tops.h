@@ -15,5 +15,8 @@ std::unique_ptr<PlTwin> CreateFastTwin(const PlTwinOptions& options);
 #ifdef COVIS_TWIN_HAS_MATCH
 std::unique_ptr<PlTwin> CreateMatchTwin(const PlTwinOptions& options);
 #endif
+#ifdef COVIS_TWIN_HAS_ORB
+std::unique_ptr<PlTwin> CreateOrbTwin(const PlTwinOptions& options);
+#endif
 
 }  // namespace covis::sim

@@ -41,6 +41,9 @@ std::vector<std::string> AvailableTwinTops() {
 #ifdef COVIS_TWIN_HAS_MATCH
   tops.push_back("match");
 #endif
+#ifdef COVIS_TWIN_HAS_ORB
+  tops.push_back("orb");
+#endif
   tops.push_back("loopback");
   return tops;
 }
@@ -52,6 +55,9 @@ std::unique_ptr<PlTwin> CreatePlTwin(const PlTwinOptions& options) {
 #endif
 #ifdef COVIS_TWIN_HAS_MATCH
   if (options.top == "match") return CreateMatchTwin(options);
+#endif
+#ifdef COVIS_TWIN_HAS_ORB
+  if (options.top == "orb") return CreateOrbTwin(options);
 #endif
   return CreateLoopbackTwin(options);
 }

@@ -21,7 +21,8 @@ struct TwinSlot {
 };
 
 struct PlTwinOptions {
-  std::string top = "fast";      // which PL top: "fast" (FAST + DMA + framer), "match" (matcher + DMA), "loopback"
+  std::string top = "fast";      // which PL top: "fast" (FAST + DMA + framer), "match" (matcher + DMA), "orb"
+                                 // (orb_level + orb_patch on one HP port), "loopback"
   double clock_hz = 150e6;       // FCLK_CLK0; only converts cycles to fabric time
   int dma_length_bits = 23;      // width of the DMA length registers (PG021 c_sg_length_width, 8..26)
   DdrOptions ddr;

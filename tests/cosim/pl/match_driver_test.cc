@@ -309,12 +309,14 @@ TEST(MatchDriver, IdOrVersionMismatchIsRefused) {
     EXPECT_THROW(MatchDriver(p, MatchDriverOptions{}), DeviceError);
   }
   {
-    OverridingPlatform p(o, regs::match::kVersion, 0x0002'0000);
+    // The next major than the one the generated header (and the driver) speaks.
+    const uint32_t next_major = (regs::match::kVersionValue >> 16) + 1;
+    OverridingPlatform p(o, regs::match::kVersion, next_major << 16);
     try {
       MatchDriver driver(p, MatchDriverOptions{});
       FAIL();
     } catch (const DeviceError& e) {
-      EXPECT_NE(std::string(e.what()).find("major 2"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("major " + std::to_string(next_major)), std::string::npos) << e.what();
     }
   }
   {

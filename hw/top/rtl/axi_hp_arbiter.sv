@@ -1,5 +1,6 @@
 // N AXI4 masters (single ID, in-order, INCR bursts) onto one HP port. Reads and writes are arbitrated
-// independently, round-robin among the masters with a request, and a choice is held until the port accepts it
+// independently, round-robin among the masters with a request (reads optionally with master 0 first and a cap on
+// the others' bursts in flight, ReadPriority0 / ReadCapOthers), and a choice is held until the port accepts it
 // (AXI forbids changing a shown request). Because the port answers in order, a small FIFO of master numbers per
 // direction routes the responses: R beats to the master at the head of the read FIFO (popped on RLAST), W beats
 // from the master at the head of the W FIFO (popped on WLAST), B responses to the head of the B FIFO. A master's W
@@ -9,6 +10,12 @@
 module axi_hp_arbiter #(
   parameter int unsigned N = 2,
   parameter int unsigned Outstanding = 16,  // power of two
+  // Reads: master 0 wins whenever it asks (a streaming master that must keep its pace), the others round-robin
+  // behind it. Writes stay round-robin.
+  parameter bit          ReadPriority0 = 1'b0,
+  // Read bursts the other masters may have in flight together (0 = only the FIFO bounds them). The port answers
+  // in order, so every burst queued ahead of master 0's adds its beats to master 0's latency.
+  parameter int unsigned ReadCapOthers = 0,
   localparam int unsigned SW = N > 1 ? $clog2(N) : 1
 ) (
   input  logic clk_i,
@@ -64,9 +71,17 @@ module axi_hp_arbiter #(
   logic          ar_any, aw_any;
   logic          r_fifo_full, w_fifo_full, b_fifo_full;
 
-  axi_hp_pick #(.N(N)) u_pick_ar (
+  localparam int unsigned CW = $clog2(Outstanding + 1);
+  logic [CW-1:0] others_rd_q;
+  logic [N-1:0]  ar_allowed;
+  always_comb begin
+    ar_allowed = {N{!r_fifo_full}};
+    if (ReadCapOthers != 0 && others_rd_q >= CW'(ReadCapOthers)) ar_allowed[N-1:1] = '0;
+  end
+
+  axi_hp_pick #(.N(N), .FixedPriority(ReadPriority0)) u_pick_ar (
     .clk_i, .rst_ni,
-    .req_i     (s_arvalid_i & {N{!r_fifo_full}}),
+    .req_i     (s_arvalid_i & ar_allowed),
     .accept_i  (m_arvalid_o && m_arready_i),
     .sel_o     (ar_sel),
     .valid_o   (ar_any)
@@ -116,6 +131,19 @@ module axi_hp_arbiter #(
     .push_i (m_awvalid_o && m_awready_i), .data_i (aw_sel), .full_o (b_fifo_full),
     .pop_i  (b_done), .data_o (b_head), .empty_o (b_empty)
   );
+
+  logic others_ar, others_r_done;
+  assign others_ar     = m_arvalid_o && m_arready_i && ar_sel != '0;
+  assign others_r_done = r_done && r_head != '0;
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      others_rd_q <= '0;
+    end else if (others_ar && !others_r_done) begin
+      others_rd_q <= others_rd_q + CW'(1);
+    end else if (others_r_done && !others_ar) begin
+      others_rd_q <= others_rd_q - CW'(1);
+    end
+  end
 
   // R: to the master whose burst is oldest.
   assign s_rdata_o  = m_rdata_i;

@@ -1,7 +1,8 @@
-// axi_hp_pick (part of axi_hp_arbiter): round-robin choice among requesters, held from the cycle it is first
-// shown until accept_i.
+// axi_hp_pick (part of axi_hp_arbiter): round-robin choice among requesters (or, with FixedPriority, the lowest
+// requesting index), held from the cycle it is first shown until accept_i.
 module axi_hp_pick #(
   parameter int unsigned N = 2,
+  parameter bit          FixedPriority = 1'b0,
   localparam int unsigned SW = N > 1 ? $clog2(N) : 1
 ) (
   input  logic          clk_i,
@@ -23,8 +24,13 @@ module axi_hp_pick #(
     pick = '0;
     cand = '0;
     for (int k = N; k >= 1; k--) begin
-      cand = {1'b0, last_q} + (SW+1)'(k);
-      if (cand >= (SW+1)'(N)) cand = cand - (SW+1)'(N);
+      // Fixed priority walks N-1 .. 0 so that the lowest requester is assigned last.
+      if (FixedPriority) begin
+        cand = (SW+1)'(k - 1);
+      end else begin
+        cand = {1'b0, last_q} + (SW+1)'(k);
+        if (cand >= (SW+1)'(N)) cand = cand - (SW+1)'(N);
+      end
       if (req_i[SW'(cand)]) begin
         pick_valid = 1'b1;
         pick = SW'(cand);

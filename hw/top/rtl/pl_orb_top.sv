@@ -117,7 +117,7 @@ module pl_orb_top #(
   assign unused_axi_consts = ^{m_arsize, m_arburst, m_awsize, m_awburst};
 
   // ---- both masters onto S_AXI_HP0 ----
-  axi_hp_arbiter #(.N(2)) u_hp0 (
+  axi_hp_arbiter #(.N(2), .ReadPriority0(1'b1), .ReadCapOthers(4)) u_hp0 (
     .clk_i, .rst_ni,
     .s_araddr_i(m_araddr), .s_arlen_i(m_arlen), .s_arvalid_i(m_arvalid), .s_arready_o(m_arready),
     .s_rdata_o(m_rdata), .s_rresp_o(m_rresp), .s_rlast_o(m_rlast), .s_rvalid_o(m_rvalid), .s_rready_i(m_rready),

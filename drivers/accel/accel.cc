@@ -82,4 +82,17 @@ AccelOptions DefaultAccelOptions() {
   return DefaultSlot();
 }
 
+std::string ResetAfterFault(const AccelOptions& options, Platform* platform, const std::function<void()>& soft_reset,
+                            const std::string& soft_reset_name) {
+  if (options.reset_line && options.reset_line()) return "PL reset through the reset line";
+  if (platform && platform->ResetFabric()) return "PL reset (" + platform->name() + ")";
+  if (!soft_reset) return "no reset";
+  try {
+    soft_reset();
+    return soft_reset_name;
+  } catch (const DeviceError& e) {
+    return soft_reset_name + " failed too: " + e.what();
+  }
+}
+
 }  // namespace covis::drivers

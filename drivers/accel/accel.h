@@ -50,4 +50,10 @@ std::unique_ptr<Platform> OpenAccelPlatform(const AccelOptions& options, const s
 void SetDefaultAccelOptions(const AccelOptions& options);
 AccelOptions DefaultAccelOptions();
 
+// The reset after a device fault, most thorough first: the reset line, else the platform's fabric reset, else the
+// IP's own soft path (`soft_reset`, may be empty; `soft_reset_name` says what it does). Returns the phrase for the
+// warning ("PL reset (sim)", "no reset", ...). Never throws for a failing soft reset: the phrase says so.
+std::string ResetAfterFault(const AccelOptions& options, Platform* platform, const std::function<void()>& soft_reset,
+                            const std::string& soft_reset_name);
+
 }  // namespace covis::drivers

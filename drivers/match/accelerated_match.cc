@@ -45,19 +45,9 @@ void AcceleratedMatch::Log(const std::string& line) {
 }
 
 void AcceleratedMatch::Fail(const std::string& what) {
-  std::string reset = "no reset";
-  if (options_.reset_line && options_.reset_line()) {
-    reset = "PL reset through the reset line";
-  } else if (platform_ && platform_->ResetFabric()) {
-    reset = "PL reset (" + platform_->name() + ")";
-  } else if (driver_) {
-    try {
-      driver_->SoftReset();
-      reset = "DMA soft reset";
-    } catch (const DeviceError& e) {
-      reset = std::string("soft reset failed too: ") + e.what();
-    }
-  }
+  const std::string reset = ResetAfterFault(
+      options_, platform_.get(), driver_ ? std::function<void()>([this] { driver_->SoftReset(); }) : nullptr,
+      "DMA soft reset");
   Log("warning: matcher accelerator failed: " + what + "; " + reset + "; the matcher runs in software from now on");
   driver_.reset();
   software_reason_ = "accelerator failed";

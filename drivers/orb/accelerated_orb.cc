@@ -51,19 +51,9 @@ void AcceleratedOrb::Log(const std::string& line) {
 }
 
 void AcceleratedOrb::Fail(const std::string& what) {
-  std::string reset = "no reset";
-  if (options_.reset_line && options_.reset_line()) {
-    reset = "PL reset through the reset line";
-  } else if (platform_ && platform_->ResetFabric()) {
-    reset = "PL reset (" + platform_->name() + ")";
-  } else if (driver_) {
-    try {
-      driver_->SoftReset();
-      reset = "interrupts acknowledged (no reset line)";
-    } catch (const DeviceError& e) {
-      reset = std::string("acknowledge failed too: ") + e.what();
-    }
-  }
+  const std::string reset = ResetAfterFault(
+      options_, platform_.get(), driver_ ? std::function<void()>([this] { driver_->SoftReset(); }) : nullptr,
+      "interrupts acknowledged (no reset line)");
   Log("warning: ORB accelerator failed: " + what + "; " + reset + "; ORB runs in software from now on");
   driver_.reset();
   software_reason_ = "accelerator failed";

@@ -17,6 +17,7 @@ add_library(covis_orb STATIC
   orb_backend.cc
   orb.cc
   orb_quality.cc
+  orb_quality_stats.cc
   orb_features_io.cc
 )
 target_link_libraries(covis_orb PUBLIC covis_core covis_fast)

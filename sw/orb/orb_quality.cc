@@ -5,10 +5,12 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <string>
 
 #include <opencv2/calib3d.hpp>
 
 #include "sw/core/error.h"
+#include "sw/orb/orb_quality_stats.h"
 
 namespace covis {
 namespace {
@@ -18,11 +20,7 @@ cv::Point2d Apply(const cv::Matx33d& h, cv::Point2d p) {
   return {q[0] / q[2], q[1] / q[2]};
 }
 
-struct RatioMatches {
-  std::vector<cv::Point2f> p1, p2;
-};
-
-RatioMatches MatchWithRatio(cv::Feature2D& features, const cv::Mat& image1, const cv::Mat& image2, double ratio,
+RatioMatches DetectAndMatch(cv::Feature2D& features, const cv::Mat& image1, const cv::Mat& image2, double ratio,
                             int* n1, int* n2) {
   std::vector<cv::KeyPoint> k1, k2;
   cv::Mat d1, d2;
@@ -30,17 +28,7 @@ RatioMatches MatchWithRatio(cv::Feature2D& features, const cv::Mat& image1, cons
   features.detectAndCompute(image2, cv::noArray(), k2, d2);
   *n1 = static_cast<int>(k1.size());
   *n2 = static_cast<int>(k2.size());
-  RatioMatches out;
-  if (d1.empty() || d2.rows < 2) return out;
-  cv::BFMatcher matcher(cv::NORM_HAMMING);
-  std::vector<std::vector<cv::DMatch>> knn;
-  matcher.knnMatch(d1, d2, knn, 2);
-  for (const auto& m : knn) {
-    if (m.size() < 2 || !(m[0].distance < ratio * m[1].distance)) continue;
-    out.p1.push_back(k1[m[0].queryIdx].pt);
-    out.p2.push_back(k2[m[0].trainIdx].pt);
-  }
-  return out;
+  return MatchWithRatio(k1, d1, k2, d2, ratio);
 }
 
 cv::UsacParams SeededRansac(int seed, double threshold, double confidence, int max_iterations) {
@@ -56,25 +44,69 @@ cv::UsacParams SeededRansac(int seed, double threshold, double confidence, int m
   return params;
 }
 
-double Median(std::vector<double> v) {
-  if (v.empty()) return std::numeric_limits<double>::infinity();
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 double RotationAngleDeg(const cv::Matx33d& r) {
   const double c = std::clamp((cv::trace(r) - 1.0) / 2.0, -1.0, 1.0);
   return std::acos(c) * 180.0 / M_PI;
 }
 
+// One relative-pose estimate: seed 0 is the classic cv::RANSAC call, seed > 0 the seeded USAC run.
+double OneRelativePoseRun(const RatioMatches& m, const cv::Matx33d& K, const cv::Matx33d& r_true, int seed,
+                          int* inliers) {
+  *inliers = 0;
+  if (m.p1.size() < 5) return std::numeric_limits<double>::infinity();
+  cv::Mat inlier_mask;
+  const cv::Mat e = seed <= 0
+                        ? cv::findEssentialMat(m.p1, m.p2, cv::Mat(K), cv::RANSAC, 0.999, 1.0, inlier_mask)
+                        : cv::findEssentialMat(m.p1, m.p2, cv::Mat(K), cv::Mat(K), cv::noArray(), cv::noArray(),
+                                               inlier_mask, SeededRansac(seed, 1.0, 0.999, 1000));
+  if (e.rows != 3 || e.cols != 3) return std::numeric_limits<double>::infinity();
+  cv::Mat r, t;
+  *inliers = cv::recoverPose(e, m.p1, m.p2, cv::Mat(K), r, t, inlier_mask);
+  return RotationAngleDeg(cv::Matx33d(r).t() * r_true);
+}
+
 }  // namespace
+
+RatioMatches MatchWithRatio(const std::vector<cv::KeyPoint>& keypoints1, const cv::Mat& descriptors1,
+                            const std::vector<cv::KeyPoint>& keypoints2, const cv::Mat& descriptors2, double ratio) {
+  if (descriptors1.rows != static_cast<int>(keypoints1.size()) ||
+      descriptors2.rows != static_cast<int>(keypoints2.size())) {
+    throw InputError("ratio matching: descriptor rows do not match the keypoint counts");
+  }
+  RatioMatches out;
+  if (descriptors1.empty() || descriptors2.rows < 2) return out;
+  cv::BFMatcher matcher(cv::NORM_HAMMING);
+  std::vector<std::vector<cv::DMatch>> knn;
+  matcher.knnMatch(descriptors1, descriptors2, knn, 2);
+  for (const auto& m : knn) {
+    if (m.size() < 2 || !(m[0].distance < ratio * m[1].distance)) continue;
+    out.p1.push_back(keypoints1[m[0].queryIdx].pt);
+    out.p2.push_back(keypoints2[m[0].trainIdx].pt);
+  }
+  return out;
+}
+
+std::vector<double> SeededRotationErrors(const RatioMatches& matches, const cv::Matx33d& K, const cv::Matx33d& r_true,
+                                         int first_seed, int count, std::vector<int>* inliers) {
+  if (first_seed < 1 || count < 0) {
+    throw InputError("seeded relative pose: seeds must be >= 1 (got first " + std::to_string(first_seed) +
+                     ", count " + std::to_string(count) + ")");
+  }
+  std::vector<double> errors;
+  if (inliers) inliers->clear();
+  for (int s = first_seed; s < first_seed + count; ++s) {
+    int n = 0;
+    errors.push_back(OneRelativePoseRun(matches, K, r_true, s, &n));
+    if (inliers) inliers->push_back(n);
+  }
+  return errors;
+}
 
 HomographyPairQuality EvaluateHomographyPair(cv::Feature2D& features, const cv::Mat& image1, const cv::Mat& image2,
                                              const cv::Matx33d& h_true, double ratio, double tolerance_px,
                                              int seeds) {
   HomographyPairQuality q;
-  const RatioMatches m = MatchWithRatio(features, image1, image2, ratio, &q.keypoints1, &q.keypoints2);
+  const RatioMatches m = DetectAndMatch(features, image1, image2, ratio, &q.keypoints1, &q.keypoints2);
   q.matches = static_cast<int>(m.p1.size());
   for (size_t i = 0; i < m.p1.size(); ++i) {
     const cv::Point2d mapped = Apply(h_true, cv::Point2d(m.p1[i]));
@@ -100,7 +132,7 @@ HomographyPairQuality EvaluateHomographyPair(cv::Feature2D& features, const cv::
       cv::Mat mask;
       errors.push_back(corner_error(cv::findHomography(m.p1, m.p2, mask, SeededRansac(seed, 3.0, 0.995, 2000))));
     }
-    q.homography_error_px = Median(errors);
+    q.homography_error_px = MedianOf(errors);
   }
   return q;
 }
@@ -120,35 +152,17 @@ RelativePoseQuality EvaluateRelativePose(cv::Feature2D& features, const cv::Mat&
                                          int seeds) {
   RelativePoseQuality q;
   int n1 = 0, n2 = 0;
-  const RatioMatches m = MatchWithRatio(features, image1, image2, ratio, &n1, &n2);
+  const RatioMatches m = DetectAndMatch(features, image1, image2, ratio, &n1, &n2);
   q.matches = static_cast<int>(m.p1.size());
-  q.rotation_error_deg = std::numeric_limits<double>::infinity();
-  if (m.p1.size() < 5) return q;
-  auto one_run = [&](int seed, int* inliers) {
-    cv::Mat inlier_mask;
-    const cv::Mat e = seed <= 0
-                          ? cv::findEssentialMat(m.p1, m.p2, cv::Mat(K), cv::RANSAC, 0.999, 1.0, inlier_mask)
-                          : cv::findEssentialMat(m.p1, m.p2, cv::Mat(K), cv::Mat(K), cv::noArray(), cv::noArray(),
-                                                 inlier_mask, SeededRansac(seed, 1.0, 0.999, 1000));
-    *inliers = 0;
-    if (e.rows != 3 || e.cols != 3) return std::numeric_limits<double>::infinity();
-    cv::Mat r, t;
-    *inliers = cv::recoverPose(e, m.p1, m.p2, cv::Mat(K), r, t, inlier_mask);
-    return RotationAngleDeg(cv::Matx33d(r).t() * r_true);
-  };
   if (seeds <= 0) {
-    q.rotation_error_deg = one_run(0, &q.inliers);
-  } else {
-    std::vector<double> errors;
-    long inliers = 0;
-    for (int seed = 1; seed <= seeds; ++seed) {
-      int n = 0;
-      errors.push_back(one_run(seed, &n));
-      inliers += n;
-    }
-    q.rotation_error_deg = Median(errors);
-    q.inliers = static_cast<int>(inliers / seeds);
+    q.rotation_error_deg = OneRelativePoseRun(m, K, r_true, 0, &q.inliers);
+    return q;
   }
+  std::vector<int> inliers;
+  q.rotation_error_deg = MedianOf(SeededRotationErrors(m, K, r_true, 1, seeds, &inliers));
+  long sum = 0;
+  for (int n : inliers) sum += n;
+  q.inliers = static_cast<int>(sum / seeds);
   return q;
 }
 

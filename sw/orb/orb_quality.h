@@ -44,6 +44,22 @@ RelativePoseQuality EvaluateRelativePose(cv::Feature2D& features, const cv::Mat&
                                          const cv::Matx33d& K, const cv::Matx33d& r_true, double ratio = 0.8,
                                          int seeds = 0);
 
+// The ratio-test correspondences of two described images: BFMatcher(NORM_HAMMING) 2-NN of image 1's descriptors in
+// image 2's, kept when d1 < ratio * d2; p1[k] and p2[k] are the matched keypoints' positions.
+struct RatioMatches {
+  std::vector<cv::Point2f> p1, p2;
+};
+RatioMatches MatchWithRatio(const std::vector<cv::KeyPoint>& keypoints1, const cv::Mat& descriptors1,
+                            const std::vector<cv::KeyPoint>& keypoints2, const cv::Mat& descriptors2,
+                            double ratio = 0.8);
+
+// The seeded relative-pose runs of EvaluateRelativePose on given matches, one per generator state
+// first_seed .. first_seed + count - 1 (each > 0): rotation error in degrees (+inf when E fails or there are fewer
+// than 5 matches) and, if `inliers` is given, recoverPose's inlier count per run. The caller can cache the matches
+// and repeat only this step with other seeds.
+std::vector<double> SeededRotationErrors(const RatioMatches& matches, const cv::Matx33d& K, const cv::Matx33d& r_true,
+                                         int first_seed, int count, std::vector<int>* inliers = nullptr);
+
 // KITTI poses.txt: one 3x4 row-major camera-to-world matrix per line; InputError naming the file/line if malformed.
 std::vector<cv::Matx34d> LoadKittiPoses(const std::filesystem::path& path);
 // Rotation taking camera-i coordinates to camera-j coordinates: R_j^T R_i.

@@ -11,3 +11,10 @@ covis_target_defaults(orb_quality)
 add_executable(orb_pattern_experiment orb/orb_pattern_experiment.cc)
 target_link_libraries(orb_pattern_experiment PRIVATE covis_orb)
 covis_target_defaults(orb_pattern_experiment)
+
+# The KITTI rotation goal of issue 3 on every frame pair with many seeds and paired statistics (bootstrap CI,
+# Wilcoxon): cv::ORB, covis, cv::ORB at 64 angle bins, the seed noise floor, optional finer-angle experiment arms.
+# Not a test: minutes of CPU.
+add_executable(orb_kitti_protocol orb/orb_kitti_protocol.cc)
+target_link_libraries(orb_kitti_protocol PRIVATE covis_orb Threads::Threads)
+covis_target_defaults(orb_kitti_protocol)

@@ -14,6 +14,7 @@ set(_orb_tests
   orb_select_test
   orb_test
   orb_quality_test
+  orb_quality_stats_test
   orb_features_io_test
 )
 foreach(_t ${_orb_tests})

@@ -22,9 +22,11 @@
 #include "sw/orb/orb_pyramid.h"
 #include "sw/orb/orb_quality.h"
 #include "sw/orb/steered_brief.h"
+#include "tests/bench/orb/cv_orb_binned.h"
 
 namespace {
 
+using covis::bench::CvOrbBinned;
 using Table = std::array<covis::SteeredPattern, covis::kOrbAngleBins>;
 
 Table SymmetricTable(int orbit) {
@@ -90,32 +92,6 @@ class PatternOrb : public cv::Feature2D {
  private:
   covis::OrbOptions options_;
   const Table* table_;
-};
-
-// cv::ORB itself, optionally with its angles rounded to the 64 bin centres before it computes the descriptors: with
-// cv::ORB's own keypoints and blur, this isolates what the angle quantiser alone costs.
-class CvOrbBinned : public cv::Feature2D {
- public:
-  CvOrbBinned(int nfeatures, int bins) : orb_(cv::ORB::create(nfeatures)), bins_(bins) {}
-  void detectAndCompute(cv::InputArray image, cv::InputArray mask, std::vector<cv::KeyPoint>& keypoints,
-                        cv::OutputArray descriptors, bool) override {
-    orb_->detect(image, keypoints, mask);
-    if (bins_ > 0) {
-      const double step = 360.0 / bins_;
-      for (auto& kp : keypoints) {
-        const double b = std::fmod(std::nearbyint(kp.angle / step), bins_);
-        kp.angle = static_cast<float>(b * step);
-      }
-    }
-    orb_->compute(image, keypoints, descriptors);
-  }
-  int descriptorSize() const override { return 32; }
-  int descriptorType() const override { return CV_8U; }
-  int defaultNorm() const override { return cv::NORM_HAMMING; }
-
- private:
-  cv::Ptr<cv::ORB> orb_;
-  int bins_;  // 0: cv::ORB's own float angles
 };
 
 cv::Mat Load(const std::string& relative) {

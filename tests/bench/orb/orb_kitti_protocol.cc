@@ -15,7 +15,8 @@
 // per-pair ratio, the share of pairs where the arm is better, and the Wilcoxon signed-rank test.
 //
 // --csv FILE writes every run (arm, gap, i, matches, seed, error, inliers); --from-csv FILE redoes the statistics
-// from such a file without touching the images.
+// from such a file without touching the images; --max-seeds N then uses only the first N runs of every seed set (how
+// the figures converge with the number of seeds).
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -65,6 +66,7 @@ struct Options {
   std::vector<int> fine_bins;
   std::string csv;
   std::string from_csv;
+  int max_seeds = 0;  // > 0: the statistics use only the first max_seeds runs of every arm's seed set
 };
 
 struct Pair {
@@ -272,17 +274,22 @@ Results ReadCsv(const std::string& path) {
 }
 
 // Per-pair errors (median over the arm's seeds) of the pairs that pass `keep`.
-std::vector<double> PairErrors(const ArmResult& r, const std::function<bool(const Pair&)>& keep) {
+std::vector<double> PairErrors(const ArmResult& r, const std::function<bool(const Pair&)>& keep, int max_seeds) {
   const auto pairs = AllPairs();
   std::vector<double> out;
-  for (size_t k = 0; k < pairs.size(); ++k)
-    if (keep(pairs[k])) out.push_back(covis::MedianOf(r.pairs[k].errors));
+  for (size_t k = 0; k < pairs.size(); ++k) {
+    if (!keep(pairs[k])) continue;
+    const auto& e = r.pairs[k].errors;
+    const size_t n = max_seeds > 0 ? std::min(e.size(), static_cast<size_t>(max_seeds)) : e.size();
+    out.push_back(covis::MedianOf(std::vector<double>(e.begin(), e.begin() + static_cast<long>(n))));
+  }
   return out;
 }
 
 void Report(const Results& results, const Options& o) {
   int seeds = 0;
   for (const auto& [arm, r] : results) seeds = std::max(seeds, static_cast<int>(r.pairs[0].errors.size()));
+  if (o.max_seeds > 0) seeds = std::min(seeds, o.max_seeds);
   struct Set {
     std::string name;
     std::function<bool(const Pair&)> keep;
@@ -315,7 +322,7 @@ void Report(const Results& results, const Options& o) {
   for (const auto& [a, b] : comparisons) {
     if (!results.count(a) || !results.count(b)) continue;
     for (const Set& s : sets) {
-      const auto ea = PairErrors(results.at(a), s.keep), eb = PairErrors(results.at(b), s.keep);
+      const auto ea = PairErrors(results.at(a), s.keep, o.max_seeds), eb = PairErrors(results.at(b), s.keep, o.max_seeds);
       covis::BootstrapOptions bo;
       bo.resamples = o.bootstrap;
       bo.block = s.block;
@@ -365,7 +372,7 @@ int main(int argc, char** argv) {
   Options o;
   const char* usage =
       "usage: orb_kitti_protocol [--seeds N] [--threads T] [--bootstrap B] [--block L] [--fine-bins 128,256] "
-      "[--csv OUT] [--from-csv IN]\n";
+      "[--csv OUT] [--from-csv IN [--max-seeds N]]\n";
   try {
     for (int i = 1; i < argc; ++i) {
       const std::string arg = argv[i];
@@ -393,6 +400,8 @@ int main(int argc, char** argv) {
         o.fine_bins = ParseList(value());
       } else if (arg == "--csv") {
         o.csv = value();
+      } else if (arg == "--max-seeds") {
+        o.max_seeds = number();
       } else if (arg == "--from-csv") {
         o.from_csv = value();
       } else {

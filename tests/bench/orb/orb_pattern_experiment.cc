@@ -4,11 +4,13 @@
 //   symmetric L: 256 / L base pairs (the first tests of the learned pattern), each rotated to L equally spaced
 //     angles; steering by angle bin b is then a cyclic shift of every orbit's L bits by round(b * L / 64), so the
 //     descriptor engine computes one fixed set of 256 tests and rotates bits: no rotated-test ROM.
+// --angles-only: the contract against the golden model with a finer integer angle quantiser (fine_angle_orb.h).
 // Prints markdown: graf correct matches / homography error (nfeatures 1000) and KITTI median rotation error.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <string>
 
 #include <opencv2/core/utility.hpp>
@@ -23,6 +25,7 @@
 #include "sw/orb/orb_quality.h"
 #include "sw/orb/steered_brief.h"
 #include "tests/bench/orb/cv_orb_binned.h"
+#include "tests/bench/orb/fine_angle_orb.h"
 
 namespace {
 
@@ -110,11 +113,11 @@ double Median(std::vector<double> v) {
 
 int main(int argc, char** argv) {
   cv::setNumThreads(1);
-  // usage: orb_pattern_experiment [SEEDS] [--bins-only]
+  // usage: orb_pattern_experiment [SEEDS] [--bins-only | --angles-only]
   const int seeds = argc > 1 ? std::atoi(argv[1]) : 5;
-  const bool bins_only = argc > 2 && std::string(argv[2]) == "--bins-only";
-  if (seeds < 1) {
-    std::cerr << "usage: orb_pattern_experiment [SEEDS >= 1] [--bins-only]\n";
+  const std::string mode = argc > 2 ? argv[2] : "";
+  if (seeds < 1 || (!mode.empty() && mode != "--bins-only" && mode != "--angles-only")) {
+    std::cerr << "usage: orb_pattern_experiment [SEEDS >= 1] [--bins-only | --angles-only]\n";
     return 2;
   }
   try {
@@ -122,7 +125,8 @@ int main(int argc, char** argv) {
     struct Variant {
       const char* name;
       const Table* table;
-      int cv_orb;  // 0: covis keypoints + `table`; 1: cv::ORB; 2: cv::ORB with angles rounded to `bins` bins
+      int cv_orb;  // 0: covis keypoints + `table`; 1: cv::ORB; 2: cv::ORB with angles rounded to `bins` bins;
+                   // 3: the golden model with a `bins`-bin integer angle quantiser (fine_angle_orb.h, experiment)
       int bins;
     };
     const Variant all[] = {{"learned (contract)", nullptr, 0, 0},
@@ -132,11 +136,23 @@ int main(int argc, char** argv) {
                            {"reference: cv::ORB", nullptr, 1, 0},
                            {"reference: cv::ORB, angles rounded to 64 bins", nullptr, 2, 64},
                            {"reference: cv::ORB, angles rounded to 128 bins", nullptr, 2, 128},
-                           {"reference: cv::ORB, angles rounded to 256 bins", nullptr, 2, 256}};
-    // --bins-only: just the cv::ORB rows (how much each angle resolution costs, without the rest).
+                           {"reference: cv::ORB, angles rounded to 256 bins", nullptr, 2, 256},
+                           {"experiment: learned, 128-bin integer angle", nullptr, 3, 128},
+                           {"experiment: learned, 256-bin integer angle", nullptr, 3, 256}};
+    // --bins-only: just the rounded cv::ORB rows (how much each angle resolution costs, without the rest);
+    // --angles-only: the contract, the finer integer quantisers and cv::ORB (graf parity of the angle experiment).
     std::vector<Variant> variants;
-    for (const Variant& v : all)
-      if (!bins_only || v.cv_orb == 2) variants.push_back(v);
+    for (const Variant& v : all) {
+      const bool keep = mode.empty() ? v.cv_orb != 3
+                        : mode == "--bins-only" ? v.cv_orb == 2
+                                                : (v.cv_orb == 3 || v.cv_orb == 1 || (v.cv_orb == 0 && !v.table));
+      if (keep) variants.push_back(v);
+    }
+    auto make = [](const Variant& v, int nfeatures) -> std::unique_ptr<cv::Feature2D> {
+      if (v.cv_orb == 3) return std::make_unique<covis::bench::FineAngleOrb>(nfeatures, v.bins);
+      if (v.cv_orb) return std::make_unique<CvOrbBinned>(nfeatures, v.cv_orb == 2 ? v.bins : 0);
+      return std::make_unique<PatternOrb>(nfeatures, v.table);
+    };
     const cv::Mat g1 = Load("oxford-graf/graf1.png");
     std::vector<cv::Mat> gk;
     std::vector<cv::Matx33d> hk;
@@ -149,9 +165,8 @@ int main(int argc, char** argv) {
     std::printf("| pattern | graf 1->2 correct | 1->3 | 1->4 | sum | H error sum (px, median of %d seeds) | KITTI gap 1 "
                 "median rot. err (deg) | gap 5 |\n|---|---|---|---|---|---|---|---|\n", seeds);
     for (const Variant& v : variants) {
-      PatternOrb covis_graf(1000, v.table);
-      CvOrbBinned cv_graf(1000, v.cv_orb == 2 ? v.bins : 0);
-      cv::Feature2D& graf_orb = v.cv_orb ? static_cast<cv::Feature2D&>(cv_graf) : covis_graf;
+      const auto graf_ptr = make(v, 1000);
+      cv::Feature2D& graf_orb = *graf_ptr;
       int correct[3];
       double h_sum = 0;
       for (int k = 0; k < 3; ++k) {
@@ -159,9 +174,8 @@ int main(int argc, char** argv) {
         correct[k] = q.correct;
         h_sum += q.homography_error_px;
       }
-      PatternOrb covis_kitti(2000, v.table);
-      CvOrbBinned cv_kitti(2000, v.cv_orb == 2 ? v.bins : 0);
-      cv::Feature2D& kitti_orb = v.cv_orb ? static_cast<cv::Feature2D&>(cv_kitti) : covis_kitti;
+      const auto kitti_ptr = make(v, 2000);
+      cv::Feature2D& kitti_orb = *kitti_ptr;
       double med[2];
       for (int g = 0; g < 2; ++g) {
         const int gap = g == 0 ? 1 : 5;

@@ -52,8 +52,8 @@ products:
 }
 
 // Sorted insertion, all slots in parallel (match_kbest): slot j takes the candidate if it is the first slot
-// strictly greater than it, the previous slot's entry if both are greater, else keeps its own. Slots at or beyond
-// k hold distance 0 and therefore never change.
+// strictly greater than it, the previous slot's entry if both are greater, else keeps its own. The list always
+// keeps the 4 best whatever k is (the k best are its first k slots, which is all the emitter reads).
 void Insert(MatchDist dist[kMatchMaxK], MatchIdx idx[kMatchMaxK], MatchDist cand, MatchIdx cand_idx) {
   bool le[kMatchMaxK];
 #pragma HLS ARRAY_PARTITION variable = le complete
@@ -211,7 +211,7 @@ batches:
 #pragma HLS UNROLL
       for (int j = 0; j < kMatchMaxK; ++j) {
 #pragma HLS UNROLL
-        best_d[l][j] = static_cast<unsigned>(j) < kk ? MatchDist(MatchDist::kMask) : MatchDist(0);
+        best_d[l][j] = MatchDist(MatchDist::kMask);
         best_i[l][j] = 0;
       }
     }

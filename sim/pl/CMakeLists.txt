@@ -31,10 +31,13 @@ if(COVIS_FAST_RTL_SOURCES AND EXISTS ${PROJECT_SOURCE_DIR}/hw/ip/fast/rtl/fast_a
 endif()
 
 # The matcher top needs the matcher IP (hw/ip/match); its build parameters are those of the matcher's own twin
-# (COVIS_MATCH_TWIN_LANES / _TRAIN_WORDS, sim/match), so both twins model the same IP.
+# (COVIS_MATCH_TWIN_LANES / _L2_LANES / _TRAIN_WORDS, sim/match), so both twins model the same IP.
 if(COVIS_MATCH_RTL_SOURCES AND EXISTS ${_pl_rtl}/pl_match_top.sv)
   if(NOT DEFINED COVIS_MATCH_TWIN_LANES)
-    set(COVIS_MATCH_TWIN_LANES 32)
+    set(COVIS_MATCH_TWIN_LANES 26)
+  endif()
+  if(NOT DEFINED COVIS_MATCH_TWIN_L2_LANES)
+    set(COVIS_MATCH_TWIN_L2_LANES 12)
   endif()
   if(NOT DEFINED COVIS_MATCH_TWIN_TRAIN_WORDS)
     set(COVIS_MATCH_TWIN_TRAIN_WORDS 4096)
@@ -45,7 +48,8 @@ if(COVIS_MATCH_RTL_SOURCES AND EXISTS ${_pl_rtl}/pl_match_top.sv)
     SOURCES ${COVIS_MATCH_LINT_WAIVERS} ${COVIS_MATCH_RTL_SOURCES} ${_pl_rtl}/axil_xbar.sv ${_pl_rtl}/axis_dma.sv
             ${_pl_rtl}/pl_match_top.sv
     TOP_MODULE pl_match_top PREFIX Vpl_match_top
-    VERILATOR_ARGS ${_pl_vargs} -GLANES=${COVIS_MATCH_TWIN_LANES} -GTRAIN_WORDS=${COVIS_MATCH_TWIN_TRAIN_WORDS})
+    VERILATOR_ARGS ${_pl_vargs} -GLANES=${COVIS_MATCH_TWIN_LANES} -GL2_LANES=${COVIS_MATCH_TWIN_L2_LANES}
+                   -GTRAIN_WORDS=${COVIS_MATCH_TWIN_TRAIN_WORDS})
 endif()
 
 # The ORB top needs orb_level (hw/ip/orb); orb_patch joins it when its RTL is in the build (PL_ORB_HAS_PATCH, slot 1),

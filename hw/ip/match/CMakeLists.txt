@@ -3,6 +3,7 @@ covis_regtool(match ${CMAKE_CURRENT_SOURCE_DIR}/data/match.regs.json)
 
 set(COVIS_MATCH_RTL_SOURCES
   ${COVIS_MATCH_REG_TOP_SV}
+  ${CMAKE_CURRENT_SOURCE_DIR}/rtl/match_add.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rtl/match_pop3.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rtl/match_c63.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rtl/match_popcount.sv

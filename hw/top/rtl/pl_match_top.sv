@@ -7,8 +7,9 @@
 `include "pl_shell_defs.svh"
 
 module pl_match_top #(
-  parameter int unsigned LANES       = 32,
-  parameter int unsigned TRAIN_WORDS = 4096
+  parameter int unsigned LANES       = 26,    // match_accel's defaults; the twin build passes its own values
+  parameter int unsigned TRAIN_WORDS = 4096,
+  parameter int unsigned L2_LANES    = 12
 ) (
 `include "pl_shell_ports.svh"
 );
@@ -25,7 +26,8 @@ module pl_match_top #(
 
   match_accel #(
     .LANES(LANES),
-    .TRAIN_WORDS(TRAIN_WORDS)
+    .TRAIN_WORDS(TRAIN_WORDS),
+    .L2_LANES(L2_LANES)
   ) u_match (
     .ap_clk(clk_i),
     .ap_rst_n(rst_ni),

@@ -48,6 +48,10 @@ module match_accel #(
   logic        ap_start, ap_done, ap_idle;
   logic [31:0] n_train, n_query, k, metric, dims, train_base, flags, status, cycles;
   logic        busy;
+  // One active-high synchronous reset for the register block and the core (Vitis HLS cores reset synchronously on
+  // ap_rst_n as well). An asynchronous active-low reset made Yosys place one inverter per flip-flop (~600 LUTs).
+  logic        rst;
+  assign rst = !ap_rst_n;
 
   match_reg_top #(
     .LANES      (LANES),
@@ -55,7 +59,7 @@ module match_accel #(
     .L2_LANES   (L2_LANES)
   ) u_reg (
     .clk_i           (ap_clk),
-    .rst_i           (!ap_rst_n),
+    .rst_i           (rst),
     .s_axi_awvalid_i (s_axi_control_AWVALID),
     .s_axi_awready_o (s_axi_control_AWREADY),
     .s_axi_awaddr_i  (s_axi_control_AWADDR),
@@ -97,7 +101,7 @@ module match_accel #(
     .TrainWords(TRAIN_WORDS)
   ) u_core (
     .clk_i        (ap_clk),
-    .rst_ni       (ap_rst_n),
+    .rst_i        (rst),
     .start_i      (ap_start),
     .busy_o       (busy),
     .done_o       (ap_done),

@@ -13,7 +13,7 @@ module match_core #(
   parameter int unsigned TrainWords = 4096   // 256-bit words of train memory (= Hamming descriptors)
 ) (
   input  logic        clk_i,
-  input  logic        rst_ni,
+  input  logic        rst_i,         // synchronous, active high (as the register block's)
 
   // Run control (ap_ctrl_hs semantics are handled in match_accel).
   input  logic        start_i,
@@ -188,8 +188,8 @@ module match_core #(
   logic [10:0]      nu_bsum1_q;
   logic [16:0]      nu_bacc_q, nu_brow;
 
-  always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) begin
+  always_ff @(posedge clk_i) begin
+    if (rst_i) begin
       for (int i = 0; i < 3; i++) begin
         nu_valid_q[i] <= 1'b0;
         nu_first_q[i] <= 1'b0;
@@ -267,8 +267,8 @@ module match_core #(
   logic [24:0]      s_tn_q    [2:3];   // |t|^2 from the norm memory (valid with stage 2 onwards)
   logic [16:0]      s_st_q    [2:3];   // sum of the row's bytes
   logic signed [26:0] s_tna_q, s_tnb_q; // stage 4: |t|^2 for plain lanes, |t|^2 - 256 sum(t) for centred ones
-  always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) begin
+  always_ff @(posedge clk_i) begin
+    if (rst_i) begin
       for (int i = 0; i < 5; i++) begin
         s_valid_q[i] <= 1'b0;
         s_first_q[i] <= 1'b0;
@@ -389,7 +389,6 @@ module match_core #(
       match_kbest #(.DistW(L2DistW), .IdxW(IdxW)) u_kbest (
         .clk_i,
         .init_i     (kb_init),
-        .k_i        (k_q),
         .c_valid_i  (kb_valid_l2 || kb_valid_ham),
         .c_dist_i   (l2_cdist[l] | L2DistW'(ham_dist[l])),
         .c_idx_i    (l2_q ? kb_idx_l2 : kb_idx_ham),
@@ -406,7 +405,6 @@ module match_core #(
       match_kbest #(.DistW(HamDistW), .IdxW(IdxW)) u_kbest (
         .clk_i,
         .init_i     (kb_init),
-        .k_i        (k_q),
         .c_valid_i  (kb_valid_ham),
         .c_dist_i   (ham_dist[l]),
         .c_idx_i    (kb_idx_ham),
@@ -448,8 +446,8 @@ module match_core #(
   assign emit_batch_last = (em_rank_q == k_q - 3'd1) && (em_lane_q == em_nb_q - LaneW'(1));
   assign cap             = (sc_state_q == ScCapture) && !em_busy_q;
 
-  always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) begin
+  always_ff @(posedge clk_i) begin
+    if (rst_i) begin
       out_valid_q <= 1'b0;
       out_last_q  <= 1'b0;
       out_first_q <= 1'b0;
@@ -487,8 +485,8 @@ module match_core #(
     endcase
   end
 
-  always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) begin
+  always_ff @(posedge clk_i) begin
+    if (rst_i) begin
       state_q       <= StIdle;
       ld_state_q    <= LdIdle;
       sc_state_q    <= ScIdle;

@@ -1,18 +1,19 @@
-// Sorted k-best list of one lane (k = 1..4) and its result copy. The list takes one candidate per clock; the
-// result copy is what the emitter reads while the list already serves the next batch, so emitting overlaps the
-// next scan.
+// Sorted 4-best list of one lane and its result copy. The list takes one candidate per clock; the result copy is
+// what the emitter reads while the list already serves the next batch, so emitting overlaps the next scan.
 //
 // Insertion: all four slots compare at once (`slot <= candidate`); slot j takes the candidate when it is the first
-// strictly greater slot, its predecessor's entry when both are greater. Slots at or beyond k hold distance 0 and
-// never move; empty slots hold the all-ones sentinel. A candidate goes behind equal distances, and candidates
-// arrive in ascending train index, so ties keep the lower index first: cv::BFMatcher's rule (KnnInsert).
+// strictly greater slot, its predecessor's entry when both are greater. Empty slots hold the all-ones sentinel. A
+// candidate goes behind equal distances, and candidates arrive in ascending train index, so ties keep the lower
+// index first: cv::BFMatcher's rule (KnnInsert). The list always keeps the 4 best whatever k is: since (distance,
+// index) is a total order the k best are its first k slots, and the emitter reads only those. Clearing is then a
+// synchronous set of the distances (free in the flip-flops) instead of a k-dependent pattern, and the indices need
+// no clearing at all (a sentinel distance means "no neighbour").
 module match_kbest #(
   parameter int unsigned DistW = 9,   // all ones = "no neighbour"; real distances are smaller
   parameter int unsigned IdxW  = 12
 ) (
   input  logic                 clk_i,
   input  logic                 init_i,     // clear the list for a new batch
-  input  logic [2:0]           k_i,        // 1..4
   input  logic                 c_valid_i,
   input  logic [DistW-1:0]     c_dist_i,
   input  logic [IdxW-1:0]      c_idx_i,
@@ -28,24 +29,21 @@ module match_kbest #(
     for (int j = 0; j < 4; j++) le[j] = dist_q[j] <= c_dist_i;
   end
 
+  // Slot j: the candidate when it is the first strictly greater slot, else its predecessor's entry.
+  logic [DistW-1:0] dist_in [4];
+  logic [IdxW-1:0]  idx_in  [4];
+  always_comb begin
+    for (int j = 0; j < 4; j++) begin
+      dist_in[j] = (j == 0 || le[j == 0 ? 0 : j-1]) ? c_dist_i : dist_q[j == 0 ? 0 : j-1];
+      idx_in[j]  = (j == 0 || le[j == 0 ? 0 : j-1]) ? c_idx_i  : idx_q[j == 0 ? 0 : j-1];
+    end
+  end
   always_ff @(posedge clk_i) begin
-    if (init_i) begin
-      for (int j = 0; j < 4; j++) begin
-        dist_q[j] <= (3'(j) < k_i) ? '1 : '0;
-        idx_q[j]  <= '0;
-      end
-    end else if (c_valid_i) begin
-      for (int j = 0; j < 4; j++) begin
-        if (!le[j]) begin
-          if (j == 0 || le[j == 0 ? 0 : j-1]) begin
-            dist_q[j] <= c_dist_i;
-            idx_q[j]  <= c_idx_i;
-          end else begin
-            dist_q[j] <= dist_q[j == 0 ? 0 : j-1];
-            idx_q[j]  <= idx_q[j == 0 ? 0 : j-1];
-          end
-        end
-      end
+    for (int j = 0; j < 4; j++) begin
+      if (init_i) dist_q[j] <= '1;
+      else if (c_valid_i && !le[j]) dist_q[j] <= dist_in[j];
+      // The index needs no clearing: it is read only behind a real distance.
+      if (c_valid_i && !le[j]) idx_q[j] <= idx_in[j];
     end
   end
 

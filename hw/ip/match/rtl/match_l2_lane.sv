@@ -60,31 +60,42 @@ module match_l2_lane #(
     if (swap_i) qn_q <= qn_shadow_q;
   end
 
+  // The adder tree is built from match_add nodes (one carry chain each, see there).
   // Cycle 2: 16 -> 4 (|sum| < 8 * 2^16 < 2^19).
+  logic signed [18:0] s8 [8];
+  logic signed [19:0] s4 [4];
   logic signed [19:0] s4_q [4];
+  for (genvar i = 0; i < 8; i++) begin : g_s8
+    match_add #(.W(18)) u_add (.a_i(psum_i[18*(2*i) +: 18]), .b_i(psum_i[18*(2*i+1) +: 18]), .sum_o(s8[i]));
+  end
+  for (genvar i = 0; i < 4; i++) begin : g_s4
+    match_add #(.W(19)) u_add (.a_i(s8[2*i]), .b_i(s8[2*i+1]), .sum_o(s4[i]));
+  end
   always_ff @(posedge clk_i) begin
-    for (int i = 0; i < 4; i++) begin
-      s4_q[i] <= (20'($signed(psum_i[18*(4*i)   +: 18])) + 20'($signed(psum_i[18*(4*i+1) +: 18]))) +
-                 (20'($signed(psum_i[18*(4*i+2) +: 18])) + 20'($signed(psum_i[18*(4*i+3) +: 18])));
-    end
+    for (int i = 0; i < 4; i++) s4_q[i] <= s4[i];
   end
 
   // Cycle 3: 4 -> 1 (|sum| < 32 * 2^16 = 2^21).
+  logic signed [20:0] s2 [2];
+  logic signed [21:0] part;
   logic signed [21:0] part_q;
-  always_ff @(posedge clk_i) begin
-    part_q <= (22'(s4_q[0]) + 22'(s4_q[1])) + (22'(s4_q[2]) + 22'(s4_q[3]));
+  for (genvar i = 0; i < 2; i++) begin : g_s2
+    match_add #(.W(20)) u_add (.a_i(s4_q[2*i]), .b_i(s4_q[2*i+1]), .sum_o(s2[i]));
   end
+  match_add #(.W(21)) u_part (.a_i(s2[0]), .b_i(s2[1]), .sum_o(part));
+  always_ff @(posedge clk_i) part_q <= part;
 
-  // Cycle 4: dot product of the row (|.| < 352 * 255^2 < 2^25) and, on its last word, the distance.
+  // Cycle 4: dot product of the row (|.| < 352 * 255^2 < 2^25) and, on its last word, the distance, modulo 2^25
+  // (the true distance is in [0, 2^25)).
   logic signed [25:0] acc_q, acc_d;
-  logic signed [27:0] l2_dist;
+  logic [24:0] l2_dist;
   assign acc_d   = (c_first_i ? 26'sd0 : acc_q) + 26'(part_q);
-  assign l2_dist = 28'($signed({1'b0, qn_q})) + 28'(c_tn_i) - (28'(acc_d) <<< 1);
+  assign l2_dist = qn_q + 25'(c_tn_i) - {acc_d[23:0], 1'b0};
   always_ff @(posedge clk_i) begin
     if (c_valid_i) acc_q <= acc_d;
-    cand_dist_o <= idle_i ? 25'd0 : l2_dist[24:0];
+    cand_dist_o <= idle_i ? 25'd0 : l2_dist;
   end
   logic unused;
-  assign unused = ^{l2_dist[27:25], Centred, c_last_i};  // the true distance is in [0, 2^25)
+  assign unused = ^{acc_d[25:24], c_tn_i[26:25], Centred, c_last_i};
 
 endmodule

@@ -2,7 +2,6 @@
 
 #include <atomic>
 #include <cstring>
-#include <iostream>
 
 #include "sw/core/error.h"
 #include "sw/match/bf_engine.h"
@@ -18,41 +17,20 @@ uint64_t NextTrainKey() {
 }  // namespace
 
 AcceleratedMatch::AcceleratedMatch(const AccelOptions& options, const MatchDriverOptions& driver_options)
-    : options_(options), driver_options_(driver_options) {
-  options_.Check();
-  driver_options_.timeout = options_.timeout;
-  // The twin's DMA is built with the width its options name; a board's is the driver option's (PG021 default 23).
-  if (options_.backend == AccelBackend::kSim) driver_options_.dma.length_bits = options_.sim.twin.dma_length_bits;
-  driver_options_.Check();
-  try {
-    platform_ = OpenAccelPlatform(options_, driver_options_.accel_device, &software_reason_);
-    if (platform_) driver_ = std::make_unique<MatchDriver>(*platform_, driver_options_);
-  } catch (const DeviceError& e) {
-    Fail(e.what());
-  }
+    : AcceleratedMatch(std::make_shared<MatchAccelerator>(options, driver_options)) {}
+
+AcceleratedMatch::AcceleratedMatch(std::shared_ptr<MatchAccelerator> accelerator)
+    : accelerator_(std::move(accelerator)) {
+  if (!accelerator_) throw InputError("AcceleratedMatch: no accelerator given");
+  last_reason_ = accelerator_->fault();
 }
 
 AcceleratedMatch::~AcceleratedMatch() = default;
 
-std::string AcceleratedMatch::Name() const { return driver_ ? platform_->name() : "software"; }
+std::string AcceleratedMatch::Name() const { return accelerator_->Name(); }
 
 bool AcceleratedMatch::Supports(match::Metric metric, int dims, int k) const {
   return MatchDriver::Supports(metric, dims, k);
-}
-
-void AcceleratedMatch::Log(const std::string& line) {
-  if (options_.log) std::cerr << "covis: " << line << "\n";
-}
-
-void AcceleratedMatch::Fail(const std::string& what) {
-  const std::string reset = ResetAfterFault(
-      options_, platform_.get(), driver_ ? std::function<void()>([this] { driver_->SoftReset(); }) : nullptr,
-      "DMA soft reset");
-  Log("warning: matcher accelerator failed: " + what + "; " + reset + "; the matcher runs in software from now on");
-  driver_.reset();
-  software_reason_ = "accelerator failed";
-  last_reason_ = what;
-  announced_ = true;  // the warning said which runs
 }
 
 void AcceleratedMatch::SetTrain(match::Metric metric, const match::DescriptorView& train) {
@@ -84,34 +62,16 @@ match::KnnResult AcceleratedMatch::Search(const match::DescriptorView& query, in
   last_reason_.clear();
   last_run_ = MatchRunStats{};
   const match::DescriptorView train{train_.data(), rows_, dims_, static_cast<size_t>(dims_)};
-  if (driver_) {
-    try {
-      match::KnnResult result = driver_->Search(metric_, query, train, k, train_key_);
-      last_backend_ = platform_->name();
-      last_run_ = driver_->last_run();
-      if (!announced_) {
-        if (last_run_.clock_hz > 0) {
-          Log("matcher ran on the " + last_backend_ + " accelerator (twin: " + std::to_string(last_run_.cycles) +
-              " cycles = " + std::to_string(static_cast<double>(last_run_.cycles) / last_run_.clock_hz * 1e3) +
-              " ms simulated fabric time at " + std::to_string(static_cast<int>(last_run_.clock_hz / 1e6)) +
-              " MHz, transfers included)");
-        } else {
-          Log("matcher ran on the " + last_backend_ + " accelerator");
-        }
-        announced_ = true;
-      }
-      return result;
-    } catch (const DeviceError& e) {
-      Fail(e.what());
-    }
+  std::optional<match::KnnResult> result =
+      accelerator_->Search(metric_, query, train, k, train_key_, &last_run_, &last_reason_);
+  if (result) {
+    last_backend_ = accelerator_->platform()->name();
+    return std::move(*result);
   }
-  match::KnnResult result = Software(query, k);
+  last_run_ = MatchRunStats{};
   last_backend_ = "software";
-  if (!announced_) {
-    Log("matcher ran in software (" + software_reason_ + ")");
-    announced_ = true;
-  }
-  return result;
+  accelerator_->AnnounceSoftware();
+  return Software(query, k);
 }
 
 AccelRunStats AcceleratedMatch::LastRunStats() const {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "drivers/accel/accel.h"
+#include "drivers/match/match_accelerator.h"
 #include "drivers/match/match_driver.h"
 #include "sw/match/knn_engine.h"
 
@@ -17,7 +18,10 @@ namespace covis::drivers {
 
 class AcceleratedMatch : public match::KnnEngine {
  public:
+  // On an accelerator of its own.
   explicit AcceleratedMatch(const AccelOptions& options, const MatchDriverOptions& driver_options = {});
+  // On a shared one (ProcessMatchAccelerator); InputError when it is null.
+  explicit AcceleratedMatch(std::shared_ptr<MatchAccelerator> accelerator);
   ~AcceleratedMatch() override;
 
   // "board" or "sim" while the accelerator is in use, "software" once it is not.
@@ -35,26 +39,20 @@ class AcceleratedMatch : public match::KnnEngine {
   const std::string& last_backend() const { return last_backend_; }
   const std::string& last_fallback_reason() const { return last_reason_; }
   const MatchRunStats& last_run() const { return last_run_; }
-  Platform* platform() { return platform_.get(); }
-  MatchDriver* driver() { return driver_.get(); }
+  Platform* platform() { return accelerator_->platform(); }
+  MatchDriver* driver() { return accelerator_->driver(); }
+  const std::shared_ptr<MatchAccelerator>& accelerator() const { return accelerator_; }
 
  private:
-  void Log(const std::string& line);
-  void Fail(const std::string& what);
   match::KnnResult Software(const match::DescriptorView& query, int k);
 
-  AccelOptions options_;
-  MatchDriverOptions driver_options_;
-  std::unique_ptr<Platform> platform_;
-  std::unique_ptr<MatchDriver> driver_;
+  std::shared_ptr<MatchAccelerator> accelerator_;
   std::unique_ptr<match::KnnEngine> software_;
   bool software_has_train_ = false;
   match::Metric metric_ = match::Metric::kHamming;
   int rows_ = 0, dims_ = 0;
   std::vector<uint8_t> train_;
   uint64_t train_key_ = 0;
-  bool announced_ = false;
-  std::string software_reason_;
   std::string last_backend_ = "software";
   std::string last_reason_;
   MatchRunStats last_run_;

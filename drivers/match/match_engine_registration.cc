@@ -2,7 +2,8 @@
 // with software fallback (accelerated_match.h). Compiled into the executable (and into tests that need the
 // engines), not into a library, so that the linker keeps the registration (sw/match/engine_registry.h). The
 // timeout, reset line, board paths and twin settings come from drivers::DefaultAccelOptions(), which the CLI's
-// --accel option installs.
+// --accel option installs. covis::Matcher asks for an engine on every train(): the engines share the process's
+// accelerator (match_accelerator.h), so the twin is built and the log line printed once per process.
 #include "drivers/accel/accel.h"
 #include "drivers/match/accelerated_match.h"
 #include "sw/core/error.h"
@@ -15,7 +16,7 @@ std::unique_ptr<match::KnnEngine> CreateSimEngine() {
   AccelOptions o = DefaultAccelOptions();
   o.backend = AccelBackend::kSim;
   o.sim.twin.top = "match";
-  return std::make_unique<AcceleratedMatch>(o);
+  return std::make_unique<AcceleratedMatch>(ProcessMatchAccelerator(o));
 }
 
 // DeviceError when the board has no matcher, so that the Matcher's auto picks the software engine and says why.
@@ -26,7 +27,7 @@ std::unique_ptr<match::KnnEngine> CreateBoardEngine() {
   if (!UioDevicePresent(o.board, driver.accel_device)) {
     throw DeviceError("no UIO device named '" + driver.accel_device + "' under " + o.board.sysfs_root + "/class/uio");
   }
-  return std::make_unique<AcceleratedMatch>(o, driver);
+  return std::make_unique<AcceleratedMatch>(ProcessMatchAccelerator(o, driver));
 }
 
 }  // namespace

@@ -77,10 +77,14 @@ TwoViewResult EstimateTwoView(const std::vector<Eigen::Vector2d>& x0, const std:
     return result;
   }
   cv::Mat R, t;
+  result.essential_inliers = cv::countNonZero(mask);
   const int good = cv::recoverPose(E, p0, p1, I, R, t, mask);
   result.essential_seconds = Seconds(start);
   if (good < options.min_inliers) {
-    result.status = TwoViewStatus::kDegenerate;
+    // recoverPose counts only points nearer than 50 baselines: many epipolar inliers of which few are that near
+    // means the translation is too small for the depth of the scene (slow start, rotation in place), not a
+    // degenerate pair -- the caller should wait for more baseline, not drop its reference frame.
+    result.status = result.essential_inliers >= options.min_inliers ? TwoViewStatus::kSmallBaseline : TwoViewStatus::kDegenerate;
     return result;
   }
   for (int r = 0; r < 3; ++r) {

@@ -37,6 +37,7 @@ struct TwoViewResult {
   std::vector<char> inlier;              // per input pair: E inlier, in front of both cameras, finite depth
   std::vector<Eigen::Vector3d> points;   // per input pair (camera-0 frame); meaningful where inlier
   int inliers = 0;
+  int essential_inliers = 0;       // epipolar inliers of the RANSAC E, before the cheirality test
   double median_parallax_deg = 0;
   double ranked_parallax_deg = 0;  // the parallax_rank-th largest (= median when parallax_rank is 0)
   double essential_seconds = 0, triangulation_seconds = 0;  // host CPU time of the two stages

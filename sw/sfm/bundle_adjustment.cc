@@ -1,5 +1,6 @@
 #include "sw/sfm/bundle_adjustment.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -47,6 +48,7 @@ void BundleAdjustmentOptions::Check() const {
   if (max_iterations < 1) throw InputError("bundle adjustment: max_iterations must be >= 1");
   if (!(huber_px > 0) || !(outlier_px > 0)) throw InputError("bundle adjustment: thresholds must be positive");
   if (threads < 1) throw InputError("bundle adjustment: threads must be >= 1");
+  if (min_fixed_poses < 1) throw InputError("bundle adjustment: min_fixed_poses must be >= 1");
 }
 
 BundleAdjustmentReport LocalBundleAdjust(Map* map, const std::vector<int>& window, const Camera& camera,
@@ -74,6 +76,14 @@ BundleAdjustmentReport LocalBundleAdjust(Map* map, const std::vector<int>& windo
       }
       if (!optimised.count(o.keyframe)) fixed.insert(o.keyframe);
     }
+  }
+  // Gauge: a monocular window is free in position, rotation and scale (7 DoF). Keyframes outside it that see its
+  // points fix all of them; while fewer than min_fixed_poses do (the first keyframes of a map segment), the oldest
+  // keyframes of the window are held as well: one fixed pose leaves the scale free, and the optimiser then moves
+  // it in every window of the segment's start, which later windows cannot undo.
+  for (int k : window) {
+    if (static_cast<int>(fixed.size()) >= std::min<int>(options.min_fixed_poses, static_cast<int>(window.size()) - 1)) break;
+    fixed.insert(k);
   }
   if (fixed.empty()) fixed.insert(*optimised.begin());
 

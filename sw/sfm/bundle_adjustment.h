@@ -12,6 +12,9 @@ struct BundleAdjustmentOptions {
   double huber_px = 2.45;      // sqrt(chi2_0.95, 2 dof) at one-pixel noise
   double outlier_px = 3.0;     // observations beyond this (scaled by the pyramid level) leave the map after BA
   int threads = 1;
+  // At least this many poses are held fixed: keyframes outside the window that observe its points, topped up with
+  // the oldest window keyframes (never all of them). 2 fixes the scale gauge as well as the rigid one.
+  int min_fixed_poses = 2;
   void Check() const;
 };
 
@@ -22,8 +25,8 @@ struct BundleAdjustmentReport {
 };
 
 // Local bundle adjustment over the keyframes `window` (optimised) and every point they observe; other keyframes
-// that observe those points enter as fixed poses, which fixes gauge and scale. If none exists, the oldest keyframe
-// of the window is held fixed. Reprojection error in pixels with a Huber loss, points behind a camera are dropped.
+// that observe those points enter as fixed poses, which fixes gauge and scale. While fewer than
+// options.min_fixed_poses exist, the oldest keyframes of the window are held fixed too. Reprojection error in pixels with a Huber loss, points behind a camera are dropped.
 BundleAdjustmentReport LocalBundleAdjust(Map* map, const std::vector<int>& window, const Camera& camera,
                                          const BundleAdjustmentOptions& options, float scale_factor);
 

@@ -51,7 +51,9 @@ void VisualOdometryOptions::Check() const {
   }
   if (!(keyframe_baseline_ratio >= 0)) throw InputError("sfm: keyframe_baseline_ratio must be >= 0");
   if (!(keyframe_tracked_ratio > 0 && keyframe_tracked_ratio < 1)) throw InputError("sfm: keyframe_tracked_ratio must be in (0,1)");
-  if (!(min_parallax_deg >= 0)) throw InputError("sfm: min_parallax_deg must be >= 0");
+  if (!(min_parallax_deg >= 0) || !(init_min_parallax_deg >= 0)) {
+    throw InputError("sfm: min_parallax_deg and init_min_parallax_deg must be >= 0");
+  }
   if (max_init_frames < 2 || max_lost_frames < 0) throw InputError("sfm: bad max_init_frames / max_lost_frames");
   if (relocalisation_keyframes < 1) throw InputError("sfm: relocalisation_keyframes must be >= 1");
   if (triangulation_keyframes < 1) throw InputError("sfm: triangulation_keyframes must be >= 1");
@@ -274,7 +276,7 @@ bool VisualOdometry::TryInitialise(const Features& features, int frame) {
     timer_.Add(Stage::kTriangulation, tv.triangulation_seconds);
     std::ostringstream msg;
     msg << "init frames " << frames_[ref.frame].index << "-" << frames_[frame].index << ": " << matches.size() << " matches, "
-        << tv.inliers << " inliers, parallax median " << tv.median_parallax_deg << " / rank-" << options_.two_view.parallax_rank
+        << tv.essential_inliers << " epipolar inliers, " << tv.inliers << " triangulated, parallax median " << tv.median_parallax_deg << " / rank-" << options_.two_view.parallax_rank
         << " " << tv.ranked_parallax_deg << " deg: " << geometry::ToString(tv.status);
     events_.push_back(msg.str());
     if (tv.status == geometry::TwoViewStatus::kSmallBaseline) return false;
@@ -317,7 +319,7 @@ bool VisualOdometry::TryInitialise(const Features& features, int frame) {
       if (!tv.inlier[i]) continue;
       // tv.points are in the reference camera's frame at unit baseline.
       const Eigen::Vector3d X = map_.keyframes[b].pose.R.transpose() * (scale * tv.points[i]) + c0;
-      if (geometry::ParallaxAngle(X, c0, c1) * 180.0 / M_PI < options_.min_parallax_deg) continue;
+      if (geometry::ParallaxAngle(X, c0, c1) * 180.0 / M_PI < options_.init_min_parallax_deg) continue;
       if (ReprojectionPx(camera_, map_.keyframes[b].pose, X, ref.features.pixels[matches[i].queryIdx]) > 2 * options_.pnp_reprojection_px ||
           ReprojectionPx(camera_, map_.keyframes[b + 1].pose, X, features.pixels[matches[i].trainIdx]) > 2 * options_.pnp_reprojection_px) {
         continue;

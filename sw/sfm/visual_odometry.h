@@ -42,7 +42,15 @@ struct VisualOdometryOptions {
   // renewed means the newest structure must be triangulated before tracking starves.
   double keyframe_tracked_ratio = 0.5;
   int triangulation_keyframes = 2;     // a new keyframe is matched against this many previous ones for new points
-  double min_parallax_deg = 0.5;       // new points need this much angle between their two rays
+  // New points between keyframes need this much angle between their two rays. The depth of a point seen at a small
+  // angle is biased far (depth ~ 1 / parallax and the noise is symmetric in the angle, not the depth); such points,
+  // tracked by the next frames, inflate their translation, and the map's scale grows keyframe after keyframe (KITTI
+  // 07's slow left turn: +28 % in 30 frames at 0.5 deg).
+  double min_parallax_deg = 1.0;
+  // The same for the points of the initial two-view map: lower, because a slow start offers little parallax for
+  // many frames and the first map must hold enough points to track with; the bundle adjustment of the first
+  // keyframes (with their scale fixed, see BundleAdjustmentOptions::min_fixed_poses) refines them.
+  double init_min_parallax_deg = 0.5;
   int max_init_frames = 40;            // give up initialising after this many frames
   // Consecutive lost frames (each one tried against the local map, then against the points of the last
   // relocalisation_keyframes keyframes without a motion prior) before the map is given up: then a new map segment

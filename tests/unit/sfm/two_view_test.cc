@@ -75,6 +75,18 @@ TEST(TwoView, FlagsSmallBaselineAndDegenerateInput) {
   EXPECT_EQ(EstimateTwoView(a, b, 700, o).status, TwoViewStatus::kTooFewMatches);
 }
 
+// A car creeping forward past a distant scene (KITTI 07's first frames): 5 cm of baseline, every point 80-240
+// baselines away. E fits almost all pairs, but cheirality has no point near enough to decide on: that is "wait for
+// more baseline", not a degenerate pair whose reference frame should be dropped (which would keep the baseline from
+// ever growing).
+TEST(TwoView, DistantSceneAtTinyBaselineIsSmallBaselineNotDegenerate) {
+  TwoViewOptions o;
+  const Scene s = MakeScene(0.05, 0.3, 700, 300, 9);
+  const TwoViewResult r = EstimateTwoView(s.x0, s.x1, 700, o);
+  EXPECT_EQ(r.status, TwoViewStatus::kSmallBaseline) << ToString(r.status);
+  EXPECT_GE(r.essential_inliers, o.min_inliers);
+}
+
 TEST(Triangulation, BothMethodsAreExactWithoutNoise) {
   const Scene s = MakeScene(1.0, 0.0, 700, 100, 11);
   Eigen::Matrix<double, 3, 4> P0 = Eigen::Matrix<double, 3, 4>::Zero(), P1;

@@ -54,6 +54,7 @@ void VisualOdometryOptions::Check() const {
   if (!(min_parallax_deg >= 0) || !(init_min_parallax_deg >= 0)) {
     throw InputError("sfm: min_parallax_deg and init_min_parallax_deg must be >= 0");
   }
+  if (starving_keyframe_points < 0) throw InputError("sfm: starving_keyframe_points must be >= 0");
   if (max_init_frames < 2 || max_lost_frames < 0) throw InputError("sfm: bad max_init_frames / max_lost_frames");
   if (relocalisation_keyframes < 1) throw InputError("sfm: relocalisation_keyframes must be >= 1");
   if (triangulation_keyframes < 1) throw InputError("sfm: triangulation_keyframes must be >= 1");
@@ -636,11 +637,17 @@ int VisualOdometry::TriangulateWith(int new_kf, int old_kf) {
   const std::vector<Eigen::Vector3d> X =
       geometry::Triangulate(a.pose.Matrix(), b.pose.Matrix(), xa, xb2, options_.mapping_triangulation);
   const Eigen::Vector3d ca = a.pose.Center(), cb = b.pose.Center();
+  int tracked_now = 0;
+  for (int p : a.point_of) tracked_now += p >= 0;
+  // A keyframe that tracks few map points (a sharp turn renews the view faster than 1-deg points appear) takes
+  // lower-parallax points, as the initial map does, rather than starve until tracking is lost.
+  const double min_parallax =
+      tracked_now < options_.starving_keyframe_points ? options_.init_min_parallax_deg : options_.min_parallax_deg;
   int created = 0;
   for (size_t k = 0; k < matches.size(); ++k) {
     if (!X[k].allFinite()) continue;
     const int ia = qa[matches[k].queryIdx], ib = tb[matches[k].trainIdx];
-    if (geometry::ParallaxAngle(X[k], ca, cb) * 180.0 / M_PI < options_.min_parallax_deg) continue;
+    if (geometry::ParallaxAngle(X[k], ca, cb) * 180.0 / M_PI < min_parallax) continue;
     const double sa = std::pow(options_.front_end.scale_factor, a.features.keypoints[ia].octave);
     const double sb = std::pow(options_.front_end.scale_factor, b.features.keypoints[ib].octave);
     if (ReprojectionPx(camera_, a.pose, X[k], a.features.pixels[ia]) > 2.0 * sa ||

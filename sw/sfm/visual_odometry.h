@@ -51,6 +51,10 @@ struct VisualOdometryOptions {
   // many frames and the first map must hold enough points to track with; the bundle adjustment of the first
   // keyframes (with their scale fixed, see BundleAdjustmentOptions::min_fixed_poses) refines them.
   double init_min_parallax_deg = 0.5;
+  // A keyframe tracking fewer map points than this uses init_min_parallax_deg for its new points (0 = never).
+  // 5 x min_tracked: KITTI 07 with 1900 features lost 6 frames in its sharpest turn (inliers 208 -> 44 in 6 frames)
+  // without it.
+  int starving_keyframe_points = 150;
   int max_init_frames = 40;            // give up initialising after this many frames
   // Consecutive lost frames (each one tried against the local map, then against the points of the last
   // relocalisation_keyframes keyframes without a motion prior) before the map is given up: then a new map segment

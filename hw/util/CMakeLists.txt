@@ -28,3 +28,25 @@ function(covis_regtool kernel json)
     set_tests_properties(regtool_${kernel}_doc PROPERTIES LABELS unit)
   endif()
 endfunction()
+
+# covis_rtl_checks(<name> TOP <module> SOURCES <files...> [WAIVERS <vlt...>] [VERILATOR_ARGS <args...>] [YOSYS])
+# The two seconds-long checks every RTL IP gets (label unit):
+#   <name>_lint         Verilator -Wall lint of the sources (waivers only from WAIVERS);
+#   <name>_yosys_parse  with YOSYS, when yosys is installed: the Yosys SystemVerilog front end over the same sources
+#                       (read_verilog -sv, hierarchy -check, proc, check -assert): the constructs scripts/synth* need.
+# Both search hw/ip/prim/rtl for `include files (prim_axi_ports.svh).
+function(covis_rtl_checks name)
+  cmake_parse_arguments(R "YOSYS" "TOP" "SOURCES;WAIVERS;VERILATOR_ARGS" ${ARGN})
+  add_test(NAME ${name}_lint
+           COMMAND verilator --lint-only -Wall -I${COVIS_PRIM_RTL_DIR} ${R_VERILATOR_ARGS} --top-module ${R_TOP}
+                   ${R_WAIVERS} ${R_SOURCES})
+  set_tests_properties(${name}_lint PROPERTIES LABELS unit TIMEOUT 120)
+  find_program(COVIS_YOSYS yosys)
+  if(R_YOSYS AND COVIS_YOSYS)
+    list(JOIN R_SOURCES " " words)
+    add_test(NAME ${name}_yosys_parse
+             COMMAND ${COVIS_YOSYS} -q -p
+                     "read_verilog -sv -I${COVIS_PRIM_RTL_DIR} ${words}; hierarchy -check -top ${R_TOP}; proc; check -assert")
+    set_tests_properties(${name}_yosys_parse PROPERTIES LABELS unit TIMEOUT 300)
+  endif()
+endfunction()

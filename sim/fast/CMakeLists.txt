@@ -3,7 +3,7 @@
 option(COVIS_SIM_TRACE "Build the Verilator twins with FST tracing (TwinOptions::trace_path)" OFF)
 
 add_library(covis_fast_vmodel STATIC)
-set(_covis_fast_vargs -Wall -O3 --x-assign fast --x-initial fast
+set(_covis_fast_vargs -Wall -O3 --x-assign fast --x-initial fast -I${COVIS_PRIM_RTL_DIR}
     ${PROJECT_SOURCE_DIR}/hw/ip/fast/lint/fast_accel.vlt)
 if(COVIS_SIM_TRACE)
   verilate(covis_fast_vmodel SOURCES ${COVIS_FAST_RTL_SOURCES} TOP_MODULE fast_accel PREFIX Vfast_accel

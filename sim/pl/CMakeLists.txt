@@ -1,6 +1,6 @@
 # The PL twin: Verilated PL tops (hw/top/rtl) + the PS side in C++ (GP0 master, DDR model on HP0, IRQ_F2P).
 set(_pl_rtl ${PROJECT_SOURCE_DIR}/hw/top/rtl)
-set(_pl_vargs -Wall -O3 --x-assign fast --x-initial fast -I${_pl_rtl})
+set(_pl_vargs -Wall -O3 --x-assign fast --x-initial fast -I${_pl_rtl} -I${COVIS_PRIM_RTL_DIR})
 
 # Our C++ (full warnings).
 add_library(covis_sim_pl STATIC ddr_model.cc pl_twin.cc)
@@ -67,7 +67,7 @@ if(COVIS_ORB_LEVEL_RTL_SOURCES AND EXISTS ${_pl_rtl}/pl_orb_top.sv)
   target_compile_definitions(covis_sim_pl_models PUBLIC COVIS_TWIN_HAS_ORB)
   verilate(covis_sim_pl_models
     SOURCES ${PROJECT_SOURCE_DIR}/hw/top/lint/pl_orb_top.vlt ${_orb_srcs} ${_pl_rtl}/axil_xbar.sv
-            ${_pl_rtl}/axi_hp_pick.sv ${_pl_rtl}/axi_hp_id_fifo.sv ${_pl_rtl}/axi_hp_arbiter.sv ${_pl_rtl}/pl_orb_top.sv
+            ${_pl_rtl}/axi_hp_pick.sv ${_pl_rtl}/axi_hp_arbiter.sv ${_pl_rtl}/pl_orb_top.sv
     TOP_MODULE pl_orb_top PREFIX Vpl_orb_top
     VERILATOR_ARGS ${_orb_vargs})
 endif()

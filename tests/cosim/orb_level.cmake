@@ -5,7 +5,8 @@ if(COVIS_ORB_LEVEL_RTL_SOURCES)
   add_library(covis_orb_level_vmodel STATIC)
   verilate(covis_orb_level_vmodel SOURCES ${COVIS_ORB_LEVEL_RTL_SOURCES} TOP_MODULE orb_level_accel
            PREFIX Vorb_level_accel
-           VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast ${COVIS_ORB_LEVEL_LINT_WAIVERS})
+           VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast -I${COVIS_PRIM_RTL_DIR}
+                          ${COVIS_ORB_LEVEL_LINT_WAIVERS})
   # The DDR model is compiled in directly: the standalone IP needs none of the verilated PL tops of covis_sim_pl.
   add_library(covis_orb_level_harness STATIC orb_level/orb_level_harness.cc orb_level/orb_level_checks.cc
               ${PROJECT_SOURCE_DIR}/sim/pl/ddr_model.cc)

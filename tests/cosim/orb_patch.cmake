@@ -7,7 +7,7 @@ if(COVIS_ORB_PATCH_RTL_SOURCES)
     SOURCES ${COVIS_ORB_PATCH_LINT_WAIVERS} ${COVIS_ORB_PATCH_RTL_SOURCES}
     TOP_MODULE orb_patch_accel
     PREFIX Vorb_patch_accel
-    VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast)
+    VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast -I${COVIS_PRIM_RTL_DIR})
 
   add_library(covis_orb_patch_rtl_harness STATIC
     orb_patch/orb_patch_harness.cc orb_patch/orb_patch_flow.cc ${PROJECT_SOURCE_DIR}/sim/pl/ddr_model.cc)

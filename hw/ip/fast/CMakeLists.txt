@@ -6,7 +6,7 @@ set(COVIS_FAST_RTL_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/rtl/fast_line_buffer.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rtl/fast_score.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rtl/fast_nms.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/rtl/fast_fifo.sv
+  ${COVIS_PRIM_FIFO_SV}
   ${CMAKE_CURRENT_SOURCE_DIR}/rtl/fast_core.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rtl/fast_accel.sv
   CACHE INTERNAL "FAST IP sources, top last")

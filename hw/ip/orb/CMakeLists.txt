@@ -9,7 +9,7 @@ set(COVIS_ORB_LEVEL_RTL_SOURCES
   ${PROJECT_SOURCE_DIR}/hw/ip/fast/rtl/fast_line_buffer.sv
   ${PROJECT_SOURCE_DIR}/hw/ip/fast/rtl/fast_score.sv
   ${PROJECT_SOURCE_DIR}/hw/ip/fast/rtl/fast_nms.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/rtl/orb_fifo.sv
+  ${COVIS_PRIM_FIFO_SV}
   ${CMAKE_CURRENT_SOURCE_DIR}/rtl/orb_sdp_ram.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rtl/orb_axi_reader.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rtl/orb_row_writer.sv
@@ -29,10 +29,11 @@ covis_regtool(orb_patch ${CMAKE_CURRENT_SOURCE_DIR}/data/orb_patch.regs.json)
 # (committed so that lint, synthesis and the twins need no build step; ctest orb_brief_rom_check fails when stale).
 set(COVIS_ORB_PATCH_RTL_SOURCES
   ${COVIS_ORB_PATCH_REG_TOP_SV}
-  ${PROJECT_SOURCE_DIR}/hw/ip/fast/rtl/fast_fifo.sv
+  ${COVIS_PRIM_FIFO_SV}
   ${CMAKE_CURRENT_SOURCE_DIR}/rtl/orb_brief_rom.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rtl/orb_brief_extent.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rtl/orb_patch_buf.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rtl/orb_moments_umax.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rtl/orb_moments.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rtl/orb_harris.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rtl/orb_brief.sv

@@ -7,6 +7,8 @@
 // beats wait until all earlier-granted bursts' beats have gone; a master may not present W before its AW is
 // granted and then block others, since W is taken only from the head. Requests stop while a FIFO is full
 // (Outstanding bursts per direction).
+`include "prim_axi_ports.svh"
+
 module axi_hp_arbiter #(
   parameter int unsigned N = 2,
   parameter int unsigned Outstanding = 16,  // power of two
@@ -43,27 +45,7 @@ module axi_hp_arbiter #(
   output logic [N-1:0]       s_bvalid_o,
   input  logic [N-1:0]       s_bready_i,
   // the port
-  output logic [31:0] m_araddr_o,
-  output logic [7:0]  m_arlen_o,
-  output logic        m_arvalid_o,
-  input  logic        m_arready_i,
-  input  logic [63:0] m_rdata_i,
-  input  logic [1:0]  m_rresp_i,
-  input  logic        m_rlast_i,
-  input  logic        m_rvalid_i,
-  output logic        m_rready_o,
-  output logic [31:0] m_awaddr_o,
-  output logic [7:0]  m_awlen_o,
-  output logic        m_awvalid_o,
-  input  logic        m_awready_i,
-  output logic [63:0] m_wdata_o,
-  output logic [7:0]  m_wstrb_o,
-  output logic        m_wlast_o,
-  output logic        m_wvalid_o,
-  input  logic        m_wready_i,
-  input  logic [1:0]  m_bresp_i,
-  input  logic        m_bvalid_i,
-  output logic        m_bready_o
+  `PRIM_AXI_M_PORTS
 );
 
   // ---------------------------------------------------------------- request arbitration (one per direction)
@@ -116,20 +98,24 @@ module axi_hp_arbiter #(
   assign w_done = m_wvalid_o && m_wready_i && m_wlast_o;
   assign b_done = m_bvalid_i && m_bready_o;
 
-  axi_hp_id_fifo #(.DEPTH(Outstanding), .DW(SW)) u_r_fifo (
+  logic [$clog2(Outstanding):0] unused_r_count, unused_w_count, unused_b_count;
+  prim_fifo_sync #(.DEPTH(Outstanding), .DW(SW)) u_r_fifo (
     .clk_i, .rst_ni,
     .push_i (m_arvalid_o && m_arready_i), .data_i (ar_sel), .full_o (r_fifo_full),
-    .pop_i  (r_done), .data_o (r_head), .empty_o (r_empty)
+    .pop_i  (r_done), .data_o (r_head), .empty_o (r_empty),
+    .count_o (unused_r_count)
   );
-  axi_hp_id_fifo #(.DEPTH(Outstanding), .DW(SW)) u_w_fifo (
+  prim_fifo_sync #(.DEPTH(Outstanding), .DW(SW)) u_w_fifo (
     .clk_i, .rst_ni,
     .push_i (m_awvalid_o && m_awready_i), .data_i (aw_sel), .full_o (w_fifo_full),
-    .pop_i  (w_done), .data_o (w_head), .empty_o (w_empty)
+    .pop_i  (w_done), .data_o (w_head), .empty_o (w_empty),
+    .count_o (unused_w_count)
   );
-  axi_hp_id_fifo #(.DEPTH(Outstanding), .DW(SW)) u_b_fifo (
+  prim_fifo_sync #(.DEPTH(Outstanding), .DW(SW)) u_b_fifo (
     .clk_i, .rst_ni,
     .push_i (m_awvalid_o && m_awready_i), .data_i (aw_sel), .full_o (b_fifo_full),
-    .pop_i  (b_done), .data_o (b_head), .empty_o (b_empty)
+    .pop_i  (b_done), .data_o (b_head), .empty_o (b_empty),
+    .count_o (unused_b_count)
   );
 
   logic others_ar, others_r_done;

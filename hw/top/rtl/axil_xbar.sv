@@ -2,6 +2,8 @@
 // IP (slot n at BaseAddr + n * 2**SlotBits). Addresses outside the populated slots get DECERR, as the Zynq
 // interconnect answers an unmapped address. One transaction per direction in flight: the PS issues register
 // accesses one at a time through a UIO mapping anyway, and this keeps the decoder trivial.
+`include "prim_axi_ports.svh"
+
 module axil_xbar #(
   parameter int unsigned NumSlots = 8,
   parameter logic [NumSlots-1:0] SlotPresent = '1,
@@ -11,23 +13,7 @@ module axil_xbar #(
   input  logic clk_i,
   input  logic rst_ni,
 
-  input  logic [31:0] s_awaddr_i,
-  input  logic        s_awvalid_i,
-  output logic        s_awready_o,
-  input  logic [31:0] s_wdata_i,
-  input  logic [3:0]  s_wstrb_i,
-  input  logic        s_wvalid_i,
-  output logic        s_wready_o,
-  output logic [1:0]  s_bresp_o,
-  output logic        s_bvalid_o,
-  input  logic        s_bready_i,
-  input  logic [31:0] s_araddr_i,
-  input  logic        s_arvalid_i,
-  output logic        s_arready_o,
-  output logic [31:0] s_rdata_o,
-  output logic [1:0]  s_rresp_o,
-  output logic        s_rvalid_o,
-  input  logic        s_rready_i,
+  `PRIM_AXIL_S_PORTS,
 
   output logic [NumSlots-1:0][31:0] m_awaddr_o,
   output logic [NumSlots-1:0]       m_awvalid_o,

@@ -11,6 +11,8 @@
 // The stream widths are parameters (8..64 bits); memory side is one 64-bit AXI master (HP port width) with
 // bursts of up to 16 beats that never cross a 4 KiB boundary. Responses are always accepted so that a soft reset
 // with transactions in flight cannot wedge the port.
+`include "prim_axi_ports.svh"
+
 module axis_dma #(
   parameter int unsigned Mm2sWidth = 8,
   parameter int unsigned S2mmWidth = 64,
@@ -21,46 +23,10 @@ module axis_dma #(
   input  logic [4:0] cfg_len_width_i,
 
   // AXI4-Lite register port (byte offsets 0x00..0x5C used)
-  input  logic [31:0] s_awaddr_i,
-  input  logic        s_awvalid_i,
-  output logic        s_awready_o,
-  input  logic [31:0] s_wdata_i,
-  input  logic [3:0]  s_wstrb_i,
-  input  logic        s_wvalid_i,
-  output logic        s_wready_o,
-  output logic [1:0]  s_bresp_o,
-  output logic        s_bvalid_o,
-  input  logic        s_bready_i,
-  input  logic [31:0] s_araddr_i,
-  input  logic        s_arvalid_i,
-  output logic        s_arready_o,
-  output logic [31:0] s_rdata_o,
-  output logic [1:0]  s_rresp_o,
-  output logic        s_rvalid_o,
-  input  logic        s_rready_i,
+  `PRIM_AXIL_S_PORTS,
 
   // AXI master into memory (AXI3-compatible subset: INCR bursts of 1..16 beats, 64-bit)
-  output logic [31:0] m_araddr_o,
-  output logic [7:0]  m_arlen_o,
-  output logic        m_arvalid_o,
-  input  logic        m_arready_i,
-  input  logic [63:0] m_rdata_i,
-  input  logic [1:0]  m_rresp_i,
-  input  logic        m_rlast_i,
-  input  logic        m_rvalid_i,
-  output logic        m_rready_o,
-  output logic [31:0] m_awaddr_o,
-  output logic [7:0]  m_awlen_o,
-  output logic        m_awvalid_o,
-  input  logic        m_awready_i,
-  output logic [63:0] m_wdata_o,
-  output logic [7:0]  m_wstrb_o,
-  output logic        m_wlast_o,
-  output logic        m_wvalid_o,
-  input  logic        m_wready_i,
-  input  logic [1:0]  m_bresp_i,
-  input  logic        m_bvalid_i,
-  output logic        m_bready_o,
+  `PRIM_AXI_M_PORTS,
 
   // MM2S stream out
   output logic [Mm2sWidth-1:0] mm2s_tdata_o,

@@ -6,29 +6,15 @@
 //
 // Registers (AXI4-Lite, 32-bit): 0x00 ID = 0x5646524D ("VFRM"), 0x04 VERSION = 0x00010000, 0x08 LINE_BEATS (RW,
 // 12 bits used). Any other offset answers SLVERR.
+`include "prim_axi_ports.svh"
+
 module axis_video_framer #(
   parameter int unsigned DataWidth = 8
 ) (
   input  logic clk_i,
   input  logic rst_ni,
 
-  input  logic [31:0] s_awaddr_i,
-  input  logic        s_awvalid_i,
-  output logic        s_awready_o,
-  input  logic [31:0] s_wdata_i,
-  input  logic [3:0]  s_wstrb_i,
-  input  logic        s_wvalid_i,
-  output logic        s_wready_o,
-  output logic [1:0]  s_bresp_o,
-  output logic        s_bvalid_o,
-  input  logic        s_bready_i,
-  input  logic [31:0] s_araddr_i,
-  input  logic        s_arvalid_i,
-  output logic        s_arready_o,
-  output logic [31:0] s_rdata_o,
-  output logic [1:0]  s_rresp_o,
-  output logic        s_rvalid_o,
-  input  logic        s_rready_i,
+  `PRIM_AXIL_S_PORTS,
 
   input  logic [DataWidth-1:0] in_tdata_i,
   input  logic                 in_tvalid_i,

@@ -2,32 +2,14 @@
 // (ap_ctrl_hs on the AXI4-Lite "control" bundle, AXI4-Stream src and corners), so the same driver and harness
 // work with this RTL and with a vendor export. Registers: docs/kernels/fast.md (generated from
 // hw/ip/fast/data/fast.regs.json).
+`include "prim_axi_ports.svh"
+
 module fast_accel #(
   parameter int unsigned MAX_WIDTH = 2048,
   parameter int unsigned C_S_AXI_CONTROL_ADDR_WIDTH = 7,
   parameter int unsigned C_S_AXI_CONTROL_DATA_WIDTH = 32
 ) (
-  input  logic        ap_clk,
-  input  logic        ap_rst_n,
-  // AXI4-Lite control
-  input  logic                                  s_axi_control_AWVALID,
-  output logic                                  s_axi_control_AWREADY,
-  input  logic [C_S_AXI_CONTROL_ADDR_WIDTH-1:0] s_axi_control_AWADDR,
-  input  logic                                  s_axi_control_WVALID,
-  output logic                                  s_axi_control_WREADY,
-  input  logic [C_S_AXI_CONTROL_DATA_WIDTH-1:0] s_axi_control_WDATA,
-  input  logic [C_S_AXI_CONTROL_DATA_WIDTH/8-1:0] s_axi_control_WSTRB,
-  input  logic                                  s_axi_control_ARVALID,
-  output logic                                  s_axi_control_ARREADY,
-  input  logic [C_S_AXI_CONTROL_ADDR_WIDTH-1:0] s_axi_control_ARADDR,
-  output logic                                  s_axi_control_RVALID,
-  input  logic                                  s_axi_control_RREADY,
-  output logic [C_S_AXI_CONTROL_DATA_WIDTH-1:0] s_axi_control_RDATA,
-  output logic [1:0]                            s_axi_control_RRESP,
-  output logic                                  s_axi_control_BVALID,
-  input  logic                                  s_axi_control_BREADY,
-  output logic [1:0]                            s_axi_control_BRESP,
-  output logic                                  interrupt,
+  `PRIM_HLS_CTRL_PORTS,
   // AXI4-Stream pixels (TUSER = start of frame, TLAST = end of line)
   input  logic [7:0]  src_TDATA,
   input  logic        src_TVALID,
@@ -46,39 +28,11 @@ module fast_accel #(
   output logic [0:0]  corners_TLAST
 );
 
-  // One register turns the active-low reset into the synchronous active-high reset of every block (so synthesis
-  // does not invert it per flip-flop).
-  logic rst_q;
-  always_ff @(posedge ap_clk) rst_q <= !ap_rst_n;
-
-  logic ap_start, ap_done, ap_idle, ap_ready;
+  `PRIM_HLS_AP_SIGNALS
   logic [31:0] width, height, threshold, corner_count, status;
 
   fast_reg_top #(.MAX_WIDTH(MAX_WIDTH)) u_regs (
-    .clk_i           (ap_clk),
-    .rst_i           (rst_q),
-    .s_axi_awvalid_i (s_axi_control_AWVALID),
-    .s_axi_awready_o (s_axi_control_AWREADY),
-    .s_axi_awaddr_i  (s_axi_control_AWADDR),
-    .s_axi_wvalid_i  (s_axi_control_WVALID),
-    .s_axi_wready_o  (s_axi_control_WREADY),
-    .s_axi_wdata_i   (s_axi_control_WDATA),
-    .s_axi_wstrb_i   (s_axi_control_WSTRB),
-    .s_axi_bvalid_o  (s_axi_control_BVALID),
-    .s_axi_bready_i  (s_axi_control_BREADY),
-    .s_axi_bresp_o   (s_axi_control_BRESP),
-    .s_axi_arvalid_i (s_axi_control_ARVALID),
-    .s_axi_arready_o (s_axi_control_ARREADY),
-    .s_axi_araddr_i  (s_axi_control_ARADDR),
-    .s_axi_rvalid_o  (s_axi_control_RVALID),
-    .s_axi_rready_i  (s_axi_control_RREADY),
-    .s_axi_rdata_o   (s_axi_control_RDATA),
-    .s_axi_rresp_o   (s_axi_control_RRESP),
-    .ap_start_o      (ap_start),
-    .ap_done_i       (ap_done),
-    .ap_idle_i       (ap_idle),
-    .ap_ready_i      (ap_ready),
-    .interrupt_o     (interrupt),
+    `PRIM_HLS_REGS_CONNECT,
     .width_o         (width),
     .height_o        (height),
     .threshold_o     (threshold),
@@ -89,12 +43,7 @@ module fast_accel #(
   );
 
   fast_core #(.MAX_WIDTH(MAX_WIDTH)) u_core (
-    .clk_i            (ap_clk),
-    .rst_i            (rst_q),
-    .start_i          (ap_start),
-    .done_o           (ap_done),
-    .idle_o           (ap_idle),
-    .ready_o          (ap_ready),
+    `PRIM_HLS_CORE_CONNECT,
     .width_i          (width),
     .height_i         (height),
     .threshold_i      (threshold),

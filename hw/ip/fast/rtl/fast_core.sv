@@ -15,18 +15,14 @@
 // Bad arguments (width 0 or > MAX_WIDTH, height 0 or > 4095, threshold > 255) skip the frame: no pixel is
 // read, the status bits are set and only the terminator is emitted. Misplaced TUSER/TLAST set the framing bit;
 // exactly width*height pixels are read regardless.
+`include "prim_axi_ports.svh"
+
 module fast_core #(
   parameter int unsigned MAX_WIDTH  = 2048,
   parameter int unsigned FIFO_DEPTH = 16,
   localparam int unsigned AW = $clog2(MAX_WIDTH)
 ) (
-  input  logic        clk_i,
-  input  logic        rst_i,
-  // ap_ctrl_hs
-  input  logic        start_i,
-  output logic        done_o,
-  output logic        idle_o,
-  output logic        ready_o,
+  `PRIM_AP_CTRL_PORTS,  // clock, synchronous reset, ap_ctrl_hs handshake
   // arguments and results (results valid with done_o)
   input  logic [31:0] width_i,
   input  logic [31:0] height_i,
@@ -154,15 +150,17 @@ module fast_core #(
   assign fifo_wdata = state_q == StTerm ? {1'b1, TerminatorRecord}
                                         : {1'b0, nms_centre, cy_q[(TagDepth-1)*12 +: 12], cx_q[(TagDepth-1)*12 +: 12]};
 
-  fast_fifo #(.DEPTH(FIFO_DEPTH), .DW(33)) u_fifo (
+  logic [$clog2(FIFO_DEPTH):0] unused_fifo_count;
+  prim_fifo_sync #(.DEPTH(FIFO_DEPTH), .DW(33), .SyncReset(1'b1)) u_fifo (
     .clk_i,
-    .rst_i,
+    .rst_ni  (!rst_i),
     .push_i  (fifo_push),
     .data_i  (fifo_wdata),
     .full_o  (fifo_full),
     .pop_i   (corners_tready_i),
     .data_o  (fifo_rdata),
-    .empty_o (fifo_empty)
+    .empty_o (fifo_empty),
+    .count_o (unused_fifo_count)
   );
   assign corners_tvalid_o = !fifo_empty;
   assign corners_tdata_o  = fifo_rdata[31:0];

@@ -116,9 +116,9 @@ module orb_axi_reader #(
   assign busy_o    = issuing_q || arvalid_q || inflight_q != '0;
   assign err_o     = err_q;
 
-  orb_fifo #(.DEPTH(FIFO_DEPTH), .DW(64)) u_fifo (
+  prim_fifo_sync #(.DEPTH(FIFO_DEPTH), .DW(64), .SyncReset(1'b1)) u_fifo (
     .clk_i,
-    .rst_i,
+    .rst_ni  (!rst_i),
     .push_i  (beat),
     .data_i  (rdata_i),
     .full_o  (fifo_full),

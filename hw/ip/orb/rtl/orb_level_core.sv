@@ -14,18 +14,14 @@
 // position per step with line wrap ignored, the line buffer, score and NMS are the FAST IP's modules, and all
 // stages share one `step` enable, so a missing pixel or a full output FIFO freezes the whole pipeline and nothing
 // is lost or duplicated. The step waits only when a word is due at an output whose FIFO is full.
+`include "prim_axi_ports.svh"
+
 module orb_level_core #(
   parameter int unsigned MAX_WIDTH  = 2048,
   parameter int unsigned MAX_HEIGHT = 2048,
   localparam int unsigned AW = $clog2(MAX_WIDTH)
 ) (
-  input  logic        clk_i,
-  input  logic        rst_i,
-  // ap_ctrl_hs
-  input  logic        start_i,
-  output logic        done_o,
-  output logic        idle_o,
-  output logic        ready_o,
+  `PRIM_AP_CTRL_PORTS,  // clock, synchronous reset, ap_ctrl_hs handshake
   // arguments (sampled at start)
   input  logic [31:0] src_addr_i,
   input  logic [31:0] src_stride_i,
@@ -47,26 +43,7 @@ module orb_level_core #(
   output logic [31:0] status_o,
   output logic [31:0] cycles_o,
   // AXI4 master (64-bit, 32-bit address)
-  output logic [31:0] araddr_o,
-  output logic [7:0]  arlen_o,
-  output logic        arvalid_o,
-  input  logic        arready_i,
-  input  logic [63:0] rdata_i,
-  input  logic [1:0]  rresp_i,
-  input  logic        rvalid_i,
-  output logic        rready_o,
-  output logic [31:0] awaddr_o,
-  output logic [7:0]  awlen_o,
-  output logic        awvalid_o,
-  input  logic        awready_i,
-  output logic [63:0] wdata_o,
-  output logic [7:0]  wstrb_o,
-  output logic        wlast_o,
-  output logic        wvalid_o,
-  input  logic        wready_i,
-  input  logic [1:0]  bresp_i,
-  input  logic        bvalid_i,
-  output logic        bready_o
+  `PRIM_AXI_M_PORTS
 );
 
   localparam logic [31:0] StatusBadSize  = 32'h1;
@@ -126,14 +103,14 @@ module orb_level_core #(
     .rows_i      (rd_rows),
     .busy_o      (rd_busy),
     .err_o       (rd_err),
-    .araddr_o,
-    .arlen_o,
-    .arvalid_o,
-    .arready_i,
-    .rdata_i,
-    .rresp_i,
-    .rvalid_i,
-    .rready_o,
+    .araddr_o (m_araddr_o),
+    .arlen_o (m_arlen_o),
+    .arvalid_o (m_arvalid_o),
+    .arready_i (m_arready_i),
+    .rdata_i (m_rdata_i),
+    .rresp_i (m_rresp_i),
+    .rvalid_i (m_rvalid_i),
+    .rready_o (m_rready_o),
     .data_o      (rd_data),
     .valid_o     (rd_valid),
     .pop_i       (rd_pop)
@@ -363,18 +340,18 @@ module orb_level_core #(
     .head_i     (wr_head),
     .idle_o     (wm_idle),
     .err_o      (wm_err),
-    .awaddr_o,
-    .awlen_o,
-    .awvalid_o,
-    .awready_i,
-    .wdata_o,
-    .wstrb_o,
-    .wlast_o,
-    .wvalid_o,
-    .wready_i,
-    .bresp_i,
-    .bvalid_i,
-    .bready_o
+    .awaddr_o (m_awaddr_o),
+    .awlen_o (m_awlen_o),
+    .awvalid_o (m_awvalid_o),
+    .awready_i (m_awready_i),
+    .wdata_o (m_wdata_o),
+    .wstrb_o (m_wstrb_o),
+    .wlast_o (m_wlast_o),
+    .wvalid_o (m_wvalid_o),
+    .wready_i (m_wready_i),
+    .bresp_i (m_bresp_i),
+    .bvalid_i (m_bvalid_i),
+    .bready_o (m_bready_o)
   );
 
   // ---------------------------------------------------------------- control
@@ -385,6 +362,10 @@ module orb_level_core #(
   // The reader forgets its error when it restarts for the pass, so errors are collected every cycle.
   assign status_o       = status_q | (rd_err || wm_err ? StatusAxiError : '0);
   assign cycles_o       = cycles_q;
+
+  // The burst length tells where a read burst ends; RLAST adds nothing.
+  logic unused_rlast;
+  assign unused_rlast = m_rlast_i;
 
   always_ff @(posedge clk_i) begin
     if (rst_i) begin

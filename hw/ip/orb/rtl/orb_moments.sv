@@ -23,22 +23,6 @@ module orb_moments (
   output logic [31:0] m01_o
 );
 
-  // umax[|v|] of cv::ORB's radius-15 disc.
-  function automatic logic [3:0] umax(input logic [3:0] av);
-    unique case (av)
-      4'd0, 4'd1, 4'd2, 4'd3: umax = 4'd15;
-      4'd4, 4'd5, 4'd6:       umax = 4'd14;
-      4'd7, 4'd8:             umax = 4'd13;
-      4'd9:                   umax = 4'd12;
-      4'd10:                  umax = 4'd11;
-      4'd11:                  umax = 4'd10;
-      4'd12:                  umax = 4'd9;
-      4'd13:                  umax = 4'd8;
-      4'd14:                  umax = 4'd6;
-      default:                umax = 4'd3;
-    endcase
-  endfunction
-
   // ---------------- stage 1: mask
   logic        s1_valid_q, s1_last_q, s1_slot_q;
   logic [63:0] s1_pix_q;
@@ -46,13 +30,14 @@ module orb_moments (
   logic signed [5:0] s1_v_q;
 
   logic signed [5:0] v;
-  logic [3:0]        av;
+  logic [3:0]        av, av_umax;
   logic signed [6:0] um, ubase;
   logic [63:0]       masked;
+  assign v  = $signed({1'b0, row_i}) - 6'sd15;
+  assign av = v[5] ? 4'(-v) : v[3:0];
+  orb_moments_umax u_umax (.av_i(av), .umax_o(av_umax));
   always_comb begin
-    v = $signed({1'b0, row_i}) - 6'sd15;
-    av = v[5] ? 4'(-v) : v[3:0];
-    um = $signed({3'b000, umax(av)});
+    um = $signed({3'b000, av_umax});
     ubase = $signed({1'b0, word_i, 3'b000}) - $signed({4'b0000, off_i}) - 7'sd15;
     for (int l = 0; l < 8; l++) begin
       logic signed [6:0] u;

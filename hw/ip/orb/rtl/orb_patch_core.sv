@@ -5,14 +5,10 @@
 //   orb_patch_writer  one record per keypoint over AW/W/B, in list order.
 // A keypoint whose patch leaves the level gets an all-zero record (and the bad_keypoint status bit). The run ends
 // when every record is written and acknowledged; CYCLES counts from start to done.
+`include "prim_axi_ports.svh"
+
 module orb_patch_core (
-  input  logic        clk_i,
-  input  logic        rst_i,
-  // ap_ctrl_hs
-  input  logic        start_i,
-  output logic        done_o,
-  output logic        idle_o,
-  output logic        ready_o,
+  `PRIM_AP_CTRL_PORTS,  // clock, synchronous reset, ap_ctrl_hs handshake
   // arguments (register block) and results (valid with done_o)
   input  logic [31:0] mode_i,
   input  logic [31:0] level_addr_i,
@@ -27,27 +23,7 @@ module orb_patch_core (
   output logic [31:0] status_o,
   output logic [31:0] cycles_o,
   // AXI4 master (64-bit, one ID)
-  output logic [31:0] m_araddr_o,
-  output logic [7:0]  m_arlen_o,
-  output logic        m_arvalid_o,
-  input  logic        m_arready_i,
-  input  logic [63:0] m_rdata_i,
-  input  logic [1:0]  m_rresp_i,
-  input  logic        m_rlast_i,
-  input  logic        m_rvalid_i,
-  output logic        m_rready_o,
-  output logic [31:0] m_awaddr_o,
-  output logic [7:0]  m_awlen_o,
-  output logic        m_awvalid_o,
-  input  logic        m_awready_i,
-  output logic [63:0] m_wdata_o,
-  output logic [7:0]  m_wstrb_o,
-  output logic        m_wlast_o,
-  output logic        m_wvalid_o,
-  input  logic        m_wready_i,
-  input  logic [1:0]  m_bresp_i,
-  input  logic        m_bvalid_i,
-  output logic        m_bready_o
+  `PRIM_AXI_M_PORTS
 );
 
   localparam logic [31:0] StatusBadSize     = 32'h01;

@@ -99,15 +99,17 @@ module orb_patch_fetch (
   logic [31:0] kp_req_left_q;          // records not yet requested
   logic [31:0] kp_req_addr_q;
 
-  fast_fifo #(.DEPTH(16), .DW(49)) u_kp_fifo (
+  logic [4:0] unused_kpf_count;
+  prim_fifo_sync #(.DEPTH(16), .DW(49), .SyncReset(1'b1)) u_kp_fifo (
     .clk_i   (clk_i),
-    .rst_i   (rst_i),
+    .rst_ni  (!rst_i),
     .push_i  (kpf_push),
     .data_i  (kpf_wdata),
     .full_o  (kpf_full),
     .pop_i   (kpf_pop),
     .data_o  (kpf_rdata),
-    .empty_o (kpf_empty)
+    .empty_o (kpf_empty),
+    .count_o (unused_kpf_count)
   );
 
   // Next keypoint burst: up to 8 beats, within the page, as many as the records left need.
@@ -129,28 +131,13 @@ module orb_patch_fetch (
   logic [5:0] blur_lo, blur_hi;
   orb_brief_extent u_extent (.row_i(row_q), .lo_o(blur_lo), .hi_o(blur_hi));
 
-  function automatic logic [3:0] umax(input logic [3:0] av);
-    unique case (av)
-      4'd0, 4'd1, 4'd2, 4'd3: umax = 4'd15;
-      4'd4, 4'd5, 4'd6:       umax = 4'd14;
-      4'd7, 4'd8:             umax = 4'd13;
-      4'd9:                   umax = 4'd12;
-      4'd10:                  umax = 4'd11;
-      4'd11:                  umax = 4'd10;
-      4'd12:                  umax = 4'd9;
-      4'd13:                  umax = 4'd8;
-      4'd14:                  umax = 4'd6;
-      default:                umax = 4'd3;
-    endcase
-  endfunction
-
   logic [5:0] first_byte, last_byte, last_row;
   logic [2:0] row_j0, row_j1;
   logic       last_phase;
+  logic [3:0] row_av, um;  // the moments disc's half-width on this raw row
+  assign row_av = (row_q[4:0] >= 5'd15) ? 4'(row_q[4:0] - 5'd15) : 4'(5'd15 - row_q[4:0]);
+  orb_moments_umax u_umax (.av_i(row_av), .umax_o(um));
   always_comb begin
-    logic [3:0] av, um;
-    av = (row_q[4:0] >= 5'd15) ? 4'(row_q[4:0] - 5'd15) : 4'(5'd15 - row_q[4:0]);
-    um = umax(av);
     if (!mode_q) begin
       first_byte = {3'b000, off_l_q};
       last_byte = {3'b000, off_l_q} + 6'd8;
@@ -235,15 +222,17 @@ module orb_patch_fetch (
     end
   end
 
-  fast_fifo #(.DEPTH(16), .DW(TagW)) u_tag_fifo (
+  logic [4:0] unused_tagf_count;
+  prim_fifo_sync #(.DEPTH(16), .DW(TagW), .SyncReset(1'b1)) u_tag_fifo (
     .clk_i   (clk_i),
-    .rst_i   (rst_i),
+    .rst_ni  (!rst_i),
     .push_i  (tagf_push),
     .data_i  (tag_new),
     .full_o  (tagf_full),
     .pop_i   (tagf_pop),
     .data_o  (tag_head_bits),
-    .empty_o (tagf_empty)
+    .empty_o (tagf_empty),
+    .count_o (unused_tagf_count)
   );
   assign tag_head = tag_head_bits;
 

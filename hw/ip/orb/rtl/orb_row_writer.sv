@@ -72,9 +72,9 @@ module orb_row_writer #(
     end
   end
 
-  orb_fifo #(.DEPTH(FIFO_DEPTH), .DW(72)) u_fifo (
+  prim_fifo_sync #(.DEPTH(FIFO_DEPTH), .DW(72), .SyncReset(1'b1)) u_fifo (
     .clk_i,
-    .rst_i,
+    .rst_ni  (!rst_i),
     .push_i,
     .data_i,
     .full_o,

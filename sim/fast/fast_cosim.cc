@@ -13,6 +13,7 @@
 #include "sw/core/data_dir.h"
 #include "sw/core/error.h"
 #include "sw/core/image_io.h"
+#include "sw/core/real_images.h"
 
 namespace covis::sim {
 namespace {
@@ -26,30 +27,6 @@ constexpr const char* kUsage =
     "  --threshold T        FAST threshold 0..255 (default 20)\n"
     "  --backpressure SEED  stream with seeded random TVALID gaps (30%) and TREADY back-pressure (50%)\n"
     "  --limit N            only the first N images found\n";
-
-struct Entry {
-  std::string name;
-  std::filesystem::path path;
-};
-
-std::vector<Entry> ListImages(const std::filesystem::path& dir) {
-  std::vector<Entry> all;
-  for (int i = 1; i <= 6; ++i) all.push_back({"graf" + std::to_string(i), dir / "oxford-graf" / ("graf" + std::to_string(i) + ".png")});
-  all.push_back({"box", dir / "opencv-box" / "box.png"});
-  all.push_back({"box_in_scene", dir / "opencv-box" / "box_in_scene.png"});
-  for (int f = 0; f < 160; ++f) {
-    char name[16];
-    std::snprintf(name, sizeof(name), "%06d", f);
-    all.push_back({std::string("kitti07/") + name, dir / "kitti07-mini" / "image_0" / (std::string(name) + ".png")});
-  }
-  all.push_back({"rgbd/1", dir / "rgbd-pair" / "1.png"});
-  all.push_back({"rgbd/2", dir / "rgbd-pair" / "2.png"});
-  std::vector<Entry> found;
-  for (auto& e : all) {
-    if (std::filesystem::exists(e.path)) found.push_back(std::move(e));
-  }
-  return found;
-}
 
 int RunFastCosim(const std::vector<std::string>& argv) {
   const cli::Args args(argv, {"--data", "--threshold", "--backpressure", "--limit"}, {"--help"});
@@ -73,7 +50,7 @@ int RunFastCosim(const std::vector<std::string>& argv) {
     options.seed = static_cast<uint64_t>(seed);
   }
 
-  std::vector<Entry> images = ListImages(dir);
+  std::vector<NamedImage> images = RealImages(dir);
   if (images.empty()) throw InputError("--data " + dir.string() + ": none of the FAST test images is there");
   if (limit > 0 && static_cast<size_t>(limit) < images.size()) images.resize(limit);
 

@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <random>
-#include <sstream>
 
 // Verilator's runtime headers are not -Wextra clean; the warnings are theirs, not ours.
 #pragma GCC diagnostic push
@@ -16,21 +15,13 @@
 #pragma GCC diagnostic pop
 #include "hls/fast/fast_csim.h"
 #include "regs/fast_regs.h"
+#include "sim/common/hls_control_master.h"
 #include "sw/core/error.h"
+#include "sw/core/hex.h"
 
 namespace covis::sim {
 
 namespace regs = covis::regs::fast;
-
-namespace {
-
-std::string Hex(uint32_t v) {
-  std::ostringstream s;
-  s << "0x" << std::hex << v;
-  return s.str();
-}
-
-}  // namespace
 
 void TwinOptions::Check() const {
   if (!(valid_gap >= 0.0 && valid_gap < 1.0)) {
@@ -88,11 +79,7 @@ struct FastTwin::Impl {
   bool Chance(double p) { return p > 0.0 && static_cast<double>(rng() >> 11) * 0x1.0p-53 < p; }
 
   void IdleInputs() {
-    top->s_axi_control_AWVALID = 0;
-    top->s_axi_control_WVALID = 0;
-    top->s_axi_control_BREADY = 0;
-    top->s_axi_control_ARVALID = 0;
-    top->s_axi_control_RREADY = 0;
+    IdleControlPort(*top);
     top->s_axi_control_AWADDR = 0;
     top->s_axi_control_ARADDR = 0;
     top->s_axi_control_WDATA = 0;
@@ -137,7 +124,7 @@ struct FastTwin::Impl {
     top->s_axi_control_ARVALID = 1;
     top->s_axi_control_RREADY = 0;
     for (int i = 0;; ++i) {
-      if (i == kBusTimeout) throw DeviceError("fast twin: AXI4-Lite read of " + Hex(offset) + " got no ARREADY");
+      if (i == kBusTimeout) throw DeviceError("fast twin: AXI4-Lite read of " + Hex(offset, 1) + " got no ARREADY");
       Settle();
       const bool fire = top->s_axi_control_ARREADY;
       Edge();
@@ -146,7 +133,7 @@ struct FastTwin::Impl {
     top->s_axi_control_ARVALID = 0;
     top->s_axi_control_RREADY = 1;
     for (int i = 0;; ++i) {
-      if (i == kBusTimeout) throw DeviceError("fast twin: AXI4-Lite read of " + Hex(offset) + " got no RVALID");
+      if (i == kBusTimeout) throw DeviceError("fast twin: AXI4-Lite read of " + Hex(offset, 1) + " got no RVALID");
       Settle();
       if (top->s_axi_control_RVALID) {
         const uint32_t data = top->s_axi_control_RDATA;
@@ -167,7 +154,7 @@ struct FastTwin::Impl {
     top->s_axi_control_WVALID = 1;
     top->s_axi_control_BREADY = 0;
     for (int i = 0; top->s_axi_control_AWVALID || top->s_axi_control_WVALID; ++i) {
-      if (i == kBusTimeout) throw DeviceError("fast twin: AXI4-Lite write of " + Hex(offset) + " not accepted");
+      if (i == kBusTimeout) throw DeviceError("fast twin: AXI4-Lite write of " + Hex(offset, 1) + " not accepted");
       Settle();
       const bool aw = top->s_axi_control_AWVALID && top->s_axi_control_AWREADY;
       const bool w = top->s_axi_control_WVALID && top->s_axi_control_WREADY;
@@ -177,7 +164,7 @@ struct FastTwin::Impl {
     }
     top->s_axi_control_BREADY = 1;
     for (int i = 0;; ++i) {
-      if (i == kBusTimeout) throw DeviceError("fast twin: AXI4-Lite write of " + Hex(offset) + " got no BVALID");
+      if (i == kBusTimeout) throw DeviceError("fast twin: AXI4-Lite write of " + Hex(offset, 1) + " got no BVALID");
       Settle();
       if (top->s_axi_control_BVALID) {
         if (resp) *resp = top->s_axi_control_BRESP;
@@ -203,11 +190,11 @@ uint64_t FastTwin::Cycle() const { return impl_->cycle; }
 uint32_t FastTwin::CheckIdentity() {
   const uint32_t id = ReadRegister(regs::kId);
   if (id != regs::kIdValue) {
-    throw DeviceError("fast twin: ID register reads " + Hex(id) + ", expected " + Hex(regs::kIdValue));
+    throw DeviceError("fast twin: ID register reads " + Hex(id, 1) + ", expected " + Hex(regs::kIdValue, 1));
   }
   const uint32_t version = ReadRegister(regs::kVersion);
   if ((version >> 16) != regs::kVersionMajor) {
-    throw DeviceError("fast twin: VERSION " + Hex(version) + " has another major than " + Hex(regs::kVersionValue));
+    throw DeviceError("fast twin: VERSION " + Hex(version, 1) + " has another major than " + Hex(regs::kVersionValue, 1));
   }
   return ReadRegister(regs::kMaxWidth);
 }

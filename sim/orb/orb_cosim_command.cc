@@ -14,6 +14,7 @@
 #include "sw/core/data_dir.h"
 #include "sw/core/error.h"
 #include "sw/core/image_io.h"
+#include "sw/core/real_images.h"
 
 namespace covis::sim {
 namespace {
@@ -36,35 +37,6 @@ constexpr const char* kUsage =
     "  --backpressure SEED  seeded random DDR stalls on AR, R, AW, W and B (probability --stall, default 0.3)\n"
     "  --stall P            stall probability with --backpressure (0..0.9)\n"
     "  --phases             also print every level's stream / Harris / describe cycles\n";
-
-struct Entry {
-  std::string name;
-  std::filesystem::path path;
-};
-
-std::vector<Entry> ListImages(const std::filesystem::path& dir, int kitti) {
-  std::vector<Entry> all;
-  for (int i = 1; i <= 6; ++i) {
-    all.push_back({"graf" + std::to_string(i), dir / "oxford-graf" / ("graf" + std::to_string(i) + ".png")});
-  }
-  all.push_back({"box", dir / "opencv-box" / "box.png"});
-  all.push_back({"box_in_scene", dir / "opencv-box" / "box_in_scene.png"});
-  if (kitti > 0) {
-    const int step = std::max(1, 160 / kitti);
-    for (int f = 0, n = 0; f < 160 && n < kitti; f += step, ++n) {
-      char name[16];
-      std::snprintf(name, sizeof(name), "%06d", f);
-      all.push_back({std::string("kitti07/") + name, dir / "kitti07-mini" / "image_0" / (std::string(name) + ".png")});
-    }
-  }
-  all.push_back({"rgbd/1", dir / "rgbd-pair" / "1.png"});
-  all.push_back({"rgbd/2", dir / "rgbd-pair" / "2.png"});
-  std::vector<Entry> found;
-  for (auto& e : all) {
-    if (std::filesystem::exists(e.path)) found.push_back(std::move(e));
-  }
-  return found;
-}
 
 std::string Mb(uint64_t bytes) {
   std::ostringstream s;
@@ -105,7 +77,7 @@ int RunOrbCosim(const std::vector<std::string>& argv) {
     throw InputError("--stall needs --backpressure SEED");
   }
 
-  std::vector<Entry> images;
+  std::vector<NamedImage> images;
   if (args.Has("--image")) {
     std::stringstream list(args.Get("--image", ""));
     for (std::string path; std::getline(list, path, ',');) {
@@ -115,7 +87,7 @@ int RunOrbCosim(const std::vector<std::string>& argv) {
   } else {
     const std::filesystem::path dir = args.Get("--data", DataDir().string());
     if (!std::filesystem::is_directory(dir)) throw InputError("--data " + dir.string() + ": not a directory");
-    images = ListImages(dir, kitti);
+    images = RealImages(dir, kitti);
     if (images.empty()) throw InputError("--data " + dir.string() + ": none of the ORB test images is there");
   }
   if (limit > 0 && static_cast<size_t>(limit) < images.size()) images.resize(limit);
@@ -135,7 +107,7 @@ int RunOrbCosim(const std::vector<std::string>& argv) {
   int mismatches = 0;
   uint64_t total_cycles = 0;
   double total_wall = 0;
-  for (const Entry& e : images) {
+  for (const NamedImage& e : images) {
     const cv::Mat gray = LoadGray8(e.path);
     const OrbCheck c = CheckOrbOnImage(gray, options, &orb);
     const double ms = c.run.fabric_seconds() * 1e3;

@@ -4,17 +4,12 @@
 #include <cstring>
 
 #include "sw/core/error.h"
+#include "sw/core/hex.h"
 
 namespace covis::sim {
 
 namespace {
 constexpr uint8_t kOkay = 0, kSlvErr = 2, kDecErr = 3;
-
-std::string Hex(uint64_t v) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "0x%llx", static_cast<unsigned long long>(v));
-  return text;
-}
 }  // namespace
 
 void DdrOptions::Check() const {
@@ -22,7 +17,7 @@ void DdrOptions::Check() const {
     throw InputError("DDR model size " + std::to_string(size_bytes) + " must be a non-zero multiple of 8, at most 2 GiB");
   }
   if (base_address % 8 != 0 || base_address + size_bytes > (1ull << 32)) {
-    throw InputError("DDR model base address " + Hex(base_address) + " must be 8-aligned and the memory below 4 GiB");
+    throw InputError("DDR model base address " + Hex(base_address, 1) + " must be 8-aligned and the memory below 4 GiB");
   }
   if (read_latency_cycles < 1 || read_latency_cycles > 100000) {
     throw InputError("DDR read latency " + std::to_string(read_latency_cycles) + " must be in 1..100000 cycles");
@@ -174,8 +169,8 @@ void DdrModel::Step(const AxiMasterOut& in) {
 void DdrModel::Write(uint64_t address, const uint8_t* data, size_t bytes) {
   if (address < options_.base_address || bytes > options_.size_bytes ||
       address - options_.base_address > options_.size_bytes - bytes) {
-    throw InputError("DDR model write of " + std::to_string(bytes) + " bytes at " + Hex(address) + " is outside " +
-                     Hex(options_.base_address) + "+" + Hex(options_.size_bytes));
+    throw InputError("DDR model write of " + std::to_string(bytes) + " bytes at " + Hex(address, 1) + " is outside " +
+                     Hex(options_.base_address, 1) + "+" + Hex(options_.size_bytes, 1));
   }
   std::memcpy(&memory_[address - options_.base_address], data, bytes);
 }
@@ -183,8 +178,8 @@ void DdrModel::Write(uint64_t address, const uint8_t* data, size_t bytes) {
 void DdrModel::Read(uint64_t address, uint8_t* data, size_t bytes) const {
   if (address < options_.base_address || bytes > options_.size_bytes ||
       address - options_.base_address > options_.size_bytes - bytes) {
-    throw InputError("DDR model read of " + std::to_string(bytes) + " bytes at " + Hex(address) + " is outside " +
-                     Hex(options_.base_address) + "+" + Hex(options_.size_bytes));
+    throw InputError("DDR model read of " + std::to_string(bytes) + " bytes at " + Hex(address, 1) + " is outside " +
+                     Hex(options_.base_address, 1) + "+" + Hex(options_.size_bytes, 1));
   }
   std::memcpy(data, &memory_[address - options_.base_address], bytes);
 }

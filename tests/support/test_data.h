@@ -7,13 +7,12 @@
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 
+#include "sw/core/real_images.h"
+
 namespace covis::test {
 
-// A real image of ../shared/data (or $COVIS_DATA_DIR) by a short name.
-struct NamedImage {
-  std::string name;                // e.g. "graf1", "kitti07/000042", "rgbd/1"
-  std::filesystem::path path;
-};
+// A real image of ../shared/data (or $COVIS_DATA_DIR) by a short name (sw/core/real_images.h).
+using NamedImage = ::covis::NamedImage;
 
 // Every grey-convertible 8-bit image of the real data set the issues list for the kernels: graf1–6, box,
 // box_in_scene, the 160 KITTI frames and the RGB-D pair's colour frames. Empty when the data is missing.

@@ -16,6 +16,7 @@
 #include "sw/core/data_dir.h"
 #include "sw/core/error.h"
 #include "sw/orb/orb.h"
+#include "tests/support/register_override.h"
 #include "tests/support/test_data.h"
 
 namespace covis::drivers {
@@ -187,40 +188,16 @@ TEST(OrbTwin, TheTwinWithoutTheOrbIpsFallsBack) {
   EXPECT_EQ(orb.last_backend(), "software");
 }
 
-// A twin whose orb_patch_accel answers another ID or version: the driver must refuse it.
-class IdOverride : public Device {
- public:
-  IdOverride(std::unique_ptr<Device> inner, uint32_t offset, uint32_t value)
-      : inner_(std::move(inner)), offset_(offset), value_(value) {}
-  const DeviceInfo& info() const override { return inner_->info(); }
-  uint32_t Read32(uint32_t offset) override { return offset == offset_ ? value_ : inner_->Read32(offset); }
-  void Write32(uint32_t offset, uint32_t value) override { inner_->Write32(offset, value); }
-  void EnableInterrupt() override { inner_->EnableInterrupt(); }
-  bool WaitInterrupt(std::chrono::microseconds t) override { return inner_->WaitInterrupt(t); }
-
- private:
-  std::unique_ptr<Device> inner_;
-  uint32_t offset_, value_;
-};
-
-class OverridingPlatform : public SimPlatform {
- public:
-  OverridingPlatform(const SimOptions& o, uint32_t offset, uint32_t value) : SimPlatform(o), offset_(offset), value_(value) {}
-  std::unique_ptr<Device> Open(const std::string& name) override {
-    auto d = SimPlatform::Open(name);
-    if (name == "orb_patch_accel") return std::make_unique<IdOverride>(std::move(d), offset_, value_);
-    return d;
-  }
-
- private:
-  uint32_t offset_, value_;
-};
+// A twin whose orb_patch_accel answers another ID or version: the driver must refuse it (tests/support/register_override.h).
+test::RegisterOverridePlatform Overriding(const SimOptions& o, uint32_t offset, uint32_t value) {
+  return test::RegisterOverridePlatform(o, "orb_patch_accel", offset, value);
+}
 
 TEST(OrbTwin, IdOrVersionMismatchIsRefused) {
   REQUIRE_ORB_TWIN();
   const SimOptions o = Sim().sim;
   {
-    OverridingPlatform p(o, regs::orb_patch::kId, regs::orb_level::kIdValue);
+    auto p = Overriding(o, regs::orb_patch::kId, regs::orb_level::kIdValue);
     try {
       OrbDriver d(p, OrbDriverOptions{});
       FAIL();
@@ -229,12 +206,12 @@ TEST(OrbTwin, IdOrVersionMismatchIsRefused) {
     }
   }
   {
-    OverridingPlatform p(o, regs::orb_patch::kVersion, 0x0003'0000);
+    auto p = Overriding(o, regs::orb_patch::kVersion, 0x0003'0000);
     EXPECT_THROW(OrbDriver(p, OrbDriverOptions{}), DeviceError);
   }
   {
     // The fallback path: an AcceleratedOrb on a refusing platform runs in software from the start.
-    AcceleratedOrb orb(std::make_unique<OverridingPlatform>(o, regs::orb_patch::kId, 0), Sim());
+    AcceleratedOrb orb(std::make_unique<test::RegisterOverridePlatform>(o, "orb_patch_accel", regs::orb_patch::kId, 0), Sim());
     EXPECT_FALSE(orb.accelerated());
   }
   SimPlatform real(o);

@@ -7,6 +7,7 @@
 
 #include "Vorb_level_accel.h"
 #include "regs/orb_level_regs.h"
+#include "sim/common/hls_control_master.h"
 
 namespace covis::test {
 
@@ -23,8 +24,7 @@ OrbLevelHarness::OrbLevelHarness(const sim::DdrOptions& ddr)
   auto& t = *model_->top;
   t.ap_rst_n = 0;
   t.ap_clk = 0;
-  t.s_axi_control_AWVALID = t.s_axi_control_WVALID = t.s_axi_control_BREADY = 0;
-  t.s_axi_control_ARVALID = t.s_axi_control_RREADY = 0;
+  sim::IdleControlPort(t);
   t.eval();
   for (int i = 0; i < 8; ++i) Tick();
   ddr_->Reset();
@@ -75,53 +75,14 @@ void OrbLevelHarness::Tick() {
 }
 
 void OrbLevelHarness::WriteReg(uint32_t offset, uint32_t value) {
-  auto& t = *model_->top;
-  t.s_axi_control_AWADDR = offset;
-  t.s_axi_control_AWVALID = 1;
-  t.s_axi_control_WDATA = value;
-  t.s_axi_control_WSTRB = 0xF;
-  t.s_axi_control_WVALID = 1;
-  t.s_axi_control_BREADY = 1;
-  t.eval();
-  for (int i = 0; i < 100; ++i) {
-    const bool aw = t.s_axi_control_AWVALID && t.s_axi_control_AWREADY;
-    const bool w = t.s_axi_control_WVALID && t.s_axi_control_WREADY;
-    const bool b = t.s_axi_control_BVALID && t.s_axi_control_BREADY;
-    const int resp = t.s_axi_control_BRESP;
-    Tick();
-    if (aw) t.s_axi_control_AWVALID = 0;
-    if (w) t.s_axi_control_WVALID = 0;
-    if (b) {
-      t.s_axi_control_BREADY = 0;
-      t.eval();
-      if (resp != 0) throw std::runtime_error("register write answered " + std::to_string(resp));
-      return;
-    }
-    t.eval();
-  }
-  throw std::runtime_error("register write timed out at offset " + std::to_string(offset));
+  const uint32_t resp = sim::ControlWrite(*model_->top, [this] { Tick(); }, offset, value, "orb_level_accel", 100);
+  if (resp != 0) throw std::runtime_error("register write answered " + std::to_string(resp));
 }
 
 uint32_t OrbLevelHarness::ReadReg(uint32_t offset) {
-  auto& t = *model_->top;
-  t.s_axi_control_ARADDR = offset;
-  t.s_axi_control_ARVALID = 1;
-  t.s_axi_control_RREADY = 1;
-  t.eval();
-  for (int i = 0; i < 100; ++i) {
-    const bool ar = t.s_axi_control_ARVALID && t.s_axi_control_ARREADY;
-    const bool r = t.s_axi_control_RVALID && t.s_axi_control_RREADY;
-    const uint32_t data = t.s_axi_control_RDATA;
-    Tick();
-    if (ar) t.s_axi_control_ARVALID = 0;
-    if (r) {
-      t.s_axi_control_RREADY = 0;
-      t.eval();
-      return data;
-    }
-    t.eval();
-  }
-  throw std::runtime_error("register read timed out at offset " + std::to_string(offset));
+  uint32_t data = 0;
+  sim::ControlRead(*model_->top, [this] { Tick(); }, offset, &data, "orb_level_accel", 100);
+  return data;
 }
 
 namespace {

@@ -2,7 +2,6 @@
 
 #include <deque>
 #include <random>
-#include <sstream>
 
 // Verilator's runtime headers are not -Wextra clean; they are not ours to fix.
 #pragma GCC diagnostic push
@@ -12,21 +11,13 @@
 #include "Vorb_patch_accel.h"
 #pragma GCC diagnostic pop
 #include "regs/orb_patch_regs.h"
+#include "sim/common/hls_control_master.h"
 #include "sw/core/error.h"
+#include "sw/core/hex.h"
 
 namespace covis::test {
 
 namespace regs = covis::regs::orb_patch;
-
-namespace {
-
-std::string Hex(uint64_t v) {
-  std::ostringstream s;
-  s << "0x" << std::hex << v;
-  return s.str();
-}
-
-}  // namespace
 
 struct OrbPatchRtl::Impl {
   OrbPatchRtlOptions options;
@@ -57,31 +48,24 @@ struct OrbPatchRtl::Impl {
     top = std::make_unique<Vorb_patch_accel>(context.get(), "orb_patch_accel");
     top->ap_clk = 0;
     top->ap_rst_n = 0;
-    IdleLite();
+    sim::IdleControlPort(*top);
+    top->s_axi_control_WSTRB = 0xF;
     for (int i = 0; i < 8; ++i) Tick();
     top->ap_rst_n = 1;
     Tick();
   }
   ~Impl() { top->final(); }
 
-  void IdleLite() {
-    top->s_axi_control_AWVALID = 0;
-    top->s_axi_control_WVALID = 0;
-    top->s_axi_control_BREADY = 0;
-    top->s_axi_control_ARVALID = 0;
-    top->s_axi_control_RREADY = 0;
-    top->s_axi_control_WSTRB = 0xF;
-  }
 
   void Violation(const std::string& what) {
     if (violations.size() < 20) violations.push_back("cycle " + std::to_string(cycles) + ": " + what);
   }
 
   void CheckBurst(const char* channel, uint32_t addr, uint8_t len) {
-    if (addr % 8 != 0) Violation(std::string(channel) + " address " + Hex(addr) + " not 8-byte aligned");
+    if (addr % 8 != 0) Violation(std::string(channel) + " address " + Hex(addr, 1) + " not 8-byte aligned");
     if (len > 15) Violation(std::string(channel) + " burst of " + std::to_string(len + 1) + " beats (> 16)");
     if ((addr & 0xFFFu) + 8u * (len + 1u) > 4096u) {
-      Violation(std::string(channel) + " burst at " + Hex(addr) + " of " + std::to_string(len + 1) +
+      Violation(std::string(channel) + " burst at " + Hex(addr, 1) + " of " + std::to_string(len + 1) +
                 " beats crosses a 4 KiB boundary");
     }
   }
@@ -177,55 +161,17 @@ struct OrbPatchRtl::Impl {
   }
 
   uint8_t Write32(uint32_t offset, uint32_t value) {
-    top->s_axi_control_AWADDR = offset;
-    top->s_axi_control_AWVALID = 1;
-    top->s_axi_control_WDATA = value;
-    top->s_axi_control_WSTRB = 0xF;
-    top->s_axi_control_WVALID = 1;
-    top->s_axi_control_BREADY = 1;
-    for (int i = 0; i < 1000; ++i) {
-      top->eval();
-      const bool aw = top->s_axi_control_AWVALID && top->s_axi_control_AWREADY;
-      const bool w = top->s_axi_control_WVALID && top->s_axi_control_WREADY;
-      const bool b = top->s_axi_control_BVALID && top->s_axi_control_BREADY;
-      const uint8_t resp = top->s_axi_control_BRESP;
-      Tick();
-      if (aw) top->s_axi_control_AWVALID = 0;
-      if (w) top->s_axi_control_WVALID = 0;
-      if (b) {
-        top->s_axi_control_BREADY = 0;
-        return resp;
-      }
-    }
-    IdleLite();
-    throw DeviceError("orb_patch_accel: AXI4-Lite write to " + Hex(offset) + " not answered in 1000 cycles");
+    return static_cast<uint8_t>(sim::ControlWrite(*top, [this] { Tick(); }, offset, value, "orb_patch_accel"));
   }
 
   uint8_t Read32(uint32_t offset, uint32_t* value) {
-    top->s_axi_control_ARADDR = offset;
-    top->s_axi_control_ARVALID = 1;
-    top->s_axi_control_RREADY = 1;
-    for (int i = 0; i < 1000; ++i) {
-      top->eval();
-      const bool ar = top->s_axi_control_ARVALID && top->s_axi_control_ARREADY;
-      const bool r = top->s_axi_control_RVALID && top->s_axi_control_RREADY;
-      const uint8_t resp = top->s_axi_control_RRESP;
-      if (r) *value = top->s_axi_control_RDATA;
-      Tick();
-      if (ar) top->s_axi_control_ARVALID = 0;
-      if (r) {
-        top->s_axi_control_RREADY = 0;
-        return resp;
-      }
-    }
-    IdleLite();
-    throw DeviceError("orb_patch_accel: AXI4-Lite read of " + Hex(offset) + " not answered in 1000 cycles");
+    return static_cast<uint8_t>(sim::ControlRead(*top, [this] { Tick(); }, offset, value, "orb_patch_accel"));
   }
 
   uint32_t Read32(uint32_t offset) {
     uint32_t v = 0;
     const uint8_t resp = Read32(offset, &v);
-    if (resp != 0) throw DeviceError("orb_patch_accel: read of " + Hex(offset) + " answered " + std::to_string(resp));
+    if (resp != 0) throw DeviceError("orb_patch_accel: read of " + Hex(offset, 1) + " answered " + std::to_string(resp));
     return v;
   }
 
@@ -236,7 +182,7 @@ struct OrbPatchRtl::Impl {
         {regs::kHeight, a.height},     {regs::kKpAddr, a.kp_addr},       {regs::kKpCount, a.kp_count},
         {regs::kOutAddr, a.out_addr},  {regs::kGie, 1},                  {regs::kIer, regs::kIrqDone}};
     for (const auto& [offset, value] : writes) {
-      if (Write32(offset, value) != 0) throw DeviceError("orb_patch_accel: write to " + Hex(offset) + " refused");
+      if (Write32(offset, value) != 0) throw DeviceError("orb_patch_accel: write to " + Hex(offset, 1) + " refused");
     }
     const uint64_t read0 = ddr.bytes_read(), written0 = ddr.bytes_written();
     const uint64_t rb0 = read_bursts, wb0 = write_bursts;
@@ -253,7 +199,7 @@ struct OrbPatchRtl::Impl {
     run.sim_cycles = cycles - start;
     run.interrupt = true;
     const uint32_t ctrl = Read32(regs::kCtrl);
-    if (!(ctrl & regs::kCtrlDone)) throw DeviceError("orb_patch_accel: interrupt without ap_done (CTRL " + Hex(ctrl) + ")");
+    if (!(ctrl & regs::kCtrlDone)) throw DeviceError("orb_patch_accel: interrupt without ap_done (CTRL " + Hex(ctrl, 1) + ")");
     run.status = Read32(regs::kStatus);
     run.cycles = Read32(regs::kCycles);
     Write32(regs::kIsr, regs::kIrqDone);  // toggle-on-write: clears the done bit

@@ -10,6 +10,7 @@
 #include "regs/fast_regs.h"
 #include "sw/core/data_dir.h"
 #include "sw/core/error.h"
+#include "tests/support/register_override.h"
 #include "tests/support/test_data.h"
 
 namespace covis::drivers {
@@ -136,43 +137,19 @@ TEST(FastDriver, WiderThanTheIpIsRefusedBeforeHardware) {
   EXPECT_NE(fast.last_fallback_reason().find("MAX_WIDTH"), std::string::npos) << fast.last_fallback_reason();
 }
 
-// A platform whose fast_accel answers another ID or version: the driver must refuse it.
-class IdOverride : public Device {
- public:
-  IdOverride(std::unique_ptr<Device> inner, uint32_t offset, uint32_t value)
-      : inner_(std::move(inner)), offset_(offset), value_(value) {}
-  const DeviceInfo& info() const override { return inner_->info(); }
-  uint32_t Read32(uint32_t offset) override { return offset == offset_ ? value_ : inner_->Read32(offset); }
-  void Write32(uint32_t offset, uint32_t value) override { inner_->Write32(offset, value); }
-  void EnableInterrupt() override { inner_->EnableInterrupt(); }
-  bool WaitInterrupt(std::chrono::microseconds t) override { return inner_->WaitInterrupt(t); }
-
- private:
-  std::unique_ptr<Device> inner_;
-  uint32_t offset_, value_;
-};
-
-class OverridingPlatform : public SimPlatform {
- public:
-  OverridingPlatform(const SimOptions& o, uint32_t offset, uint32_t value) : SimPlatform(o), offset_(offset), value_(value) {}
-  std::unique_ptr<Device> Open(const std::string& name) override {
-    auto d = SimPlatform::Open(name);
-    if (name == "fast_accel") return std::make_unique<IdOverride>(std::move(d), offset_, value_);
-    return d;
-  }
-
- private:
-  uint32_t offset_, value_;
-};
+// A platform whose fast_accel answers another ID or version: the driver must refuse it (tests/support/register_override.h).
+test::RegisterOverridePlatform Overriding(const SimOptions& o, uint32_t offset, uint32_t value) {
+  return test::RegisterOverridePlatform(o, "fast_accel", offset, value);
+}
 
 TEST(FastDriver, IdOrVersionMismatchIsRefused) {
   const SimOptions o = Sim().sim;
   {
-    OverridingPlatform p(o, regs::fast::kId, 0x4D415443);
+    auto p = Overriding(o, regs::fast::kId, 0x4D415443);
     EXPECT_THROW(FastDriver(p, FastDriverOptions{}), DeviceError);
   }
   {
-    OverridingPlatform p(o, regs::fast::kVersion, 0x0002'0000);
+    auto p = Overriding(o, regs::fast::kVersion, 0x0002'0000);
     try {
       FastDriver driver(p, FastDriverOptions{});
       FAIL();
@@ -181,7 +158,7 @@ TEST(FastDriver, IdOrVersionMismatchIsRefused) {
     }
   }
   {
-    OverridingPlatform p(o, regs::fast::kVersion, regs::fast::kVersionValue + 1);  // a newer minor is fine
+    auto p = Overriding(o, regs::fast::kVersion, regs::fast::kVersionValue + 1);  // a newer minor is fine
     EXPECT_NO_THROW(FastDriver(p, FastDriverOptions{}));
   }
 }

@@ -11,6 +11,7 @@
 #include "sw/core/data_dir.h"
 #include "sw/core/error.h"
 #include "sw/match/knn_golden.h"
+#include "tests/support/register_override.h"
 #include "tests/support/test_data.h"
 #include "tests/unit/match/real_descriptors.h"
 
@@ -273,45 +274,21 @@ TEST(MatchDriver, TransfersTheDmaCannotDoAreRefusedBeforeHardware) {
   EXPECT_LE(Twin(accel).Counters()->cycles - before, 16u);
 }
 
-// A platform whose match_accel answers another ID or version: the driver must refuse it.
-class IdOverride : public Device {
- public:
-  IdOverride(std::unique_ptr<Device> inner, uint32_t offset, uint32_t value)
-      : inner_(std::move(inner)), offset_(offset), value_(value) {}
-  const DeviceInfo& info() const override { return inner_->info(); }
-  uint32_t Read32(uint32_t offset) override { return offset == offset_ ? value_ : inner_->Read32(offset); }
-  void Write32(uint32_t offset, uint32_t value) override { inner_->Write32(offset, value); }
-  void EnableInterrupt() override { inner_->EnableInterrupt(); }
-  bool WaitInterrupt(std::chrono::microseconds t) override { return inner_->WaitInterrupt(t); }
-
- private:
-  std::unique_ptr<Device> inner_;
-  uint32_t offset_, value_;
-};
-
-class OverridingPlatform : public SimPlatform {
- public:
-  OverridingPlatform(const SimOptions& o, uint32_t offset, uint32_t value) : SimPlatform(o), offset_(offset), value_(value) {}
-  std::unique_ptr<Device> Open(const std::string& name) override {
-    auto d = SimPlatform::Open(name);
-    if (name == "match_accel") return std::make_unique<IdOverride>(std::move(d), offset_, value_);
-    return d;
-  }
-
- private:
-  uint32_t offset_, value_;
-};
+// A platform whose match_accel answers another ID or version: the driver must refuse it (tests/support/register_override.h).
+test::RegisterOverridePlatform Overriding(const SimOptions& o, uint32_t offset, uint32_t value) {
+  return test::RegisterOverridePlatform(o, "match_accel", offset, value);
+}
 
 TEST(MatchDriver, IdOrVersionMismatchIsRefused) {
   const SimOptions o = Sim().sim;
   {
-    OverridingPlatform p(o, regs::match::kId, 0x4641'5354);  // the FAST IP's ID
+    auto p = Overriding(o, regs::match::kId, 0x4641'5354);  // the FAST IP's ID
     EXPECT_THROW(MatchDriver(p, MatchDriverOptions{}), DeviceError);
   }
   {
     // The next major than the one the generated header (and the driver) speaks.
     const uint32_t next_major = (regs::match::kVersionValue >> 16) + 1;
-    OverridingPlatform p(o, regs::match::kVersion, next_major << 16);
+    auto p = Overriding(o, regs::match::kVersion, next_major << 16);
     try {
       MatchDriver driver(p, MatchDriverOptions{});
       FAIL();
@@ -320,7 +297,7 @@ TEST(MatchDriver, IdOrVersionMismatchIsRefused) {
     }
   }
   {
-    OverridingPlatform p(o, regs::match::kVersion, regs::match::kVersionValue + 1);  // a newer minor is fine
+    auto p = Overriding(o, regs::match::kVersion, regs::match::kVersionValue + 1);  // a newer minor is fine
     EXPECT_NO_THROW(MatchDriver(p, MatchDriverOptions{}));
   }
 }

@@ -1,5 +1,5 @@
 # Backend selection (--accel auto|board|sim|off) shared by the accelerated APIs.
-add_library(covis_accel STATIC accel.cc)
+add_library(covis_accel STATIC accel.cc accel_fallback.cc ip_identity.cc)
 target_link_libraries(covis_accel PUBLIC covis_device)
 covis_target_defaults(covis_accel)
 

@@ -13,15 +13,10 @@
 #include "sw/cli/accel_option.h"
 #include "sw/cli/command.h"
 #include "sw/core/error.h"
+#include "sw/core/hex.h"
 
 namespace covis::drivers {
 namespace {
-
-std::string Hex(uint64_t v) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "0x%08llx", static_cast<unsigned long long>(v));
-  return text;
-}
 
 void Describe(Platform& platform, std::ostream& out) {
   const auto list = platform.List();

@@ -11,6 +11,7 @@
 #include <opencv2/core.hpp>
 
 #include "drivers/accel/accel.h"
+#include "drivers/accel/accel_fallback.h"
 #include "drivers/fast/fast_driver.h"
 #include "sw/fast/fast9.h"
 
@@ -26,23 +27,20 @@ class AcceleratedFast {
   // "board", "sim" or "software" for the last call.
   const std::string& last_backend() const { return last_backend_; }
   // Why the last call fell back to software (empty when it did not).
-  const std::string& last_fallback_reason() const { return last_reason_; }
+  const std::string& last_fallback_reason() const { return fallback_.last_reason(); }
   // Fabric cost of the last accelerated call (zero cycles on the board or in software).
   FastRunStats last_run() const;
   Platform* platform() { return platform_.get(); }
 
  private:
-  void Log(const std::string& line);
   void Fail(const std::string& what);
 
   AccelOptions options_;
   FastDriverOptions driver_options_;
+  AccelFallback fallback_;
   std::unique_ptr<Platform> platform_;
   std::unique_ptr<FastDriver> driver_;
-  bool announced_ = false;
-  std::string software_reason_;
   std::string last_backend_;
-  std::string last_reason_;
 };
 
 }  // namespace covis::drivers

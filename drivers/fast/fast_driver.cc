@@ -4,23 +4,15 @@
 #include <cstdio>
 #include <cstring>
 
+#include "drivers/accel/ip_identity.h"
 #include "hls/fast/fast_types.h"
 #include "regs/fast_regs.h"
 #include "sw/core/error.h"
+#include "sw/core/hex.h"
 
 namespace covis::drivers {
 
 namespace regs = covis::regs::fast;
-
-namespace {
-std::string Hex(uint64_t v) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "0x%08llx", static_cast<unsigned long long>(v));
-  return text;
-}
-
-std::string Where(const Device& d) { return d.info().name + " at " + Hex(d.info().base_address); }
-}  // namespace
 
 void FastDriverOptions::Check() const {
   if (accel_device.empty() || dma_device.empty() || framer_device.empty()) {
@@ -36,22 +28,12 @@ FastDriver::FastDriver(Platform& platform, const FastDriverOptions& options) : p
   dma_device_ = platform_.Open(options_.dma_device);
   framer_ = platform_.Open(options_.framer_device);
 
-  const uint32_t id = accel_->Read32(regs::kId);
-  version_ = accel_->Read32(regs::kVersion);
-  if (id != regs::kIdValue) {
-    throw DeviceError(Where(*accel_) + ": ID register reads " + Hex(id) + ", expected " + Hex(regs::kIdValue) +
-                      " (FAST): wrong bitstream or wrong device-tree node");
-  }
-  if ((version_ >> 16) != regs::kVersionMajor) {
-    throw DeviceError(Where(*accel_) + ": register map version " + Hex(version_) + " has major " +
-                      std::to_string(version_ >> 16) + ", this driver speaks major " +
-                      std::to_string(regs::kVersionMajor));
-  }
+  version_ = CheckIpIdentity(*accel_, {regs::kId, regs::kIdValue, "FAST", regs::kVersion, regs::kVersionMajor});
   max_width_ = accel_->Read32(regs::kMaxWidth);
   const uint32_t framer_id = framer_->Read32(framer::kId);
   const uint32_t framer_version = framer_->Read32(framer::kVersion);
   if (framer_id != framer::kIdValue || (framer_version >> 16) != framer::kVersionMajor) {
-    throw DeviceError(Where(*framer_) + ": ID/VERSION " + Hex(framer_id) + "/" + Hex(framer_version) +
+    throw DeviceError(DeviceWhere(*framer_) + ": ID/VERSION " + Hex(framer_id) + "/" + Hex(framer_version) +
                       " is not a version-1 video framer (" + Hex(framer::kIdValue) + ")");
   }
   dma_ = std::make_unique<AxiDma>(*dma_device_, options_.dma, platform_.dma_region());
@@ -76,7 +58,7 @@ std::vector<FastCorner> FastDriver::Detect(const cv::Mat& image, const FastOptio
   const auto width = static_cast<uint32_t>(image.cols);
   const auto height = static_cast<uint32_t>(image.rows);
   if (width > max_width_ || height > regs::kMaxHeight) {
-    throw DeviceError(Where(*accel_) + ": image " + std::to_string(width) + "x" + std::to_string(height) +
+    throw DeviceError(DeviceWhere(*accel_) + ": image " + std::to_string(width) + "x" + std::to_string(height) +
                       " exceeds the IP's limits (MAX_WIDTH " + std::to_string(max_width_) + ", max height " +
                       std::to_string(regs::kMaxHeight) + ")");
   }
@@ -108,7 +90,7 @@ std::vector<FastCorner> FastDriver::Detect(const cv::Mat& image, const FastOptio
 
   // The records are in memory; the IP signals done right after its last beat.
   if (!accel_->WaitInterrupt(options_.timeout)) {
-    throw DeviceError(Where(*accel_) + ": records arrived but the IP did not signal done (CTRL " +
+    throw DeviceError(DeviceWhere(*accel_) + ": records arrived but the IP did not signal done (CTRL " +
                       Hex(accel_->Read32(regs::kCtrl)) + ")");
   }
   const uint32_t isr = accel_->Read32(regs::kIsr);
@@ -117,7 +99,7 @@ std::vector<FastCorner> FastDriver::Detect(const cv::Mat& image, const FastOptio
   const uint32_t status = accel_->Read32(regs::kStatus);
   const uint32_t count = accel_->Read32(regs::kCornerCount);
   if (status != 0) {
-    throw DeviceError(Where(*accel_) + ": status register " + Hex(status) +
+    throw DeviceError(DeviceWhere(*accel_) + ": status register " + Hex(status) +
                       ((status & regs::kStatusFraming) ? " (framing: TUSER/TLAST misplaced)" : "") +
                       ((status & regs::kStatusBadWidth) ? " (bad width)" : "") +
                       ((status & regs::kStatusBadHeight) ? " (bad height)" : "") +
@@ -126,7 +108,7 @@ std::vector<FastCorner> FastDriver::Detect(const cv::Mat& image, const FastOptio
 
   records_buffer->SyncForCpu();
   if (received != (static_cast<size_t>(count) + 1) * 4) {
-    throw DeviceError(Where(*accel_) + ": DMA wrote " + std::to_string(received) + " bytes to " +
+    throw DeviceError(DeviceWhere(*accel_) + ": DMA wrote " + std::to_string(received) + " bytes to " +
                       Hex(records_buffer->bus_address()) + " but the IP reports " + std::to_string(count) +
                       " corners (+1 terminator record of 4 bytes)");
   }
@@ -139,7 +121,7 @@ std::vector<FastCorner> FastDriver::Detect(const cv::Mat& image, const FastOptio
     const uint64_t address = records_buffer->bus_address() + 4 * i;
     if (i == count) {
       if (!FastIsTerminator(record)) {
-        throw DeviceError(Where(*accel_) + ": record " + std::to_string(i) + " at " + Hex(address) + " is " +
+        throw DeviceError(DeviceWhere(*accel_) + ": record " + std::to_string(i) + " at " + Hex(address) + " is " +
                           Hex(record) + ", expected the terminator " + Hex(kFastTerminatorRecord));
       }
       break;
@@ -148,7 +130,7 @@ std::vector<FastCorner> FastDriver::Detect(const cv::Mat& image, const FastOptio
     const bool raster = corners.empty() || r.y > static_cast<unsigned>(corners.back().y) ||
                         (r.y == static_cast<unsigned>(corners.back().y) && r.x > static_cast<unsigned>(corners.back().x));
     if (r.x < 3 || r.y < 3 || r.x + 3 >= width || r.y + 3 >= height || r.score == 0 || !raster) {
-      throw DeviceError(Where(*accel_) + ": record " + std::to_string(i) + " at " + Hex(address) + " (" +
+      throw DeviceError(DeviceWhere(*accel_) + ": record " + std::to_string(i) + " at " + Hex(address) + " (" +
                         Hex(record) + ": x " + std::to_string(r.x) + ", y " + std::to_string(r.y) + ", score " +
                         std::to_string(r.score) + ") is not a valid corner of a " + std::to_string(width) + "x" +
                         std::to_string(height) + " image in raster order");

@@ -15,31 +15,8 @@
 
 set max_width 2048
 if {[llength $argv] > 0} { set max_width [lindex $argv 0] }
-if {[info exists ::env(OPENCV_PREFIX)]} { set opencv $::env(OPENCV_PREFIX) } else { set opencv /usr }
-if {[info exists ::env(COVIS_GENERATED)]} { set generated $::env(COVIS_GENERATED) } else { set generated build/generated }
-
-set root [file normalize [file join [file dirname [info script]] .. ..]]
-set cflags "-std=c++14 -I$root -DCOVIS_USE_VENDOR_HLS_HEADERS -DCOVIS_ORB_MAX_WIDTH=$max_width"
-set tbflags "-std=c++20 -I$root -I$generated/hls/orb -DCOVIS_USE_VENDOR_HLS_HEADERS -DCOVIS_ORB_MAX_WIDTH=$max_width -I$opencv/include/opencv4"
-
-open_project -reset orb_level_accel_w$max_width
-set_top orb_level_accel
-add_files $root/hls/orb/orb_level_accel.cc -cflags $cflags
-add_files -tb $root/hls/orb/orb_accel_tb.cc -cflags $tbflags
-add_files -tb $root/hls/orb/orb_csim.cc -cflags $tbflags
-add_files -tb $root/hls/orb/orb_patch_accel.cc -cflags $tbflags
-foreach f {orb_options linear_exact_resize orb_pyramid gaussian_blur7 harris_score retain_best orientation
-           rbrief_pattern steered_brief orb_golden orb_records orb_frame_plan orb_select} {
-  add_files -tb $root/sw/orb/$f.cc -cflags $tbflags
-}
-foreach f {sw/fast/fast9.cc sw/fast/fast9_simd.cc sw/core/image_io.cc} { add_files -tb $root/$f -cflags $tbflags }
-
-open_solution -reset solution1 -flow_target vivado
-set_part xc7z020clg400-1
-create_clock -period 150MHz -name default
-
-csim_design -ldflags "-L$opencv/lib -lopencv_core -lopencv_imgproc"
-csynth_design
+source [file join [file dirname [info script]] orb_hls_project.tcl]
+orb_hls_project orb_level_accel orb_level_accel_w$max_width $max_width
 export_design -format ip_catalog -vendor covis -library hls -ipname orb_level_accel -version 1.0 \
   -description "ORB level pass: FAST-9 + NMS corners, 7x7 blur, INTER_LINEAR_EXACT resize; bit-exact with covis golden"
 exit

@@ -15,9 +15,9 @@
 #include <pcl/recognition/cg/geometric_consistency.h>
 #include <pcl/recognition/cg/hough_3d.h>
 
+#include "sw/core/cpu_clock.h"
 #include "sw/core/error.h"
 #include "sw/recognize/pcl_stages.h"
-#include "sw/sfm/cpu_clock.h"
 
 namespace covis {
 namespace {
@@ -27,7 +27,7 @@ using recognize_detail::PclCloud;
 using recognize_detail::PointT;
 using RfCloud = pcl::PointCloud<pcl::ReferenceFrame>;
 // CPU time of the process (all threads): the machine is shared, and CPU seconds do not grow with its load.
-using Clock = sfm::ProcessCpuClock;
+using Clock = ProcessCpuClock;
 double MsSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 void CheckPositive(double v, const char* name) {

@@ -12,11 +12,11 @@
 #include <pcl/search/kdtree.h>
 #include <pcl/search/organized.h>
 
+#include "sw/core/cpu_clock.h"
 #include "sw/core/error.h"
 #include "sw/recognize/pcl_stages.h"
 #include "sw/recognize/shared_radius_search.h"
 #include "sw/recognize/shot_features.h"
-#include "sw/sfm/cpu_clock.h"
 
 namespace covis {
 
@@ -62,7 +62,7 @@ namespace recognize_detail {
 namespace {
 
 // CPU time of the process (all threads): the machine is shared, and CPU seconds do not grow with its load.
-using Clock = sfm::ProcessCpuClock;
+using Clock = ProcessCpuClock;
 double MsSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 }  // namespace

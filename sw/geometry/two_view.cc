@@ -8,12 +8,12 @@
 #include <opencv2/calib3d.hpp>
 
 #include "sw/core/error.h"
-#include "sw/sfm/cpu_clock.h"
+#include "sw/core/cpu_clock.h"
 
 namespace covis::geometry {
 namespace {
 
-using sfm::ProcessCpuClock;
+using covis::ProcessCpuClock;
 
 double Seconds(ProcessCpuClock::time_point since) {
   return std::chrono::duration<double>(ProcessCpuClock::now() - since).count();

@@ -5,7 +5,7 @@
 #include "sw/core/error.h"
 #include "sw/match/matcher.h"
 #include "sw/orb/orb.h"
-#include "sw/sfm/cpu_clock.h"
+#include "sw/core/cpu_clock.h"
 
 namespace covis::sfm {
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "sw/core/accel_stats.h"
-#include "sw/sfm/cpu_clock.h"
+#include "sw/core/cpu_clock.h"
 
 namespace covis::sfm {
 

@@ -11,17 +11,11 @@
 
 #include "hls/fast/fast_accel.h"
 #include "sw/fast/fast9.h"
+#include "hls/common/xorshift_tb.h"
 
 namespace {
 
-uint32_t Next(uint32_t* state) {  // xorshift32: identical on every platform and toolchain
-  uint32_t x = *state;
-  x ^= x << 13;
-  x ^= x >> 17;
-  x ^= x << 5;
-  *state = x;
-  return x;
-}
+using covis::hls_tb::Next;
 
 cv::Mat MakeFrame(int width, int height, int kind, uint32_t seed) {
   cv::Mat img(height, width, CV_8UC1);

@@ -9,17 +9,11 @@
 #include <vector>
 
 #include "hls/match/match_accel.h"
+#include "hls/common/xorshift_tb.h"
 
 namespace {
 
-uint32_t Next(uint32_t* state) {  // xorshift32: identical on every platform and toolchain
-  uint32_t x = *state;
-  x ^= x << 13;
-  x ^= x >> 17;
-  x ^= x << 5;
-  *state = x;
-  return x;
-}
+using covis::hls_tb::Next;
 
 struct Set {
   int rows, dims;

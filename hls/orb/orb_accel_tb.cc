@@ -15,17 +15,11 @@
 #include "sw/orb/linear_exact_resize.h"
 #include "sw/orb/orb_frame_plan.h"
 #include "sw/orb/orb_golden.h"
+#include "hls/common/xorshift_tb.h"
 
 namespace {
 
-uint32_t Next(uint32_t* state) {  // xorshift32: identical on every platform and toolchain
-  uint32_t x = *state;
-  x ^= x << 13;
-  x ^= x >> 17;
-  x ^= x << 5;
-  *state = x;
-  return x;
-}
+using covis::hls_tb::Next;
 
 cv::Mat MakeFrame(int width, int height, uint32_t seed) {
   cv::Mat img(height, width, CV_8UC1);

@@ -521,7 +521,8 @@ VisualOdometry::Tracked VisualOdometry::TrackWith(const Features& features, cons
                                  : cv::Point2f(-1e9f, -1e9f);
       }
       const float r2 = static_cast<float>(radius * radius);
-      gate = [&](int q, int t) {
+      // r2 by value: the gate outlives this block (GatedRatioMatch calls it below).
+      gate = [&features, &projected, r2](int q, int t) {
         const float dx = features.pixels[t].x - projected[q].x, dy = features.pixels[t].y - projected[q].y;
         return dx * dx + dy * dy <= r2;
       };

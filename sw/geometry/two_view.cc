@@ -5,6 +5,8 @@
 #include <cmath>
 #include <functional>
 
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
 #include <opencv2/calib3d.hpp>
 
 #include "sw/core/error.h"
@@ -19,6 +21,29 @@ double Seconds(ProcessCpuClock::time_point since) {
   return std::chrono::duration<double>(ProcessCpuClock::now() - since).count();
 }
 
+// Median angle (radians) between the rays x1 and R x0 of the selected pairs, R the rotation that best aligns the
+// rays in the least-squares sense (Kabsch): what is left is the flow a translation must explain.
+double MedianRotationFreeAngle(const std::vector<Eigen::Vector2d>& x0, const std::vector<Eigen::Vector2d>& x1,
+                               const cv::Mat& selected) {
+  std::vector<Eigen::Vector3d> a, b;
+  Eigen::Matrix3d cross = Eigen::Matrix3d::Zero();
+  for (size_t i = 0; i < x0.size(); ++i) {
+    if (!selected.at<uchar>(static_cast<int>(i))) continue;
+    a.push_back(x0[i].homogeneous().normalized());
+    b.push_back(x1[i].homogeneous().normalized());
+    cross += a.back() * b.back().transpose();
+  }
+  if (a.empty()) return 0;
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(cross, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d reflection = Eigen::Matrix3d::Identity();
+  reflection(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() > 0 ? 1 : -1;
+  const Eigen::Matrix3d R = svd.matrixV() * reflection * svd.matrixU().transpose();
+  std::vector<double> angle(a.size());
+  for (size_t i = 0; i < a.size(); ++i) angle[i] = std::acos(std::clamp((R * a[i]).dot(b[i]), -1.0, 1.0));
+  std::nth_element(angle.begin(), angle.begin() + angle.size() / 2, angle.end());
+  return angle[angle.size() / 2];
+}
+
 }  // namespace
 
 void TwoViewOptions::Check() const {
@@ -26,6 +51,7 @@ void TwoViewOptions::Check() const {
   if (!(ransac_confidence > 0 && ransac_confidence < 1)) throw InputError("two-view: RANSAC confidence must be in (0,1)");
   if (min_inliers < 8) throw InputError("two-view: min_inliers must be at least 8");
   if (!(min_median_parallax_deg >= 0)) throw InputError("two-view: min parallax must be >= 0");
+  if (!(min_rotation_free_flow_px >= 0)) throw InputError("two-view: min_rotation_free_flow_px must be >= 0");
   if (parallax_rank < 0) throw InputError("two-view: parallax_rank must be >= 0 (0 = median)");
 }
 
@@ -78,6 +104,7 @@ TwoViewResult EstimateTwoView(const std::vector<Eigen::Vector2d>& x0, const std:
   }
   cv::Mat R, t;
   result.essential_inliers = cv::countNonZero(mask);
+  result.rotation_free_flow_px = MedianRotationFreeAngle(x0, x1, mask) * focal_px;
   const int good = cv::recoverPose(E, p0, p1, I, R, t, mask);
   result.essential_seconds = Seconds(start);
   if (good < options.min_inliers) {
@@ -132,8 +159,9 @@ TwoViewResult EstimateTwoView(const std::vector<Eigen::Vector2d>& x0, const std:
     std::nth_element(parallax.begin(), parallax.begin() + r, parallax.end(), std::greater<double>());
     result.ranked_parallax_deg = parallax[r];
   }
-  result.status = result.ranked_parallax_deg < options.min_median_parallax_deg ? TwoViewStatus::kSmallBaseline
-                                                                                 : TwoViewStatus::kOk;
+  const bool small = result.ranked_parallax_deg < options.min_median_parallax_deg ||
+                     result.rotation_free_flow_px < options.min_rotation_free_flow_px;
+  result.status = small ? TwoViewStatus::kSmallBaseline : TwoViewStatus::kOk;
   return result;
 }
 

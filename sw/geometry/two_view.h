@@ -24,6 +24,14 @@ struct TwoViewOptions {
   // (parallax_rank 0) rejects forward motion, where most points are far, for many frames.
   double min_median_parallax_deg = 1.0;
   int parallax_rank = 50;
+  // Also "too small a baseline": the best pure rotation explains the median epipolar inlier to within this many
+  // pixels. The triangulated parallax alone cannot tell: at a few centimetres of forward motion the five-point
+  // RANSAC can return a wrong E whose triangulation shows degrees of parallax that the rays do not have (KITTI 07
+  // at 2500 features initialised on frames 0-1 with a "median parallax" of 1.1 deg, against 0.08 deg = 1 px of
+  // rotation-free flow, and the first 40 frames were metres off). Sideways motion is partly absorbed by the
+  // rotation fit, so this is a lower bound of the translation flow: 2 px = twice the default RANSAC threshold,
+  // clearly above the matching noise.
+  double min_rotation_free_flow_px = 2.0;
   void Check() const;
 };
 
@@ -40,6 +48,7 @@ struct TwoViewResult {
   int essential_inliers = 0;       // epipolar inliers of the RANSAC E, before the cheirality test
   double median_parallax_deg = 0;
   double ranked_parallax_deg = 0;  // the parallax_rank-th largest (= median when parallax_rank is 0)
+  double rotation_free_flow_px = 0;  // median residual of the epipolar inliers after the best pure rotation
   double essential_seconds = 0, triangulation_seconds = 0;  // host CPU time of the two stages
 };
 

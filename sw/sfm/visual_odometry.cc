@@ -59,6 +59,8 @@ void VisualOdometryOptions::Check() const {
   if (relocalisation_keyframes < 1) throw InputError("sfm: relocalisation_keyframes must be >= 1");
   if (triangulation_keyframes < 1) throw InputError("sfm: triangulation_keyframes must be >= 1");
   if (search_cell_px < 16) throw InputError("sfm: search_cell_px must be >= 16");
+  if (!(gated_ratio > 0 && gated_ratio <= 1)) throw InputError("sfm: gated_ratio must be in (0,1]");
+  if (!(fuse_radius_px >= 0) || fuse_max_hamming < 0) throw InputError("sfm: fuse_radius_px and fuse_max_hamming must be >= 0");
 }
 
 const char* ToString(FrameStatus status) {
@@ -278,7 +280,7 @@ bool VisualOdometry::TryInitialise(const Features& features, int frame) {
     std::ostringstream msg;
     msg << "init frames " << frames_[ref.frame].index << "-" << frames_[frame].index << ": " << matches.size() << " matches, "
         << tv.essential_inliers << " epipolar inliers, " << tv.inliers << " triangulated, parallax median " << tv.median_parallax_deg << " / rank-" << options_.two_view.parallax_rank
-        << " " << tv.ranked_parallax_deg << " deg: " << geometry::ToString(tv.status);
+        << " " << tv.ranked_parallax_deg << " deg, rotation-free flow " << tv.rotation_free_flow_px << " px: " << geometry::ToString(tv.status);
     events_.push_back(msg.str());
     if (tv.status == geometry::TwoViewStatus::kSmallBaseline) return false;
     if (tv.status != geometry::TwoViewStatus::kOk) {
@@ -527,8 +529,9 @@ VisualOdometry::Tracked VisualOdometry::TrackWith(const Features& features, cons
         return dx * dx + dy * dy <= r2;
       };
     }
-    matches = GatedRatioMatch(search.knn, options_.front_end.knn, features.descriptors.rows, gate, options_.front_end.ratio,
-                              options_.front_end.max_hamming, &gate_stats_);
+    matches = GatedRatioMatch(search.knn, options_.front_end.knn, features.descriptors.rows, gate,
+                              radius > 0 ? options_.gated_ratio : options_.front_end.ratio, options_.front_end.max_hamming,
+                              &gate_stats_);
   }
   return SolvePose(features, matches, search.candidates);
 }
@@ -590,6 +593,7 @@ void VisualOdometry::InsertKeyframe(const Features& features, const Tracked& tra
     if (std::any_of(obs.begin(), obs.end(), [&](const Observation& o) { return o.keyframe == id; })) continue;
     map_.Observe(p, id, static_cast<int>(i));
   }
+  FuseLocalPoints(id);
   for (int back = 1; back <= options_.triangulation_keyframes && id - back >= segment_first_keyframe_; ++back) TriangulateWith(id, id - back);
   RunLocalBundleAdjustment();
   // Later frames are compared with everything this keyframe holds, new points included (ORB-SLAM's rule).
@@ -597,6 +601,73 @@ void VisualOdometry::InsertKeyframe(const Features& features, const Tracked& tra
   for (int p : map_.keyframes[id].point_of) tracked_now += p >= 0;
   last_keyframe_tracked_ = tracked_now;
   last_point_of_ = map_.keyframes[id].point_of;
+}
+
+int VisualOdometry::FuseLocalPoints(int keyframe) {
+  if (options_.fuse_radius_px <= 0) return 0;
+  ScopedTimer t(&timer_, Stage::kSelection);
+  Keyframe& kf = map_.keyframes[keyframe];
+  const Features& f = kf.features;
+  // The keyframe's unassigned keypoints in a grid of cells one search radius (at the top level) wide.
+  int top_level = 0;
+  for (const cv::KeyPoint& k : f.keypoints) top_level = std::max(top_level, k.octave);
+  const double max_radius = options_.fuse_radius_px * std::pow(options_.front_end.scale_factor, top_level);
+  const int cell = std::max(8, static_cast<int>(std::ceil(max_radius)));
+  const int cols = camera_.width / cell + 1, rows = camera_.height / cell + 1;
+  std::vector<std::vector<int>> grid(static_cast<size_t>(cols * rows));
+  auto cell_of = [&](double x, double y) {
+    return std::clamp(static_cast<int>(y) / cell, 0, rows - 1) * cols + std::clamp(static_cast<int>(x) / cell, 0, cols - 1);
+  };
+  for (size_t i = 0; i < f.pixels.size(); ++i) {
+    if (kf.point_of[i] < 0) grid[cell_of(f.pixels[i].x, f.pixels[i].y)].push_back(static_cast<int>(i));
+  }
+  std::vector<char> considered(map_.points.size(), 0);
+  for (int p : kf.point_of) {
+    if (p >= 0) considered[p] = 1;
+  }
+  // Per keypoint: the point that claimed it and at which distance (the closest point wins).
+  std::vector<int> claimed_by(f.pixels.size(), -1), claim_distance(f.pixels.size(), 0);
+  for (int k = std::max(segment_first_keyframe_, keyframe - options_.local_map_keyframes); k < keyframe; ++k) {
+    for (int p : map_.keyframes[k].point_of) {
+      if (p < 0 || considered[p] || map_.points[p].bad) continue;
+      considered[p] = 1;
+      const Eigen::Vector3d x = kf.pose.Apply(map_.points[p].X);
+      if (x.z() <= 0) continue;
+      const double u = camera_.fx * x.x() / x.z() + camera_.cx, v = camera_.fy * x.y() / x.z() + camera_.cy;
+      if (u < 0 || v < 0 || u >= camera_.width || v >= camera_.height) continue;
+      const int cu = std::clamp(static_cast<int>(u) / cell, 0, cols - 1), cv_ = std::clamp(static_cast<int>(v) / cell, 0, rows - 1);
+      int best = -1, best_distance = options_.fuse_max_hamming + 1;
+      double best_offset = 0;  // equal descriptor distances: the keypoint nearer the projection
+      for (int gy = std::max(0, cv_ - 1); gy <= std::min(rows - 1, cv_ + 1); ++gy) {
+        for (int gx = std::max(0, cu - 1); gx <= std::min(cols - 1, cu + 1); ++gx) {
+          for (int i : grid[gy * cols + gx]) {
+            const double r = options_.fuse_radius_px * std::pow(options_.front_end.scale_factor, f.keypoints[i].octave);
+            const double du = f.pixels[i].x - u, dv = f.pixels[i].y - v;
+            if (du * du + dv * dv > r * r) continue;
+            const int d = static_cast<int>(cv::norm(map_.points[p].descriptor, f.descriptors.row(i), cv::NORM_HAMMING));
+            const double offset = du * du + dv * dv;
+            if (d < best_distance || (d == best_distance && offset < best_offset)) {
+              best_distance = d;
+              best_offset = offset;
+              best = i;
+            }
+          }
+        }
+      }
+      if (best < 0) continue;
+      if (claimed_by[best] < 0 || best_distance < claim_distance[best]) {
+        claimed_by[best] = p;
+        claim_distance[best] = best_distance;
+      }
+    }
+  }
+  int fused = 0;
+  for (size_t i = 0; i < claimed_by.size(); ++i) {
+    if (claimed_by[i] < 0) continue;
+    map_.Observe(claimed_by[i], keyframe, static_cast<int>(i));
+    ++fused;
+  }
+  return fused;
 }
 
 int VisualOdometry::TriangulateWith(int new_kf, int old_kf) {
@@ -625,7 +696,7 @@ int VisualOdometry::TriangulateWith(int new_kf, int old_kf) {
     }
     const double thr = 2.0 / camera_.fx;
     auto gate = [&](int q, int t) { return std::abs(lines[q].dot(b.features.normalized[tb[t]].homogeneous())) < thr; };
-    matches = GatedRatioMatch(knn, options_.front_end.knn, train.rows, gate, options_.front_end.ratio, options_.front_end.max_hamming,
+    matches = GatedRatioMatch(knn, options_.front_end.knn, train.rows, gate, options_.gated_ratio, options_.front_end.max_hamming,
                               &gate_stats_);
   }
 

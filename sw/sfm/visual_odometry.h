@@ -63,6 +63,18 @@ struct VisualOdometryOptions {
   bool reinitialise = true;
   int relocalisation_keyframes = 20;
   int search_cell_px = 128;            // cell size of the tiled map-point search
+  // Lowe's ratio for searches with a geometric gate (tracking with a motion prior, new points along epipolar
+  // lines); ungated searches (initialisation, tracking without a prior) keep front_end.ratio. Inside a 15 px window
+  // the second-best candidate is mostly the same corner detected at the next pyramid level, so 0.8 dropped true
+  // matches: only 48 % of the points a keyframe created were found again in the next frame (KITTI 07).
+  double gated_ratio = 0.9;
+  // Before triangulating, a new keyframe adopts the map points of the last local_map_keyframes keyframes that
+  // project within fuse_radius_px x (pyramid scale of the keypoint's level) of one of its unassigned keypoints at a
+  // descriptor distance <= fuse_max_hamming (the nearest such keypoint). A point that tracking missed in this frame
+  // keeps its track instead of ending with two observations while its keypoint becomes a duplicate; longer tracks
+  // tie the scale of consecutive keyframes together (64 % of KITTI 07's points had two observations). 0 = off.
+  double fuse_radius_px = 3.0;
+  int fuse_max_hamming = 50;
   void Check() const;
 };
 
@@ -132,6 +144,7 @@ class VisualOdometry {
   double BaselineRatio(const Pose& pose, const Pose& keyframe, const std::vector<int>& point_of) const;
   Tracked SolvePose(const Features& features, const std::vector<cv::DMatch>& matches, const std::vector<int>& candidates);
   void InsertKeyframe(const Features& features, const Tracked& tracked, int frame);
+  int FuseLocalPoints(int keyframe);
   int TriangulateWith(int new_kf, int old_kf);
   void RunLocalBundleAdjustment();
   std::vector<int> LocalPoints() const;

@@ -1,5 +1,7 @@
 #include "sw/geometry/two_view.h"
 
+#include "sw/core/error.h"
+
 #include <random>
 
 #include <Eigen/Geometry>
@@ -46,6 +48,7 @@ TEST_P(TwoViewMethods, RecoversMotionAndStructure) {
   EXPECT_LT(Eigen::AngleAxisd(r.R.transpose() * s.R).angle() * 180 / M_PI, 0.5);
   EXPECT_GT(r.t.dot(s.t.normalized()), 0.995);
   EXPECT_GT(r.inliers, 200);  // of ~300, at 0.5 px noise and a 1 px RANSAC threshold
+  EXPECT_GT(r.rotation_free_flow_px, o.min_rotation_free_flow_px);
   // Structure up to the unit-baseline scale.
   const double scale = s.t.norm();
   int close = 0;
@@ -85,6 +88,32 @@ TEST(TwoView, DistantSceneAtTinyBaselineIsSmallBaselineNotDegenerate) {
   const TwoViewResult r = EstimateTwoView(s.x0, s.x1, 700, o);
   EXPECT_EQ(r.status, TwoViewStatus::kSmallBaseline) << ToString(r.status);
   EXPECT_GE(r.essential_inliers, o.min_inliers);
+}
+
+// A pure rotation with matching noise: whatever E the RANSAC fits to the noise, the rays move by no more than the
+// noise once the best rotation is taken out, so the pair must wait for baseline -- it must not be accepted.
+TEST(TwoView, PureRotationIsNeverAnInitialisation) {
+  TwoViewOptions o;
+  o.min_median_parallax_deg = 0;  // leave only the model-free test to decide
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    const Scene s = MakeScene(0.0, 0.7, 700, 300, seed);
+    const TwoViewResult r = EstimateTwoView(s.x0, s.x1, 700, o);
+    EXPECT_NE(r.status, TwoViewStatus::kOk) << "seed " << seed;
+    if (r.essential_inliers > 0) {
+      EXPECT_LT(r.rotation_free_flow_px, 1.5) << "seed " << seed;
+    }
+  }
+  // The same scene with 1 m of baseline: several pixels of flow no rotation explains.
+  const Scene moved = MakeScene(1.0, 0.7, 700, 300, 1);
+  const TwoViewResult r = EstimateTwoView(moved.x0, moved.x1, 700, o);
+  EXPECT_EQ(r.status, TwoViewStatus::kOk) << ToString(r.status);
+  EXPECT_GT(r.rotation_free_flow_px, 5.0);
+}
+
+TEST(TwoView, OptionsAreChecked) {
+  TwoViewOptions o;
+  o.min_rotation_free_flow_px = -1;
+  EXPECT_THROW(o.Check(), InputError);
 }
 
 TEST(Triangulation, BothMethodsAreExactWithoutNoise) {

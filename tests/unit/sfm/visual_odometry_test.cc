@@ -149,6 +149,31 @@ TEST(VisualOdometry, GatedSelectionIsExactOrConservative) {
   EXPECT_EQ(tight.undecidable, 2);
 }
 
+// Fusing local map points into each new keyframe extends their tracks: more observations per point than without
+// it on the same frames, and no fewer tracked frames.
+TEST(VisualOdometry, FusingLocalPointsLengthensTracks) {
+  auto run = [](double fuse_radius_px) {
+    VisualOdometryOptions o;
+    o.fuse_radius_px = fuse_radius_px;
+    VisualOdometry vo(ReadCalibration(SyntheticSequence() / "calibration.yaml"), o);
+    auto seq = OpenSequence(SyntheticSequence().string(), 30);
+    int tracked = 0;
+    while (auto f = seq->Next()) tracked += vo.Process(*f) == FrameStatus::kTracked;
+    double observations = 0, points = 0;
+    for (const MapPoint& p : vo.map().points) {
+      if (p.bad) continue;
+      observations += static_cast<double>(p.observations.size());
+      ++points;
+    }
+    return std::make_pair(tracked, observations / std::max(1.0, points));
+  };
+  const auto [tracked_off, per_point_off] = run(0.0);
+  const auto [tracked_on, per_point_on] = run(3.0);
+  std::printf("observations per map point: %.3f without fusing, %.3f with\n", per_point_off, per_point_on);
+  EXPECT_GE(tracked_on, tracked_off);
+  EXPECT_GT(per_point_on, 1.05 * per_point_off);
+}
+
 TEST(VisualOdometry, OptionsAreChecked) {
   VisualOdometryOptions o;
   o.min_tracked = 2;
@@ -161,6 +186,15 @@ TEST(VisualOdometry, OptionsAreChecked) {
   EXPECT_EQ(ParseBackend("sim"), FrontEndBackend::kSim);
   o = VisualOdometryOptions{};
   o.front_end.knn = 1;  // the ratio test needs a second neighbour
+  EXPECT_THROW(o.Check(), InputError);
+  o = VisualOdometryOptions{};
+  o.gated_ratio = 1.2;
+  EXPECT_THROW(o.Check(), InputError);
+  o = VisualOdometryOptions{};
+  o.fuse_radius_px = -1;
+  EXPECT_THROW(o.Check(), InputError);
+  o = VisualOdometryOptions{};
+  o.two_view.min_rotation_free_flow_px = -0.5;
   EXPECT_THROW(o.Check(), InputError);
 }
 

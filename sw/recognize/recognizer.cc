@@ -277,3 +277,16 @@ void SaveRecognitionPly(const std::filesystem::path& path, const Cloud& model, c
 }
 
 }  // namespace covis
+
+#if defined(__SANITIZE_ADDRESS__)
+// ASan build only (-DCOVIS_SANITIZE=ON). Debian's libpcl_recognition.so.1.13 allocates its Hough voting space
+// (pcl::recognition::HoughSpace3D, PCL_MAKE_ALIGNED_OPERATOR_NEW) with Eigen's class operator new, i.e. malloc(),
+// and releases it from inside the same library through its shared_ptr with the global sized operator delete:
+// ASan's alloc-dealloc-mismatch check aborts in Hough3DGrouping::recognize although no covis code touches that
+// memory (both frames are in libpcl; with glibc operator delete is free(), so a normal build is unaffected).
+// ASan has no suppression kind for this check, so it is switched off for the processes that run the recognizer;
+// every other ASan check stays on, and ASAN_OPTIONS given at run time still override this default.
+extern "C" __attribute__((visibility("default"), used)) const char* __asan_default_options() {
+  return "alloc_dealloc_mismatch=0";
+}
+#endif

@@ -39,7 +39,8 @@ struct PoseBlock {
 double Residual(const Pose& pose, const Eigen::Vector3d& X, const cv::Point2f& px, const Camera& cam) {
   const Eigen::Vector3d p = pose.Apply(X);
   if (p.z() <= 0) return std::numeric_limits<double>::infinity();
-  return std::hypot(cam.fx * p.x() / p.z() + cam.cx - px.x, cam.fy * p.y() / p.z() + cam.cy - px.y);
+  const Eigen::Vector2d uv = cam.Project(p);
+  return std::hypot(uv.x() - px.x, uv.y() - px.y);
 }
 
 }  // namespace

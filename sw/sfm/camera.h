@@ -22,6 +22,8 @@ struct Camera {
   Eigen::Vector2d Normalize(const cv::Point2f& undistorted_pixel) const {
     return {(undistorted_pixel.x - cx) / fx, (undistorted_pixel.y - cy) / fy};
   }
+  // Camera-frame point (z > 0) -> undistorted pixel.
+  Eigen::Vector2d Project(const Eigen::Vector3d& p) const { return {fx * p.x() / p.z() + cx, fy * p.y() / p.z() + cy}; }
   void Check() const;  // throws InputError for non-positive focal lengths or a bad distortion vector
 };
 

@@ -33,7 +33,8 @@ Pose FromRvecTvec(const cv::Mat& rvec, const cv::Mat& tvec) {
 double ReprojectionPx(const Camera& cam, const Pose& pose, const Eigen::Vector3d& X, const cv::Point2f& px) {
   const Eigen::Vector3d p = pose.Apply(X);
   if (p.z() <= 0) return std::numeric_limits<double>::infinity();
-  return std::hypot(cam.fx * p.x() / p.z() + cam.cx - px.x, cam.fy * p.y() / p.z() + cam.cy - px.y);
+  const Eigen::Vector2d uv = cam.Project(p);
+  return std::hypot(uv.x() - px.x, uv.y() - px.y);
 }
 
 }  // namespace
@@ -473,7 +474,8 @@ VisualOdometry::MapSearch VisualOdometry::SearchMap(const Features& features, co
     for (size_t k = 0; k < points.size(); ++k) {
       const Eigen::Vector3d x = predicted->Apply(map_.points[points[k]].X);
       if (x.z() <= 0) continue;
-      const double u = camera_.fx * x.x() / x.z() + camera_.cx, v = camera_.fy * x.y() / x.z() + camera_.cy;
+      const Eigen::Vector2d uv = camera_.Project(x);
+      const double u = uv.x(), v = uv.y();
       if (u < -radius || v < -radius || u >= camera_.width + radius || v >= camera_.height + radius) continue;
       const int cx = std::clamp(static_cast<int>(u) / cell, 0, cols - 1), cy = std::clamp(static_cast<int>(v) / cell, 0, rows - 1);
       queries[cy * cols + cx].push_back(static_cast<int>(k));
@@ -518,9 +520,8 @@ VisualOdometry::Tracked VisualOdometry::TrackWith(const Features& features, cons
       projected.resize(search.candidates.size());
       for (size_t k = 0; k < search.candidates.size(); ++k) {
         const Eigen::Vector3d x = predicted.Apply(map_.points[search.candidates[k]].X);
-        projected[k] = x.z() > 0 ? cv::Point2f(static_cast<float>(camera_.fx * x.x() / x.z() + camera_.cx),
-                                               static_cast<float>(camera_.fy * x.y() / x.z() + camera_.cy))
-                                 : cv::Point2f(-1e9f, -1e9f);
+        const Eigen::Vector2d uv = x.z() > 0 ? camera_.Project(x) : Eigen::Vector2d(-1e9, -1e9);
+        projected[k] = cv::Point2f(static_cast<float>(uv.x()), static_cast<float>(uv.y()));
       }
       const float r2 = static_cast<float>(radius * radius);
       // r2 by value: the gate outlives this block (GatedRatioMatch calls it below).
@@ -633,7 +634,8 @@ int VisualOdometry::FuseLocalPoints(int keyframe) {
       considered[p] = 1;
       const Eigen::Vector3d x = kf.pose.Apply(map_.points[p].X);
       if (x.z() <= 0) continue;
-      const double u = camera_.fx * x.x() / x.z() + camera_.cx, v = camera_.fy * x.y() / x.z() + camera_.cy;
+      const Eigen::Vector2d uv = camera_.Project(x);
+      const double u = uv.x(), v = uv.y();
       if (u < 0 || v < 0 || u >= camera_.width || v >= camera_.height) continue;
       const int cu = std::clamp(static_cast<int>(u) / cell, 0, cols - 1), cv_ = std::clamp(static_cast<int>(v) / cell, 0, rows - 1);
       int best = -1, best_distance = options_.fuse_max_hamming + 1;

@@ -612,7 +612,11 @@ int VisualOdometry::FuseLocalPoints(int keyframe) {
   // The keyframe's unassigned keypoints in a grid of cells one search radius (at the top level) wide.
   int top_level = 0;
   for (const cv::KeyPoint& k : f.keypoints) top_level = std::max(top_level, k.octave);
-  const double max_radius = options_.fuse_radius_px * std::pow(options_.front_end.scale_factor, top_level);
+  std::vector<double> level_radius(static_cast<size_t>(top_level) + 1);
+  for (size_t l = 0; l < level_radius.size(); ++l) {
+    level_radius[l] = options_.fuse_radius_px * std::pow(options_.front_end.scale_factor, static_cast<int>(l));
+  }
+  const double max_radius = level_radius.back();
   const int cell = std::max(8, static_cast<int>(std::ceil(max_radius)));
   const int cols = camera_.width / cell + 1, rows = camera_.height / cell + 1;
   std::vector<std::vector<int>> grid(static_cast<size_t>(cols * rows));
@@ -643,7 +647,7 @@ int VisualOdometry::FuseLocalPoints(int keyframe) {
       for (int gy = std::max(0, cv_ - 1); gy <= std::min(rows - 1, cv_ + 1); ++gy) {
         for (int gx = std::max(0, cu - 1); gx <= std::min(cols - 1, cu + 1); ++gx) {
           for (int i : grid[gy * cols + gx]) {
-            const double r = options_.fuse_radius_px * std::pow(options_.front_end.scale_factor, f.keypoints[i].octave);
+            const double r = level_radius[std::max(0, f.keypoints[i].octave)];
             const double du = f.pixels[i].x - u, dv = f.pixels[i].y - v;
             if (du * du + dv * dv > r * r) continue;
             const int d = static_cast<int>(cv::norm(map_.points[p].descriptor, f.descriptors.row(i), cv::NORM_HAMMING));

@@ -6,6 +6,7 @@ add_library(covis_sfm STATIC
   front_end.cc
   stage_timing.cc
   bundle_adjustment.cc
+  pose_manifold.cc
   visual_odometry.cc
   export.cc
   run.cc

@@ -2,39 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
-#include <set>
+#include <array>
+#include <memory>
 
 #include <ceres/ceres.h>
-#include <ceres/rotation.h>
 
 #include "sw/core/error.h"
+#include "sw/sfm/pose_manifold.h"
+#include "sw/sfm/reprojection_cost.h"
 
 namespace covis::sfm {
 namespace {
-
-struct Reprojection {
-  Reprojection(double u, double v, double fx, double fy, double cx, double cy, double inv_sigma)
-      : u(u), v(v), fx(fx), fy(fy), cx(cx), cy(cy), inv_sigma(inv_sigma) {}
-  template <typename T>
-  bool operator()(const T* rotation, const T* translation, const T* point, T* residual) const {
-    T p[3];
-    ceres::AngleAxisRotatePoint(rotation, point, p);
-    p[0] += translation[0];
-    p[1] += translation[1];
-    p[2] += translation[2];
-    if (p[2] <= T(1e-6)) p[2] = T(1e-6);  // keeps the residual finite for a point that crossed the camera
-    residual[0] = (T(fx) * p[0] / p[2] + T(cx) - T(u)) * T(inv_sigma);
-    residual[1] = (T(fy) * p[1] / p[2] + T(cy) - T(v)) * T(inv_sigma);
-    return true;
-  }
-  double u, v, fx, fy, cx, cy, inv_sigma;
-};
-
-struct PoseBlock {
-  double rotation[3];
-  double translation[3];
-};
 
 double Residual(const Pose& pose, const Eigen::Vector3d& X, const cv::Point2f& px, const Camera& cam) {
   const Eigen::Vector3d p = pose.Apply(X);
@@ -57,67 +35,94 @@ BundleAdjustmentReport LocalBundleAdjust(Map* map, const std::vector<int>& windo
   options.Check();
   BundleAdjustmentReport report;
   if (window.empty()) return report;
-  const std::set<int> optimised(window.begin(), window.end());
-  std::set<int> point_ids;
+  const int keyframes = static_cast<int>(map->keyframes.size());
+  std::vector<char> optimised(keyframes, 0);
+  for (int k : window) optimised[k] = 1;
+  std::vector<int> point_ids;
   for (int k : window) {
     for (int p : map->keyframes[k].point_of) {
-      if (p >= 0 && !map->points[p].bad) point_ids.insert(p);
+      if (p >= 0 && !map->points[p].bad) point_ids.push_back(p);
     }
   }
-  std::map<int, PoseBlock> poses;
-  std::set<int> fixed;
+  std::sort(point_ids.begin(), point_ids.end());
+  point_ids.erase(std::unique(point_ids.begin(), point_ids.end()), point_ids.end());
+
+  // Pose blocks in PoseManifold layout, one per keyframe that observes a point of the window.
+  std::vector<int> block_of(keyframes, -1);
+  std::vector<int> block_keyframe;
+  std::vector<std::array<double, PoseManifold::kAmbientSize>> blocks;
+  std::vector<char> fixed;
+  int fixed_count = 0;
   for (int p : point_ids) {
     for (const Observation& o : map->points[p].observations) {
-      if (!poses.count(o.keyframe)) {
-        PoseBlock b;
-        const Eigen::Matrix3d R = map->keyframes[o.keyframe].pose.R;
-        ceres::RotationMatrixToAngleAxis(ceres::ColumnMajorAdapter3x3(R.data()), b.rotation);
-        for (int i = 0; i < 3; ++i) b.translation[i] = map->keyframes[o.keyframe].pose.t(i);
-        poses[o.keyframe] = b;
+      if (block_of[o.keyframe] >= 0) continue;
+      block_of[o.keyframe] = static_cast<int>(blocks.size());
+      block_keyframe.push_back(o.keyframe);
+      const Pose& pose = map->keyframes[o.keyframe].pose;
+      std::array<double, PoseManifold::kAmbientSize> b;
+      for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c) b[3 * r + c] = pose.R(r, c);
+        b[9 + r] = pose.t(r);
       }
-      if (!optimised.count(o.keyframe)) fixed.insert(o.keyframe);
+      blocks.push_back(b);
+      fixed.push_back(!optimised[o.keyframe]);
+      fixed_count += !optimised[o.keyframe];
     }
   }
   // Gauge: a monocular window is free in position, rotation and scale (7 DoF). Keyframes outside it that see its
   // points fix all of them; while fewer than min_fixed_poses do (the first keyframes of a map segment), the oldest
   // keyframes of the window are held as well: one fixed pose leaves the scale free, and the optimiser then moves
   // it in every window of the segment's start, which later windows cannot undo.
+  const int wanted_fixed = std::min<int>(options.min_fixed_poses, static_cast<int>(window.size()) - 1);
   for (int k : window) {
-    if (static_cast<int>(fixed.size()) >= std::min<int>(options.min_fixed_poses, static_cast<int>(window.size()) - 1)) break;
-    fixed.insert(k);
+    if (fixed_count >= wanted_fixed) break;
+    if (block_of[k] >= 0 && !fixed[block_of[k]]) {
+      fixed[block_of[k]] = 1;
+      ++fixed_count;
+    }
   }
-  if (fixed.empty()) fixed.insert(*optimised.begin());
+  if (fixed_count == 0 && !blocks.empty()) fixed[0] = 1;
 
   std::vector<double> level_inv_sigma(32, 1.0);
   for (size_t l = 1; l < level_inv_sigma.size(); ++l) level_inv_sigma[l] = level_inv_sigma[l - 1] / scale_factor;
 
-  ceres::Problem problem;
-  std::map<int, Eigen::Vector3d> X;
-  for (int p : point_ids) X[p] = map->points[p].X;
+  // One loss and one manifold serve every block; the problem must not delete them.
+  ceres::HuberLoss loss(options.huber_px);
+  PoseManifold manifold;
+  ceres::Problem::Options problem_options;
+  problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  problem_options.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  ceres::Problem problem(problem_options);
+  std::vector<Eigen::Vector3d> X(point_ids.size());
+  for (size_t i = 0; i < point_ids.size(); ++i) X[i] = map->points[point_ids[i]].X;
+  const ReprojectionCost::Intrinsics intrinsics{camera.fx, camera.fy, camera.cx, camera.cy};
   double initial_sq = 0;
-  for (int p : point_ids) {
-    for (const Observation& o : map->points[p].observations) {
+  for (size_t i = 0; i < point_ids.size(); ++i) {
+    const MapPoint& mp = map->points[point_ids[i]];
+    for (const Observation& o : mp.observations) {
       const Keyframe& kf = map->keyframes[o.keyframe];
       const cv::Point2f& px = kf.features.pixels[o.keypoint];
       const int level = std::clamp(kf.features.keypoints[o.keypoint].octave, 0, 31);
-      auto* cost = new ceres::AutoDiffCostFunction<Reprojection, 2, 3, 3, 3>(
-          new Reprojection(px.x, px.y, camera.fx, camera.fy, camera.cx, camera.cy, level_inv_sigma[level]));
-      PoseBlock& b = poses[o.keyframe];
-      problem.AddResidualBlock(cost, new ceres::HuberLoss(options.huber_px), b.rotation, b.translation, X[p].data());
-      const double r = Residual(kf.pose, map->points[p].X, px, camera);
+      auto* cost = new ReprojectionCost(px.x, px.y, intrinsics, level_inv_sigma[level]);
+      problem.AddResidualBlock(cost, &loss, blocks[block_of[o.keyframe]].data(), X[i].data());
+      const double r = Residual(kf.pose, mp.X, px, camera);
       initial_sq += std::isfinite(r) ? r * r : 0;
       ++report.observations;
     }
   }
   if (report.observations == 0) return report;
-  for (auto& [k, b] : poses) {
-    if (fixed.count(k)) {
-      problem.SetParameterBlockConstant(b.rotation);
-      problem.SetParameterBlockConstant(b.translation);
-    }
+  // Points are eliminated first (Schur complement onto the poses); giving the ordering skips Ceres' search for it.
+  auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
+  for (auto& x : X) ordering->AddElementToGroup(x.data(), 0);
+  for (size_t b = 0; b < blocks.size(); ++b) {
+    problem.SetManifold(blocks[b].data(), &manifold);
+    if (fixed[b]) problem.SetParameterBlockConstant(blocks[b].data());
+    ordering->AddElementToGroup(blocks[b].data(), 1);
   }
   ceres::Solver::Options solver;
-  solver.linear_solver_type = ceres::SPARSE_SCHUR;
+  // The reduced camera system has 6 unknowns per window keyframe (a few dozen): dense beats sparse Cholesky.
+  solver.linear_solver_type = ceres::DENSE_SCHUR;
+  solver.linear_solver_ordering = ordering;
   solver.max_num_iterations = options.max_iterations;
   solver.num_threads = options.threads;
   solver.minimizer_progress_to_stdout = false;
@@ -126,18 +131,19 @@ BundleAdjustmentReport LocalBundleAdjust(Map* map, const std::vector<int>& windo
   ceres::Solve(solver, &problem, &summary);
   report.iterations = static_cast<int>(summary.iterations.size());
 
-  for (auto& [k, b] : poses) {
-    if (fixed.count(k)) continue;
-    Eigen::Matrix3d R;
-    ceres::AngleAxisToRotationMatrix(b.rotation, ceres::ColumnMajorAdapter3x3(R.data()));
-    map->keyframes[k].pose.R = R;
-    map->keyframes[k].pose.t = Eigen::Vector3d(b.translation[0], b.translation[1], b.translation[2]);
+  for (size_t b = 0; b < blocks.size(); ++b) {
+    if (fixed[b]) continue;
+    Pose& pose = map->keyframes[block_keyframe[b]].pose;
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) pose.R(r, c) = blocks[b][3 * r + c];
+      pose.t(r) = blocks[b][9 + r];
+    }
   }
   double final_sq = 0;
   int final_n = 0;
-  for (int p : point_ids) {
-    MapPoint& mp = map->points[p];
-    mp.X = X[p];
+  for (size_t i = 0; i < point_ids.size(); ++i) {
+    MapPoint& mp = map->points[point_ids[i]];
+    mp.X = X[i];
     std::vector<Observation> kept;
     for (const Observation& o : mp.observations) {
       Keyframe& kf = map->keyframes[o.keyframe];
@@ -159,8 +165,8 @@ BundleAdjustmentReport LocalBundleAdjust(Map* map, const std::vector<int>& windo
       mp.observations.clear();
     }
   }
-  report.poses = static_cast<int>(poses.size());
-  report.fixed_poses = static_cast<int>(fixed.size());
+  report.poses = static_cast<int>(blocks.size());
+  report.fixed_poses = fixed_count + (fixed_count == 0 && !blocks.empty());
   report.points = static_cast<int>(point_ids.size());
   report.initial_rms_px = std::sqrt(initial_sq / report.observations);
   report.final_rms_px = final_n ? std::sqrt(final_sq / final_n) : 0;

@@ -1,5 +1,5 @@
 covis_add_gtest(sfm_test
-  SOURCES sfm/bundle_adjustment_test.cc sfm/camera_test.cc sfm/sequence_test.cc sfm/stage_timing_test.cc sfm/two_view_test.cc sfm/visual_odometry_test.cc
+  SOURCES sfm/bundle_adjustment_test.cc sfm/camera_test.cc sfm/pose_manifold_test.cc sfm/reprojection_cost_test.cc sfm/sequence_test.cc sfm/stage_timing_test.cc sfm/two_view_test.cc sfm/visual_odometry_test.cc
   LIBS covis_sfm covis_synth LABELS unit)
 covis_add_gtest(sfm_depth_test SOURCES sfm/two_view_depth_test.cc LIBS covis_sfm LABELS unit)
 # The full kitti07-mini run (160 frames) takes minutes on a loaded 2-core machine: not in the default set.

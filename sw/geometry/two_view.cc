@@ -53,6 +53,7 @@ void TwoViewOptions::Check() const {
   if (!(min_median_parallax_deg >= 0)) throw InputError("two-view: min parallax must be >= 0");
   if (!(min_rotation_free_flow_px >= 0)) throw InputError("two-view: min_rotation_free_flow_px must be >= 0");
   if (parallax_rank < 0) throw InputError("two-view: parallax_rank must be >= 0 (0 = median)");
+  if (!(min_flow_to_parallax >= 0)) throw InputError("two-view: min_flow_to_parallax must be >= 0");
 }
 
 const char* ToString(TwoViewStatus status) {
@@ -159,10 +160,17 @@ TwoViewResult EstimateTwoView(const std::vector<Eigen::Vector2d>& x0, const std:
     std::nth_element(parallax.begin(), parallax.begin() + r, parallax.end(), std::greater<double>());
     result.ranked_parallax_deg = parallax[r];
   }
-  const bool small = result.ranked_parallax_deg < options.min_median_parallax_deg ||
-                     result.rotation_free_flow_px < options.min_rotation_free_flow_px;
-  result.status = small ? TwoViewStatus::kSmallBaseline : TwoViewStatus::kOk;
+  const double parallax_px = std::tan(result.median_parallax_deg * M_PI / 180.0) * focal_px;
+  result.flow_to_parallax = parallax_px > 0 ? result.rotation_free_flow_px / parallax_px : 0;
+  result.status = BaselineStatus(result, options);
   return result;
+}
+
+TwoViewStatus BaselineStatus(const TwoViewResult& r, const TwoViewOptions& options) {
+  const bool small = r.ranked_parallax_deg < options.min_median_parallax_deg ||
+                     r.rotation_free_flow_px < options.min_rotation_free_flow_px ||
+                     r.flow_to_parallax < options.min_flow_to_parallax;
+  return small ? TwoViewStatus::kSmallBaseline : TwoViewStatus::kOk;
 }
 
 }  // namespace covis::geometry

@@ -32,6 +32,13 @@ struct TwoViewOptions {
   // rotation fit, so this is a lower bound of the translation flow: 2 px = twice the default RANSAC threshold,
   // clearly above the matching noise.
   double min_rotation_free_flow_px = 2.0;
+  // Also "too small a baseline": the rotation-free flow must be at least this fraction of the median parallax the
+  // E solution claims (both in pixels). Below it most of that parallax is a rotation error traded for translation
+  // (the bas-relief ambiguity of small baselines): KITTI 07 at 1650 features initialised on frames 0-3 with 3.1 deg
+  // median parallax (39 px) against 2.2 px of rotation-free flow (0.057), and its first 40 frames were metres off.
+  // Correct solutions measured 0.22-0.44 on KITTI 07 (forward motion) and 0.16-0.19 on 7-Scenes (sideways motion,
+  // partly absorbed by the rotation fit); the wrong ones 0.057-0.07.
+  double min_flow_to_parallax = 0.1;
   void Check() const;
 };
 
@@ -49,6 +56,7 @@ struct TwoViewResult {
   double median_parallax_deg = 0;
   double ranked_parallax_deg = 0;  // the parallax_rank-th largest (= median when parallax_rank is 0)
   double rotation_free_flow_px = 0;  // median residual of the epipolar inliers after the best pure rotation
+  double flow_to_parallax = 0;       // rotation_free_flow_px / median parallax in pixels (tan * focal length)
   double essential_seconds = 0, triangulation_seconds = 0;  // host CPU time of the two stages
 };
 
@@ -57,5 +65,8 @@ struct TwoViewResult {
 // the pixel RANSAC threshold into normalised units; `K` is only used by the F route.
 TwoViewResult EstimateTwoView(const std::vector<Eigen::Vector2d>& x0, const std::vector<Eigen::Vector2d>& x1,
                               double focal_px, const TwoViewOptions& options);
+
+// kSmallBaseline when any of the three baseline tests of `options` fails for a triangulated pair, else kOk.
+TwoViewStatus BaselineStatus(const TwoViewResult& result, const TwoViewOptions& options);
 
 }  // namespace covis::geometry

@@ -56,6 +56,7 @@ void VisualOdometryOptions::Check() const {
     throw InputError("sfm: min_parallax_deg and init_min_parallax_deg must be >= 0");
   }
   if (starving_keyframe_points < 0) throw InputError("sfm: starving_keyframe_points must be >= 0");
+  if (cull_unconfirmed_after < 0) throw InputError("sfm: cull_unconfirmed_after must be >= 0 (0 = never)");
   if (max_init_frames < 2 || max_lost_frames < 0) throw InputError("sfm: bad max_init_frames / max_lost_frames");
   if (relocalisation_keyframes < 1) throw InputError("sfm: relocalisation_keyframes must be >= 1");
   if (triangulation_keyframes < 1) throw InputError("sfm: triangulation_keyframes must be >= 1");
@@ -281,7 +282,8 @@ bool VisualOdometry::TryInitialise(const Features& features, int frame) {
     std::ostringstream msg;
     msg << "init frames " << frames_[ref.frame].index << "-" << frames_[frame].index << ": " << matches.size() << " matches, "
         << tv.essential_inliers << " epipolar inliers, " << tv.inliers << " triangulated, parallax median " << tv.median_parallax_deg << " / rank-" << options_.two_view.parallax_rank
-        << " " << tv.ranked_parallax_deg << " deg, rotation-free flow " << tv.rotation_free_flow_px << " px: " << geometry::ToString(tv.status);
+        << " " << tv.ranked_parallax_deg << " deg, rotation-free flow " << tv.rotation_free_flow_px << " px ("
+        << tv.flow_to_parallax << " of the parallax): " << geometry::ToString(tv.status);
     events_.push_back(msg.str());
     if (tv.status == geometry::TwoViewStatus::kSmallBaseline) return false;
     if (tv.status != geometry::TwoViewStatus::kOk) {
@@ -595,6 +597,7 @@ void VisualOdometry::InsertKeyframe(const Features& features, const Tracked& tra
     map_.Observe(p, id, static_cast<int>(i));
   }
   FuseLocalPoints(id);
+  CullUnconfirmedPoints(id);
   for (int back = 1; back <= options_.triangulation_keyframes && id - back >= segment_first_keyframe_; ++back) TriangulateWith(id, id - back);
   RunLocalBundleAdjustment();
   // Later frames are compared with everything this keyframe holds, new points included (ORB-SLAM's rule).
@@ -674,6 +677,24 @@ int VisualOdometry::FuseLocalPoints(int keyframe) {
     ++fused;
   }
   return fused;
+}
+
+int VisualOdometry::CullUnconfirmedPoints(int keyframe) {
+  const int created_at = keyframe - options_.cull_unconfirmed_after;
+  // The initial map is not culled: the keyframes right after it are what all later structure is built from.
+  if (options_.cull_unconfirmed_after <= 0 || created_at <= segment_first_keyframe_) return 0;
+  int culled = 0;
+  for (int p : map_.keyframes[created_at].point_of) {
+    if (p < 0) continue;
+    MapPoint& mp = map_.points[p];
+    // Created at `created_at` = its second (newer) view is that keyframe; nothing has observed it since.
+    if (mp.bad || mp.observations.size() != 2 || mp.observations[1].keyframe != created_at) continue;
+    for (const Observation& o : mp.observations) map_.keyframes[o.keyframe].point_of[o.keypoint] = -1;
+    mp.observations.clear();
+    mp.bad = true;
+    ++culled;
+  }
+  return culled;
 }
 
 int VisualOdometry::TriangulateWith(int new_kf, int old_kf) {

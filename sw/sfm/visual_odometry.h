@@ -75,6 +75,9 @@ struct VisualOdometryOptions {
   // tie the scale of consecutive keyframes together (64 % of KITTI 07's points had two observations). 0 = off.
   double fuse_radius_px = 3.0;
   int fuse_max_hamming = 50;
+  // A point triangulated at keyframe K from two views that keyframe K + N has not observed as well (tracked or
+  // fused) is dropped (0 = never): two views agree with a wrong match along the epipolar line, a third rarely does.
+  int cull_unconfirmed_after = 1;
   void Check() const;
 };
 
@@ -145,6 +148,7 @@ class VisualOdometry {
   Tracked SolvePose(const Features& features, const std::vector<cv::DMatch>& matches, const std::vector<int>& candidates);
   void InsertKeyframe(const Features& features, const Tracked& tracked, int frame);
   int FuseLocalPoints(int keyframe);
+  int CullUnconfirmedPoints(int keyframe);
   int TriangulateWith(int new_kf, int old_kf);
   void RunLocalBundleAdjustment();
   std::vector<int> LocalPoints() const;

@@ -2,6 +2,7 @@
 
 #include "sw/core/error.h"
 
+#include <cmath>
 #include <random>
 
 #include <Eigen/Geometry>
@@ -49,6 +50,7 @@ TEST_P(TwoViewMethods, RecoversMotionAndStructure) {
   EXPECT_GT(r.t.dot(s.t.normalized()), 0.995);
   EXPECT_GT(r.inliers, 200);  // of ~300, at 0.5 px noise and a 1 px RANSAC threshold
   EXPECT_GT(r.rotation_free_flow_px, o.min_rotation_free_flow_px);
+  EXPECT_GT(r.flow_to_parallax, o.min_flow_to_parallax);
   // Structure up to the unit-baseline scale.
   const double scale = s.t.norm();
   int close = 0;
@@ -110,9 +112,42 @@ TEST(TwoView, PureRotationIsNeverAnInitialisation) {
   EXPECT_GT(r.rotation_free_flow_px, 5.0);
 }
 
+// The values of KITTI 07's wrong initialisation (frames 0-3 at 1650 features): parallax and flow each pass their
+// own test; only their disagreement shows the E solution put a rotation error into its translation.
+TEST(TwoView, ParallaxTheFlowDoesNotShowIsSmallBaseline) {
+  TwoViewOptions o;
+  TwoViewResult r;
+  r.ranked_parallax_deg = 3.56;
+  r.median_parallax_deg = 3.13;
+  r.rotation_free_flow_px = 2.23;
+  r.flow_to_parallax = 2.23 / (std::tan(3.13 * M_PI / 180) * 718.856);
+  EXPECT_EQ(BaselineStatus(r, o), TwoViewStatus::kSmallBaseline);
+  // The accepted pair of the same sequence at 2000 features (frames 0-5).
+  r.ranked_parallax_deg = 1.22;
+  r.median_parallax_deg = 0.756;
+  r.rotation_free_flow_px = 2.92;
+  r.flow_to_parallax = 2.92 / (std::tan(0.756 * M_PI / 180) * 718.856);
+  EXPECT_EQ(BaselineStatus(r, o), TwoViewStatus::kOk);
+}
+
+// Sideways motion past a shallow scene: the rotation fit absorbs most of the flow, yet a correct E keeps a ratio of
+// flow to parallax well above the threshold (7-Scenes measured 0.16-0.19).
+TEST(TwoView, SidewaysMotionKeepsEnoughRotationFreeFlow) {
+  TwoViewOptions o;
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    const Scene s = MakeScene(0.3, 0.5, 700, 300, seed);
+    const TwoViewResult r = EstimateTwoView(s.x0, s.x1, 700, o);
+    EXPECT_EQ(r.status, TwoViewStatus::kOk) << "seed " << seed << " " << ToString(r.status) << " ratio " << r.flow_to_parallax;
+    EXPECT_GT(r.flow_to_parallax, o.min_flow_to_parallax) << "seed " << seed;
+  }
+}
+
 TEST(TwoView, OptionsAreChecked) {
   TwoViewOptions o;
   o.min_rotation_free_flow_px = -1;
+  EXPECT_THROW(o.Check(), InputError);
+  o = TwoViewOptions();
+  o.min_flow_to_parallax = -0.1;
   EXPECT_THROW(o.Check(), InputError);
 }
 

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
@@ -174,9 +175,41 @@ TEST(VisualOdometry, FusingLocalPointsLengthensTracks) {
   EXPECT_GT(per_point_on, 1.05 * per_point_off);
 }
 
+// With culling, a two-view point the next keyframe does not confirm leaves the map: among the points created
+// before the last keyframe, (almost) none is left with only its two creating views; without culling many are.
+TEST(VisualOdometry, UnconfirmedTwoViewPointsAreCulled) {
+  auto run = [](int cull_after) {
+    VisualOdometryOptions o;
+    o.cull_unconfirmed_after = cull_after;
+    VisualOdometry vo(ReadCalibration(SyntheticSequence() / "calibration.yaml"), o);
+    auto seq = OpenSequence(SyntheticSequence().string(), 30);
+    int tracked = 0;
+    while (auto f = seq->Next()) tracked += vo.Process(*f) == FrameStatus::kTracked;
+    const int last = static_cast<int>(vo.map().keyframes.size()) - 1;
+    int old_points = 0, two_view = 0;
+    for (const MapPoint& p : vo.map().points) {
+      if (p.bad || p.observations.size() < 2 || p.observations[1].keyframe >= last - 1 || p.observations[1].keyframe <= 1) continue;
+      ++old_points;
+      two_view += p.observations.size() == 2;
+    }
+    return std::make_tuple(tracked, old_points, two_view);
+  };
+  const auto [tracked_off, points_off, two_view_off] = run(0);
+  const auto [tracked_on, points_on, two_view_on] = run(1);
+  std::printf("points with only their two creating views: %d of %d without culling, %d of %d with\n", two_view_off, points_off,
+              two_view_on, points_on);
+  EXPECT_EQ(tracked_on, tracked_off);
+  EXPECT_GT(two_view_off, points_off / 10);
+  // BA may drop a third observation later and leave a confirmed point with two views; that is rare.
+  EXPECT_LT(two_view_on, points_on / 50 + 1);
+}
+
 TEST(VisualOdometry, OptionsAreChecked) {
   VisualOdometryOptions o;
   o.min_tracked = 2;
+  EXPECT_THROW(o.Check(), InputError);
+  o = VisualOdometryOptions{};
+  o.cull_unconfirmed_after = -1;
   EXPECT_THROW(o.Check(), InputError);
   o = VisualOdometryOptions{};
   o.front_end.ratio = 1.5;

@@ -2,6 +2,8 @@
 // stage alone with the pipeline's default options. The per-stage table of `covis bench sfm` measures the same
 // stages inside the running pipeline; this isolates them. Run with --benchmark_repetitions=N on a shared machine and
 // compare medians of one run. Without the data every benchmark reports an error instead of a number.
+#include <random>
+
 #include <benchmark/benchmark.h>
 
 #include <opencv2/calib3d.hpp>
@@ -139,7 +141,7 @@ void BM_PnpRansac(benchmark::State& state) {
   state.counters["correspondences"] = static_cast<double>(object.size());
 }
 
-// One local bundle adjustment of the map after the first 20 frames of the sequence (the pipeline's own map).
+// One local bundle adjustment of the map after the first 40 frames of the sequence (the pipeline's own map, perturbed).
 void BM_LocalBundleAdjustment(benchmark::State& state) {
   const auto dir = FindDataFile("kitti07-mini");
   if (!dir) {
@@ -147,10 +149,17 @@ void BM_LocalBundleAdjustment(benchmark::State& state) {
     return;
   }
   static const Map map = [&] {
-    auto seq = OpenSequence(dir->string(), 20);
+    auto seq = OpenSequence(dir->string(), 40);
     VisualOdometry vo(*seq->Calibration(), VisualOdometryOptions{});
     while (auto f = seq->Next()) vo.Process(*f);
-    return vo.map();
+    Map m = vo.map();
+    // The pipeline's map is already adjusted (one iteration would do). A new keyframe arrives off its optimum: the
+    // newest pose off by ~5 cm and every point by ~0.5 % of its range makes the solver work as it does then.
+    std::mt19937 rng(1);
+    std::normal_distribution<double> g(0, 1);
+    if (!m.keyframes.empty()) m.keyframes.back().pose.t += 0.05 * Eigen::Vector3d(g(rng), g(rng), g(rng));
+    for (MapPoint& p : m.points) p.X += 0.005 * p.X.norm() * Eigen::Vector3d(g(rng), g(rng), g(rng));
+    return m;
   }();
   if (map.keyframes.size() < 3) {
     state.SkipWithError("the first 20 frames did not initialise a map");
@@ -167,11 +176,15 @@ void BM_LocalBundleAdjustment(benchmark::State& state) {
     Map copy = map;
     state.ResumeTiming();
     report = LocalBundleAdjust(&copy, window, KittiPair().camera, vo.bundle_adjustment, vo.front_end.scale_factor);
-    benchmark::DoNotOptimize(report.final_rms_px);
+    // The whole struct: DoNotOptimize on its double member left a garbage value there with this GCC and
+    // benchmark 1.7.1 (final_rms_px read 4.7e-310; google/benchmark issue 903 describes the same for doubles).
+    benchmark::DoNotOptimize(report);
   }
   state.counters["poses"] = report.poses;
   state.counters["points"] = report.points;
   state.counters["observations"] = report.observations;
+  state.counters["iterations"] = report.iterations;
+  state.counters["final_rms_px"] = report.final_rms_px;
 }
 
 BENCHMARK(BM_Detection)->Unit(benchmark::kMillisecond);

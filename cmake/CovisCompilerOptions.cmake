@@ -20,6 +20,13 @@ if(COVIS_SANITIZE)
   # are multiples of 16), so telling Eigen so gives our objects the same allocation ABI as the libraries. Only
   # code we own (covis_target_defaults) includes Eigen; the Verilated models do not.
   target_compile_definitions(covis_compile_options INTERFACE EIGEN_MALLOC_ALREADY_ALIGNED=1)
+  # Verilator's slow-path files (__Slow.cpp: constructors, eval_static/initial/settle, run at model construction and
+  # the first eval) of the two matcher models each hold one ~100k-statement eval_initial that fills the 64-entry
+  # count table of every match_c63 instance. GCC 12 instrumenting it for ASan+UBSan had not finished after 50 min
+  # (Vpl_match_top ..._0__Slow.cpp, 15 MB; 111 s in the Release build, 6 min here with this flag; -O0 with the
+  # sanitizers was still running after 8 min), so the sanitizer build never reached the twin suites. That cold code
+  # is generated, not ours; the per-cycle eval code and all of our C++ stay instrumented.
+  set(COVIS_VERILATOR_OPT_SLOW -fno-sanitize=all)
 endif()
 
 # covis_target_defaults(target): warnings on for code we own (not for generated Verilator sources).

@@ -7,11 +7,11 @@ set(_covis_fast_vargs -Wall -O3 --x-assign fast --x-initial fast -I${COVIS_PRIM_
     ${PROJECT_SOURCE_DIR}/hw/ip/fast/lint/fast_accel.vlt)
 if(COVIS_SIM_TRACE)
   verilate(covis_fast_vmodel SOURCES ${COVIS_FAST_RTL_SOURCES} TOP_MODULE fast_accel PREFIX Vfast_accel
-           VERILATOR_ARGS ${_covis_fast_vargs} TRACE_FST)
+           OPT_SLOW ${COVIS_VERILATOR_OPT_SLOW} VERILATOR_ARGS ${_covis_fast_vargs} TRACE_FST)
   target_compile_definitions(covis_fast_vmodel PUBLIC COVIS_SIM_TRACE=1)
 else()
   verilate(covis_fast_vmodel SOURCES ${COVIS_FAST_RTL_SOURCES} TOP_MODULE fast_accel PREFIX Vfast_accel
-           VERILATOR_ARGS ${_covis_fast_vargs})
+           OPT_SLOW ${COVIS_VERILATOR_OPT_SLOW} VERILATOR_ARGS ${_covis_fast_vargs})
 endif()
 set_target_properties(covis_fast_vmodel PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

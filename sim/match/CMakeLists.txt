@@ -10,7 +10,7 @@ set(COVIS_MATCH_TWIN_PARAMS -GLANES=${COVIS_MATCH_TWIN_LANES} -GL2_LANES=${COVIS
 
 # The verilated model in a library of its own: generated code gets no -Wall -Wextra.
 add_library(covis_sim_match_rtl STATIC)
-verilate(covis_sim_match_rtl
+verilate(covis_sim_match_rtl OPT_SLOW ${COVIS_VERILATOR_OPT_SLOW}
   SOURCES ${COVIS_MATCH_LINT_WAIVERS} ${COVIS_MATCH_RTL_SOURCES}
   TOP_MODULE match_accel
   PREFIX Vmatch_accel

@@ -13,7 +13,7 @@ add_library(covis_sim_pl_models STATIC pl_loopback_twin.cc)
 target_link_libraries(covis_sim_pl_models PUBLIC covis_core)
 covis_target_defaults(covis_sim_pl_models)
 target_compile_options(covis_sim_pl_models PRIVATE -Wno-unused-parameter)
-verilate(covis_sim_pl_models
+verilate(covis_sim_pl_models OPT_SLOW ${COVIS_VERILATOR_OPT_SLOW}
   SOURCES ${_pl_rtl}/axil_xbar.sv ${_pl_rtl}/axis_dma.sv ${_pl_rtl}/pl_loopback_top.sv
   TOP_MODULE pl_loopback_top PREFIX Vpl_loopback_top
   VERILATOR_ARGS ${_pl_vargs})
@@ -23,7 +23,7 @@ if(COVIS_FAST_RTL_SOURCES AND EXISTS ${PROJECT_SOURCE_DIR}/hw/ip/fast/rtl/fast_a
    EXISTS ${_pl_rtl}/pl_fast_top.sv)
   target_sources(covis_sim_pl_models PRIVATE pl_fast_twin.cc)
   target_compile_definitions(covis_sim_pl_models PUBLIC COVIS_TWIN_HAS_FAST)
-  verilate(covis_sim_pl_models
+  verilate(covis_sim_pl_models OPT_SLOW ${COVIS_VERILATOR_OPT_SLOW}
     SOURCES ${PROJECT_SOURCE_DIR}/hw/top/lint/pl_fast_top.vlt ${COVIS_FAST_RTL_SOURCES} ${_pl_rtl}/axil_xbar.sv ${_pl_rtl}/axis_dma.sv ${_pl_rtl}/axis_video_framer.sv
             ${_pl_rtl}/pl_fast_top.sv
     TOP_MODULE pl_fast_top PREFIX Vpl_fast_top
@@ -44,7 +44,7 @@ if(COVIS_MATCH_RTL_SOURCES AND EXISTS ${_pl_rtl}/pl_match_top.sv)
   endif()
   target_sources(covis_sim_pl_models PRIVATE pl_match_twin.cc)
   target_compile_definitions(covis_sim_pl_models PUBLIC COVIS_TWIN_HAS_MATCH)
-  verilate(covis_sim_pl_models
+  verilate(covis_sim_pl_models OPT_SLOW ${COVIS_VERILATOR_OPT_SLOW}
     SOURCES ${COVIS_MATCH_LINT_WAIVERS} ${COVIS_MATCH_RTL_SOURCES} ${_pl_rtl}/axil_xbar.sv ${_pl_rtl}/axis_dma.sv
             ${_pl_rtl}/pl_match_top.sv
     TOP_MODULE pl_match_top PREFIX Vpl_match_top
@@ -65,7 +65,7 @@ if(COVIS_ORB_LEVEL_RTL_SOURCES AND EXISTS ${_pl_rtl}/pl_orb_top.sv)
   list(REMOVE_DUPLICATES _orb_srcs)
   target_sources(covis_sim_pl_models PRIVATE pl_orb_twin.cc)
   target_compile_definitions(covis_sim_pl_models PUBLIC COVIS_TWIN_HAS_ORB)
-  verilate(covis_sim_pl_models
+  verilate(covis_sim_pl_models OPT_SLOW ${COVIS_VERILATOR_OPT_SLOW}
     SOURCES ${PROJECT_SOURCE_DIR}/hw/top/lint/pl_orb_top.vlt ${_orb_srcs} ${_pl_rtl}/axil_xbar.sv
             ${_pl_rtl}/axi_hp_pick.sv ${_pl_rtl}/axi_hp_arbiter.sv ${_pl_rtl}/pl_orb_top.sv
     TOP_MODULE pl_orb_top PREFIX Vpl_orb_top

@@ -4,7 +4,7 @@
 if(COVIS_ORB_LEVEL_RTL_SOURCES)
   add_library(covis_orb_level_vmodel STATIC)
   verilate(covis_orb_level_vmodel SOURCES ${COVIS_ORB_LEVEL_RTL_SOURCES} TOP_MODULE orb_level_accel
-           PREFIX Vorb_level_accel
+           PREFIX Vorb_level_accel OPT_SLOW ${COVIS_VERILATOR_OPT_SLOW}
            VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast -I${COVIS_PRIM_RTL_DIR}
                           ${COVIS_ORB_LEVEL_LINT_WAIVERS})
   # The DDR model is compiled in directly: the standalone IP needs none of the verilated PL tops of covis_sim_pl.

@@ -3,7 +3,7 @@
 # edge cases (label cosim); all real images at 500 and 1000 features: label slow.
 if(COVIS_ORB_PATCH_RTL_SOURCES)
   add_library(covis_orb_patch_vmodel STATIC)
-  verilate(covis_orb_patch_vmodel
+  verilate(covis_orb_patch_vmodel OPT_SLOW ${COVIS_VERILATOR_OPT_SLOW}
     SOURCES ${COVIS_ORB_PATCH_LINT_WAIVERS} ${COVIS_ORB_PATCH_RTL_SOURCES}
     TOP_MODULE orb_patch_accel
     PREFIX Vorb_patch_accel

@@ -108,8 +108,14 @@ module orb_axi_write_mux #(
     if (w_fire) pop_o[sel_q] = 1'b1;
   end
 
+  // The selected writer's head through an unpacked array, not a variable part-select of head_i: Verilator 5.006
+  // copied the 216-bit bus into 7 words and, for sel_q = 2, read an 8th before masking (UBSan, pl_orb_twin_test).
+  logic [71:0] heads [N];
+  for (genvar i = 0; i < N; i++) begin : g_heads
+    assign heads[i] = head_i[72*i +: 72];
+  end
   logic [71:0] head;
-  assign head      = head_i[72*sel_q +: 72];
+  assign head      = heads[sel_q];
   assign awaddr_o  = awaddr_q;
   assign awlen_o   = {4'b0, len_q};
   assign awvalid_o = state_q == StAw;

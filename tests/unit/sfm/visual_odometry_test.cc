@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <memory>
 #include <tuple>
 
 #include <gtest/gtest.h>
@@ -28,6 +29,18 @@ const fs::path& SyntheticSequence() {
     return d;
   }();
   return dir;
+}
+
+// The first 30 frames of the synthetic sequence through a VisualOdometry with `options`; also the tracked count.
+struct SyntheticRun {
+  std::unique_ptr<VisualOdometry> vo;
+  int tracked = 0;
+};
+SyntheticRun RunFirstFrames(const VisualOdometryOptions& options) {
+  SyntheticRun run{std::make_unique<VisualOdometry>(ReadCalibration(SyntheticSequence() / "calibration.yaml"), options)};
+  auto seq = OpenSequence(SyntheticSequence().string(), 30);
+  while (auto f = seq->Next()) run.tracked += run.vo->Process(*f) == FrameStatus::kTracked;
+  return run;
 }
 
 TEST(VisualOdometry, RecoversTheSyntheticTrajectory) {
@@ -156,17 +169,14 @@ TEST(VisualOdometry, FusingLocalPointsLengthensTracks) {
   auto run = [](double fuse_radius_px) {
     VisualOdometryOptions o;
     o.fuse_radius_px = fuse_radius_px;
-    VisualOdometry vo(ReadCalibration(SyntheticSequence() / "calibration.yaml"), o);
-    auto seq = OpenSequence(SyntheticSequence().string(), 30);
-    int tracked = 0;
-    while (auto f = seq->Next()) tracked += vo.Process(*f) == FrameStatus::kTracked;
+    const SyntheticRun r = RunFirstFrames(o);
     double observations = 0, points = 0;
-    for (const MapPoint& p : vo.map().points) {
+    for (const MapPoint& p : r.vo->map().points) {
       if (p.bad) continue;
       observations += static_cast<double>(p.observations.size());
       ++points;
     }
-    return std::make_pair(tracked, observations / std::max(1.0, points));
+    return std::make_pair(r.tracked, observations / std::max(1.0, points));
   };
   const auto [tracked_off, per_point_off] = run(0.0);
   const auto [tracked_on, per_point_on] = run(3.0);
@@ -181,18 +191,15 @@ TEST(VisualOdometry, UnconfirmedTwoViewPointsAreCulled) {
   auto run = [](int cull_after) {
     VisualOdometryOptions o;
     o.cull_unconfirmed_after = cull_after;
-    VisualOdometry vo(ReadCalibration(SyntheticSequence() / "calibration.yaml"), o);
-    auto seq = OpenSequence(SyntheticSequence().string(), 30);
-    int tracked = 0;
-    while (auto f = seq->Next()) tracked += vo.Process(*f) == FrameStatus::kTracked;
-    const int last = static_cast<int>(vo.map().keyframes.size()) - 1;
+    const SyntheticRun r = RunFirstFrames(o);
+    const int last = static_cast<int>(r.vo->map().keyframes.size()) - 1;
     int old_points = 0, two_view = 0;
-    for (const MapPoint& p : vo.map().points) {
+    for (const MapPoint& p : r.vo->map().points) {
       if (p.bad || p.observations.size() < 2 || p.observations[1].keyframe >= last - 1 || p.observations[1].keyframe <= 1) continue;
       ++old_points;
       two_view += p.observations.size() == 2;
     }
-    return std::make_tuple(tracked, old_points, two_view);
+    return std::make_tuple(r.tracked, old_points, two_view);
   };
   const auto [tracked_off, points_off, two_view_off] = run(0);
   const auto [tracked_on, points_on, two_view_on] = run(1);

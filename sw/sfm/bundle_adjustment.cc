@@ -81,7 +81,10 @@ BundleAdjustmentReport LocalBundleAdjust(Map* map, const std::vector<int>& windo
       ++fixed_count;
     }
   }
-  if (fixed_count == 0 && !blocks.empty()) fixed[0] = 1;
+  if (fixed_count == 0 && !blocks.empty()) {
+    fixed[0] = 1;
+    ++fixed_count;
+  }
 
   std::vector<double> level_inv_sigma(32, 1.0);
   for (size_t l = 1; l < level_inv_sigma.size(); ++l) level_inv_sigma[l] = level_inv_sigma[l - 1] / scale_factor;
@@ -166,7 +169,7 @@ BundleAdjustmentReport LocalBundleAdjust(Map* map, const std::vector<int>& windo
     }
   }
   report.poses = static_cast<int>(blocks.size());
-  report.fixed_poses = fixed_count + (fixed_count == 0 && !blocks.empty());
+  report.fixed_poses = fixed_count;
   report.points = static_cast<int>(point_ids.size());
   report.initial_rms_px = std::sqrt(initial_sq / report.observations);
   report.final_rms_px = final_n ? std::sqrt(final_sq / final_n) : 0;

@@ -19,10 +19,15 @@ set(COVIS_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH
 
 option(COVIS_BUILD_TESTS "Build the test suite" ON)
 option(COVIS_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
+# The Verilator twin of the PL (sim/): --accel sim, `covis cosim`, the demo's hardware check. A board build (ARM)
+# switches it off and needs no Verilator; the library, drivers, pipelines and CLI build the same.
+option(COVIS_WITH_TWIN "Build the Verilator twin of the programmable logic" ON)
 
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs features2d calib3d videoio)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(verilator REQUIRED HINTS $ENV{VERILATOR_ROOT} /usr/share/verilator)
+if(COVIS_WITH_TWIN)
+  find_package(verilator REQUIRED HINTS $ENV{VERILATOR_ROOT} /usr/share/verilator)
+endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 find_package(Threads REQUIRED)
 

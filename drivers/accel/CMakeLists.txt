@@ -1,7 +1,7 @@
 # Backend selection (--accel auto|board|sim|off) shared by the accelerated APIs.
-add_library(covis_accel STATIC accel.cc accel_fallback.cc ip_identity.cc)
-target_link_libraries(covis_accel PUBLIC covis_device)
-covis_target_defaults(covis_accel)
+add_library(covis_accel_legacy STATIC accel.cc accel_fallback.cc)
+target_link_libraries(covis_accel_legacy PUBLIC covis_device covis_sim_device)
+covis_target_defaults(covis_accel_legacy)
 
 # covis info (needs the FAST and matcher drivers to read the IPs' identity)
 target_sources(covis PRIVATE info_command.cc)

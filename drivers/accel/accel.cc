@@ -2,7 +2,7 @@
 
 #include <mutex>
 
-#include "sw/core/error.h"
+#include "drivers/device/errors.h"
 
 namespace covis::drivers {
 namespace {

@@ -12,10 +12,13 @@
 #include <string>
 
 #include "drivers/device/device.h"
-#include "drivers/device/sim_platform.h"
 #include "drivers/device/uio_platform.h"
+#include "sim/device/sim_platform.h"
 
 namespace covis::drivers {
+
+using sim::SimOptions;
+using sim::SimPlatform;
 
 enum class AccelBackend { kAuto, kBoard, kSim, kOff };
 

@@ -12,8 +12,8 @@
 #endif
 #include "sw/cli/accel_option.h"
 #include "sw/cli/command.h"
-#include "sw/core/error.h"
-#include "sw/core/hex.h"
+#include "drivers/device/errors.h"
+#include "drivers/device/hex.h"
 
 namespace covis::drivers {
 namespace {

@@ -1,9 +1,11 @@
-# The device layer: interface (device.h), the twin backend, the board backend (UIO + u-dma-buf), the factory.
+# The device layer: the interface (device.h), the board backend (UIO + u-dma-buf), the PG021 DMA, the region
+# allocator, the IP identity check. It knows no vision and no twin (sim/device implements device.h for the twin).
 add_library(covis_device STATIC
   axi_dma.cc
+  ip_identity.cc
   region_allocator.cc
-  sim_platform.cc
   uio_platform.cc
 )
-target_link_libraries(covis_device PUBLIC covis_core covis_sim_pl)
+target_include_directories(covis_device PUBLIC ${PROJECT_SOURCE_DIR} ${COVIS_GENERATED_DIR})
+target_link_libraries(covis_device PUBLIC Threads::Threads)
 covis_target_defaults(covis_device)

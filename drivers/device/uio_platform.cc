@@ -13,7 +13,7 @@
 #include <utility>
 
 #include "drivers/device/region_allocator.h"
-#include "sw/core/error.h"
+#include "drivers/device/errors.h"
 
 namespace covis::drivers {
 

@@ -1,6 +1,6 @@
 #include "drivers/fast/accelerated_fast.h"
 
-#include "sw/core/error.h"
+#include "drivers/device/errors.h"
 
 namespace covis::drivers {
 

@@ -4,11 +4,11 @@
 #include <cstdio>
 #include <cstring>
 
-#include "drivers/accel/ip_identity.h"
+#include "drivers/device/ip_identity.h"
 #include "hls/fast/fast_types.h"
 #include "regs/fast_regs.h"
-#include "sw/core/error.h"
-#include "sw/core/hex.h"
+#include "drivers/device/errors.h"
+#include "drivers/device/hex.h"
 
 namespace covis::drivers {
 

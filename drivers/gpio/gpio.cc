@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <thread>
 
-#include "sw/core/error.h"
+#include "drivers/device/errors.h"
 
 namespace covis::drivers::gpio {
 

@@ -5,7 +5,7 @@
 #include <cstring>
 
 #include "drivers/gpio/gpio.h"
-#include "sw/core/error.h"
+#include "drivers/device/errors.h"
 
 namespace covis::drivers::gpio {
 

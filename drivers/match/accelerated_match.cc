@@ -3,7 +3,7 @@
 #include <atomic>
 #include <cstring>
 
-#include "sw/core/error.h"
+#include "drivers/device/errors.h"
 #include "sw/match/bf_engine.h"
 
 namespace covis::drivers {

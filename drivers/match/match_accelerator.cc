@@ -3,7 +3,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "sw/core/error.h"
+#include "drivers/device/errors.h"
 
 namespace covis::drivers {
 

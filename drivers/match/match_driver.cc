@@ -7,7 +7,7 @@
 
 #include "hls/match/match_csim.h"
 #include "regs/match_regs.h"
-#include "sw/core/error.h"
+#include "drivers/device/errors.h"
 
 namespace covis::drivers {
 

@@ -6,7 +6,7 @@
 // accelerator (match_accelerator.h), so the twin is built and the log line printed once per process.
 #include "drivers/accel/accel.h"
 #include "drivers/match/accelerated_match.h"
-#include "sw/core/error.h"
+#include "drivers/device/errors.h"
 #include "sw/match/engine_registry.h"
 
 namespace covis::drivers {

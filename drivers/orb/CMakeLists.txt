@@ -5,7 +5,7 @@ if(NOT TARGET covis_orb_level_regs OR NOT TARGET covis_orb_patch_regs)
   return()
 endif()
 add_library(covis_orb_driver STATIC orb_ip.cc orb_driver.cc accelerated_orb.cc orb_accel_backend.cc)
-target_link_libraries(covis_orb_driver PUBLIC covis_accel covis_device covis_orb covis_orb_level_regs
+target_link_libraries(covis_orb_driver PUBLIC covis_accel_legacy covis_device covis_orb covis_orb_level_regs
                       covis_orb_patch_regs)
 covis_target_defaults(covis_orb_driver)
 

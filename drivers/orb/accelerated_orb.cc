@@ -4,7 +4,7 @@
 #include <iostream>
 
 #include "sim/pl/pl_twin.h"
-#include "sw/core/error.h"
+#include "drivers/device/errors.h"
 
 namespace covis::drivers {
 

@@ -6,7 +6,7 @@
 
 #include "regs/orb_level_regs.h"
 #include "regs/orb_patch_regs.h"
-#include "sw/core/error.h"
+#include "drivers/device/errors.h"
 #include "sw/core/image_io.h"
 #include "sw/orb/orb_pyramid.h"
 #include "sw/orb/orb_records.h"

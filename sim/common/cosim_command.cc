@@ -3,7 +3,7 @@
 
 #include "sim/common/cosim_registry.h"
 #include "sw/cli/command.h"
-#include "sw/core/error.h"
+#include "drivers/device/errors.h"
 
 namespace covis::sim {
 

@@ -8,8 +8,8 @@
 #include <cstdint>
 #include <string>
 
-#include "sw/core/error.h"
-#include "sw/core/hex.h"
+#include "drivers/device/errors.h"
+#include "drivers/device/hex.h"
 
 namespace covis::sim {
 

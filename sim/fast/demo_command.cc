@@ -11,7 +11,7 @@
 #include "sim/fast/fast_twin.h"
 #include "sw/cli/args.h"
 #include "sw/cli/command.h"
-#include "sw/core/error.h"
+#include "drivers/device/errors.h"
 
 namespace covis::sim {
 namespace {

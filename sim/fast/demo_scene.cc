@@ -5,7 +5,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "sw/core/error.h"
+#include "drivers/device/errors.h"
 #include "sw/core/image_io.h"
 
 namespace covis::sim {

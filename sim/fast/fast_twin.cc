@@ -16,8 +16,8 @@
 #include "hls/fast/fast_csim.h"
 #include "regs/fast_regs.h"
 #include "sim/common/hls_control_master.h"
-#include "sw/core/error.h"
-#include "sw/core/hex.h"
+#include "drivers/device/errors.h"
+#include "drivers/device/hex.h"
 
 namespace covis::sim {
 

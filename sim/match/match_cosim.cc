@@ -15,7 +15,7 @@
 #include "sim/match/match_twin.h"
 #include "sw/cli/args.h"
 #include "sw/core/data_dir.h"
-#include "sw/core/error.h"
+#include "drivers/device/errors.h"
 #include "sw/match/knn_golden.h"
 #include "sw/match/quantize.h"
 #include "sw/recognize/shot_features.h"

@@ -16,7 +16,7 @@
 #pragma GCC diagnostic pop
 #include "hls/match/match_csim.h"
 #include "regs/match_regs.h"
-#include "sw/core/error.h"
+#include "drivers/device/errors.h"
 
 namespace covis::sim {
 

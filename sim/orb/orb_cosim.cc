@@ -2,9 +2,9 @@
 
 #include <cstring>
 
-#include "drivers/device/sim_platform.h"
+#include "sim/device/sim_platform.h"
 #include "hls/orb/orb_csim.h"
-#include "sw/core/error.h"
+#include "drivers/device/errors.h"
 
 namespace covis::sim {
 

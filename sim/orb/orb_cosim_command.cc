@@ -12,7 +12,7 @@
 #include "sim/orb/orb_cosim.h"
 #include "sw/cli/args.h"
 #include "sw/core/data_dir.h"
-#include "sw/core/error.h"
+#include "drivers/device/errors.h"
 #include "sw/core/image_io.h"
 #include "sw/core/real_images.h"
 

@@ -2,15 +2,24 @@
 set(_pl_rtl ${PROJECT_SOURCE_DIR}/hw/top/rtl)
 set(_pl_vargs -Wall -O3 --x-assign fast --x-initial fast -I${_pl_rtl} -I${COVIS_PRIM_RTL_DIR})
 
+# The twin's settings as plain data (no Verilator): the accelerator options carry them in every build.
+add_library(covis_twin_options STATIC twin_options.cc)
+target_include_directories(covis_twin_options PUBLIC ${PROJECT_SOURCE_DIR})
+covis_target_defaults(covis_twin_options)
+if(NOT COVIS_WITH_TWIN)
+  return()
+endif()
+
 # Our C++ (full warnings).
 add_library(covis_sim_pl STATIC ddr_model.cc pl_twin.cc)
-target_link_libraries(covis_sim_pl PUBLIC covis_core covis_sim_pl_models)
+target_link_libraries(covis_sim_pl PUBLIC covis_twin_options covis_device covis_sim_pl_models)
 covis_target_defaults(covis_sim_pl)
 
 # The Verilated models and the per-top harness instantiations. Verilator 5.006's generated code and runtime
 # headers trip -Wunused-parameter; that one warning is waived here, for this target only.
 add_library(covis_sim_pl_models STATIC pl_loopback_twin.cc)
-target_link_libraries(covis_sim_pl_models PUBLIC covis_core)
+target_link_libraries(covis_sim_pl_models PUBLIC covis_twin_options)
+target_include_directories(covis_sim_pl_models PUBLIC ${PROJECT_SOURCE_DIR})
 covis_target_defaults(covis_sim_pl_models)
 target_compile_options(covis_sim_pl_models PRIVATE -Wno-unused-parameter)
 verilate(covis_sim_pl_models OPT_SLOW ${COVIS_VERILATOR_OPT_SLOW}

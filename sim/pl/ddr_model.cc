@@ -3,48 +3,14 @@
 #include <algorithm>
 #include <cstring>
 
-#include "sw/core/error.h"
-#include "sw/core/hex.h"
+#include "drivers/device/errors.h"
+#include "drivers/device/hex.h"
 
 namespace covis::sim {
 
 namespace {
 constexpr uint8_t kOkay = 0, kSlvErr = 2, kDecErr = 3;
 }  // namespace
-
-void DdrOptions::Check() const {
-  if (size_bytes == 0 || size_bytes % 8 != 0 || size_bytes > (1ull << 31)) {
-    throw InputError("DDR model size " + std::to_string(size_bytes) + " must be a non-zero multiple of 8, at most 2 GiB");
-  }
-  if (base_address % 8 != 0 || base_address + size_bytes > (1ull << 32)) {
-    throw InputError("DDR model base address " + Hex(base_address, 1) + " must be 8-aligned and the memory below 4 GiB");
-  }
-  if (read_latency_cycles < 1 || read_latency_cycles > 100000) {
-    throw InputError("DDR read latency " + std::to_string(read_latency_cycles) + " must be in 1..100000 cycles");
-  }
-  if (write_latency_cycles < 1 || write_latency_cycles > 100000) {
-    throw InputError("DDR write latency " + std::to_string(write_latency_cycles) + " must be in 1..100000 cycles");
-  }
-  if (!(bytes_per_cycle >= 0.01 && bytes_per_cycle <= 64.0)) {
-    throw InputError("DDR bandwidth " + std::to_string(bytes_per_cycle) + " bytes/cycle must be in 0.01..64");
-  }
-  if (max_outstanding < 1 || max_outstanding > 64) {
-    throw InputError("DDR max outstanding bursts " + std::to_string(max_outstanding) + " must be in 1..64");
-  }
-  const double stalls[5] = {stall_ar, stall_r, stall_aw, stall_w, stall_b};
-  const char* names[5] = {"stall_ar", "stall_r", "stall_aw", "stall_w", "stall_b"};
-  for (int i = 0; i < 5; ++i) {
-    if (!(stalls[i] >= 0.0 && stalls[i] <= 0.95)) {
-      throw InputError(std::string("DDR ") + names[i] + " probability " + std::to_string(stalls[i]) +
-                       " must be in 0..0.95");
-    }
-  }
-}
-
-void DdrOptions::SetAllStalls(double p, uint64_t seed) {
-  stall_ar = stall_r = stall_aw = stall_w = stall_b = p;
-  stall_seed = seed;
-}
 
 DdrModel::DdrModel(const DdrOptions& options) : options_(options) {
   options_.Check();

@@ -9,28 +9,11 @@
 #include <string>
 #include <vector>
 
+#include "sim/pl/twin_options.h"
+
 namespace covis::sim {
 
-struct DdrOptions {
-  uint64_t base_address = 0x1000'0000;  // bus address of byte 0 (Zynq DDR starts at 0x0010_0000)
-  uint64_t size_bytes = 64ull << 20;
-  int read_latency_cycles = 24;         // AR accepted -> first R beat
-  int write_latency_cycles = 12;        // WLAST accepted -> B
-  double bytes_per_cycle = 8.0;         // shared by reads and writes; one 64-bit beat costs 8
-  int max_outstanding = 8;              // bursts per direction the port accepts before stalling AR / AW
 
-  // Seeded random back-pressure (all 0 = off): in each cycle the port withholds ARREADY, a new RVALID, AWREADY,
-  // WREADY or a new BVALID with these probabilities (0..0.95). A VALID already shown stays until it is taken, as
-  // AXI requires. The same seed gives the same stall pattern for the same traffic.
-  double stall_ar = 0.0, stall_r = 0.0, stall_aw = 0.0, stall_w = 0.0, stall_b = 0.0;
-  uint64_t stall_seed = 1;
-
-  // Sets all five stall probabilities to p (the usual "random back-pressure on" of a test).
-  void SetAllStalls(double p, uint64_t seed);
-
-  // Throws InputError naming the field.
-  void Check() const;
-};
 
 // Fault injection for tests: the memory controller stops answering, or answers an address range with SLVERR.
 struct DdrFaults {

@@ -1,11 +1,14 @@
 #include "sim/pl/pl_twin.h"
 
 #include "sim/pl/pl_tops.h"
-#include "sw/core/error.h"
+#include "drivers/device/errors.h"
 
 namespace covis::sim {
 
-void PlTwinOptions::Check() const {
+namespace {
+
+// `top` is checked here rather than in PlTwinOptions::Check(): only this file knows the compiled tops.
+void CheckTwinTopAvailable(const std::string& top) {
   bool known = false;
   for (const auto& name : AvailableTwinTops()) known = known || name == top;
   if (!known) {
@@ -13,14 +16,9 @@ void PlTwinOptions::Check() const {
     for (const auto& name : AvailableTwinTops()) list += (list.empty() ? "" : ", ") + name;
     throw InputError("unknown twin top '" + top + "' (this build has: " + list + ")");
   }
-  if (!(clock_hz >= 1e6 && clock_hz <= 1e9)) {
-    throw InputError("twin clock " + std::to_string(clock_hz) + " Hz must be in 1 MHz..1 GHz");
-  }
-  if (dma_length_bits < 8 || dma_length_bits > 26) {
-    throw InputError("DMA length register width " + std::to_string(dma_length_bits) + " must be 8..26 bits (PG021)");
-  }
-  ddr.Check();
 }
+
+}  // namespace
 
 const char* AxiRespName(AxiResp resp) {
   switch (resp) {
@@ -50,6 +48,7 @@ std::vector<std::string> AvailableTwinTops() {
 
 std::unique_ptr<PlTwin> CreatePlTwin(const PlTwinOptions& options) {
   options.Check();
+  CheckTwinTopAvailable(options.top);
 #ifdef COVIS_TWIN_HAS_FAST
   if (options.top == "fast") return CreateFastTwin(options);
 #endif

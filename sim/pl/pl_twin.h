@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "sim/pl/ddr_model.h"
+#include "sim/pl/twin_options.h"
 
 namespace covis::sim {
 
@@ -20,15 +21,7 @@ struct TwinSlot {
   int irq = -1;          // IRQ_F2P bit, -1 = none
 };
 
-struct PlTwinOptions {
-  std::string top = "fast";      // which PL top: "fast" (FAST + DMA + framer), "match" (matcher + DMA), "orb"
-                                 // (orb_level + orb_patch on one HP port), "loopback"
-  double clock_hz = 150e6;       // FCLK_CLK0; only converts cycles to fabric time
-  int dma_length_bits = 23;      // width of the DMA length registers (PG021 c_sg_length_width, 8..26)
-  DdrOptions ddr;
 
-  void Check() const;  // InputError naming the field
-};
 
 enum class AxiResp : uint8_t { kOkay = 0, kExOkay = 1, kSlvErr = 2, kDecErr = 3, kTimeout = 4 };
 const char* AxiRespName(AxiResp resp);

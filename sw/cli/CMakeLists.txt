@@ -12,5 +12,5 @@ covis_target_defaults(covis)
 
 # The --accel option shared by every subcommand (accel_option.h); links the driver layer.
 add_library(covis_cli_accel STATIC accel_option.cc)
-target_link_libraries(covis_cli_accel PUBLIC covis_cli_args covis_accel covis_gpio)
+target_link_libraries(covis_cli_accel PUBLIC covis_cli_args covis_accel covis_accel_legacy covis_gpio)
 covis_target_defaults(covis_cli_accel)

@@ -39,9 +39,9 @@ std::set<std::string> WithSearchOption(std::set<std::string> options) {
   return options;
 }
 
-drivers::AccelOptions AccelOptionsFrom(const Args& args) {
-  drivers::AccelOptions o;
-  o.backend = drivers::ParseAccelBackend(AccelValue(args));
+accel::AccelOptions AccelFrom(const Args& args) {
+  accel::AccelOptions o;
+  o.backend = accel::ParseBackend(AccelValue(args));
   const int timeout_ms = args.GetInt("--accel-timeout-ms", 200);
   if (timeout_ms < 1 || timeout_ms > 600000) {
     throw InputError("option --accel-timeout-ms must be in 1..600000, got " + std::to_string(timeout_ms));
@@ -81,6 +81,19 @@ drivers::AccelOptions AccelOptionsFrom(const Args& args) {
     };
   }
   o.Check();
+  return o;
+}
+
+drivers::AccelOptions AccelOptionsFrom(const Args& args) {
+  const accel::AccelOptions a = AccelFrom(args);
+  drivers::AccelOptions o;
+  o.backend = drivers::ParseAccelBackend(accel::BackendName(a.backend));
+  o.board = a.board;
+  o.sim = a.sim;
+  o.reset_line = a.reset_line;
+  o.timeout = a.timeout;
+  o.log = a.log;
+  o.Check();
   drivers::SetDefaultAccelOptions(o);
   return o;
 }
@@ -95,6 +108,11 @@ std::string SoftwareSearchFrom(const Args& args) {
     return backend;
   }
   return search;
+}
+
+std::string KernelBackendName(const accel::AccelOptions& options, const std::string& software_name) {
+  if (options.backend == accel::Backend::kOff) return software_name;
+  return accel::BackendName(options.backend);
 }
 
 std::string KernelBackendName(const drivers::AccelOptions& accel, const std::string& software_name) {

@@ -24,6 +24,7 @@
 #include <string>
 
 #include "drivers/accel/accel.h"
+#include "sw/accel/accel_options.h"
 #include "sw/cli/args.h"
 
 namespace covis::cli {
@@ -34,7 +35,10 @@ std::set<std::string> WithAccelOptions(std::set<std::string> options);
 // `options` plus --search (only for subcommands with two software searches).
 std::set<std::string> WithSearchOption(std::set<std::string> options);
 
-// The parsed options, also installed as drivers::SetDefaultAccelOptions(). InputError naming the option on a bad
+// The parsed options. InputError naming the option on a bad value, and when --accel and --backend disagree.
+accel::AccelOptions AccelFrom(const Args& args);
+
+// The same as the driver layer's older options, also installed as drivers::SetDefaultAccelOptions(). InputError naming the option on a bad
 // value, and when --accel and --backend disagree.
 drivers::AccelOptions AccelOptionsFrom(const Args& args);
 
@@ -42,6 +46,7 @@ drivers::AccelOptions AccelOptionsFrom(const Args& args);
 std::string SoftwareSearchFrom(const Args& args);
 
 // "auto", "board", "sim", or `software_name` for off.
+std::string KernelBackendName(const accel::AccelOptions& options, const std::string& software_name);
 std::string KernelBackendName(const drivers::AccelOptions& accel, const std::string& software_name);
 
 // The lines for a subcommand's --help.

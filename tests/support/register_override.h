@@ -8,7 +8,7 @@
 #include <string>
 #include <utility>
 
-#include "drivers/device/sim_platform.h"
+#include "sim/device/sim_platform.h"
 
 namespace covis::test {
 

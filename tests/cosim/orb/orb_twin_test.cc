@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <random>
 
-#include "drivers/device/sim_platform.h"
+#include "sim/device/sim_platform.h"
 #include "drivers/orb/accelerated_orb.h"
 #include "drivers/orb/orb_driver.h"
 #include "regs/orb_level_regs.h"

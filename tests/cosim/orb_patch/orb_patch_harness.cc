@@ -13,7 +13,7 @@
 #include "regs/orb_patch_regs.h"
 #include "sim/common/hls_control_master.h"
 #include "sw/core/error.h"
-#include "sw/core/hex.h"
+#include "drivers/device/hex.h"
 
 namespace covis::test {
 

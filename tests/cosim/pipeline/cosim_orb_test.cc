@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
-#include "drivers/device/sim_platform.h"
+#include "sim/device/sim_platform.h"
 #include "sw/core/data_dir.h"
 #include "sw/core/error.h"
 #include "sw/orb/orb.h"

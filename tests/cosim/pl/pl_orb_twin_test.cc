@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "drivers/device/sim_platform.h"
+#include "sim/device/sim_platform.h"
 #include "regs/orb_level_regs.h"
 #include "sw/core/data_dir.h"
 #include "sw/core/error.h"

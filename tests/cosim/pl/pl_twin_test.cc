@@ -6,7 +6,7 @@
 #include <random>
 
 #include "drivers/device/axi_dma.h"
-#include "drivers/device/sim_platform.h"
+#include "sim/device/sim_platform.h"
 #include "sw/core/error.h"
 
 namespace covis::drivers {

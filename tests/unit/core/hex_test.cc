@@ -1,4 +1,4 @@
-#include "sw/core/hex.h"
+#include "drivers/device/hex.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "drivers/accel/ip_identity.h"
+#include "drivers/device/ip_identity.h"
 
 #include <gtest/gtest.h>
 

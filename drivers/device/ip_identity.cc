@@ -1,7 +1,7 @@
-#include "drivers/accel/ip_identity.h"
+#include "drivers/device/ip_identity.h"
 
-#include "sw/core/error.h"
-#include "sw/core/hex.h"
+#include "drivers/device/errors.h"
+#include "drivers/device/hex.h"
 
 namespace covis::drivers {
 

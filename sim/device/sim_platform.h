@@ -8,31 +8,25 @@
 
 #include "drivers/device/device.h"
 #include "sim/pl/pl_twin.h"
+#include "sim/pl/twin_options.h"
 
-namespace covis::drivers {
+namespace covis::sim {
 
-struct SimOptions {
-  sim::PlTwinOptions twin;
-  uint64_t axi_timeout_cycles = 1000;  // a register access without a response within this is a DeviceError
-
-  void Check() const { twin.Check(); }
-};
-
-class SimPlatform : public Platform {
+class SimPlatform : public drivers::Platform {
  public:
   explicit SimPlatform(const SimOptions& options);
   ~SimPlatform() override;
 
   std::string name() const override { return "sim"; }
-  std::vector<DeviceInfo> List() const override;
-  std::unique_ptr<Device> Open(const std::string& device_name) override;
-  std::unique_ptr<DmaBuffer> Allocate(size_t bytes, size_t alignment) override;
-  DmaRegion dma_region() const override;
+  std::vector<drivers::DeviceInfo> List() const override;
+  std::unique_ptr<drivers::Device> Open(const std::string& device_name) override;
+  std::unique_ptr<drivers::DmaBuffer> Allocate(size_t bytes, size_t alignment) override;
+  drivers::DmaRegion dma_region() const override;
   bool ResetFabric() override;
-  std::optional<FabricCounters> Counters() const override;
+  std::optional<drivers::FabricCounters> Counters() const override;
 
   // Tests reach through to inject faults.
-  sim::PlTwin& twin();
+  PlTwin& twin();
 
   struct State;
 
@@ -40,4 +34,4 @@ class SimPlatform : public Platform {
   std::shared_ptr<State> state_;
 };
 
-}  // namespace covis::drivers
+}  // namespace covis::sim

@@ -1,33 +1,34 @@
-#include "drivers/device/sim_platform.h"
+#include "sim/device/sim_platform.h"
 
 #include <cstdio>
 #include <cstring>
 #include <vector>
 
 #include "drivers/device/region_allocator.h"
-#include "sw/core/error.h"
+#include "drivers/device/errors.h"
+#include "drivers/device/hex.h"
 
-namespace covis::drivers {
+namespace covis::sim {
 
-namespace {
-std::string Hex(uint64_t v) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "0x%08llx", static_cast<unsigned long long>(v));
-  return text;
-}
-}  // namespace
+using drivers::DeviceInfo;
+using drivers::Device;
+using drivers::DmaBuffer;
+using drivers::DmaRegion;
+using drivers::FabricCounters;
+using drivers::RegionAllocator;
+
 
 // Shared by the platform, its devices and its buffers, so that a buffer or device outliving the platform object
 // stays valid.
 struct SimPlatform::State {
   SimOptions options;
-  std::unique_ptr<sim::PlTwin> twin;
+  std::unique_ptr<PlTwin> twin;
   RegionAllocator allocator;
   std::vector<bool> irq_enabled;
 
   explicit State(const SimOptions& o)
       : options(o),
-        twin(sim::CreatePlTwin(o.twin)),
+        twin(CreatePlTwin(o.twin)),
         allocator(o.twin.ddr.base_address, o.twin.ddr.size_bytes, "of the twin's DDR model"),
         irq_enabled(32, true) {}
 };
@@ -61,17 +62,17 @@ class SimDevice final : public Device {
   uint32_t Read32(uint32_t offset) override {
     const uint64_t address = CheckOffset(offset);
     uint32_t value = 0;
-    const sim::AxiResp resp =
+    const AxiResp resp =
         state_->twin->Read32(static_cast<uint32_t>(address), &value, state_->options.axi_timeout_cycles);
-    if (resp != sim::AxiResp::kOkay) Fail("reading", address, resp);
+    if (resp != AxiResp::kOkay) Fail("reading", address, resp);
     return value;
   }
 
   void Write32(uint32_t offset, uint32_t value) override {
     const uint64_t address = CheckOffset(offset);
-    const sim::AxiResp resp =
+    const AxiResp resp =
         state_->twin->Write32(static_cast<uint32_t>(address), value, state_->options.axi_timeout_cycles);
-    if (resp != sim::AxiResp::kOkay) Fail("writing " + Hex(value) + " to", address, resp);
+    if (resp != AxiResp::kOkay) Fail("writing " + Hex(value) + " to", address, resp);
   }
 
   void EnableInterrupt() override {
@@ -103,8 +104,8 @@ class SimDevice final : public Device {
     return info_.base_address + offset;
   }
 
-  [[noreturn]] void Fail(const std::string& what, uint64_t address, sim::AxiResp resp) const {
-    throw DeviceError("twin: AXI " + std::string(sim::AxiRespName(resp)) + " " + what + " " + Hex(address) + " (" +
+  [[noreturn]] void Fail(const std::string& what, uint64_t address, AxiResp resp) const {
+    throw DeviceError("twin: AXI " + std::string(AxiRespName(resp)) + " " + what + " " + Hex(address) + " (" +
                       info_.name + " + " + Hex(address - info_.base_address) + ")");
   }
 
@@ -122,7 +123,7 @@ SimPlatform::SimPlatform(const SimOptions& options) {
 
 SimPlatform::~SimPlatform() = default;
 
-sim::PlTwin& SimPlatform::twin() { return *state_->twin; }
+PlTwin& SimPlatform::twin() { return *state_->twin; }
 
 std::vector<DeviceInfo> SimPlatform::List() const {
   std::vector<DeviceInfo> list;
@@ -165,4 +166,4 @@ std::optional<FabricCounters> SimPlatform::Counters() const {
   return FabricCounters{state_->twin->cycles(), state_->options.twin.clock_hz, state_->twin->wall_seconds()};
 }
 
-}  // namespace covis::drivers
+}  // namespace covis::sim

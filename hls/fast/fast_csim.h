@@ -53,7 +53,7 @@ FastAccelResult RunFastAccelCsim(const cv::Mat& gray, uint32_t threshold);
 
 }  // namespace covis
 
-// The brief-level names, usable without the namespace (as the kernel's own types are).
+// The host-side names, usable without the namespace (as the kernel's own types are).
 using covis::FastAccelResult;
 using covis::FastCornerDecoder;
 using covis::PackFrame;

@@ -1,7 +1,7 @@
 #pragma once
 // The --accel option every subcommand that runs a kernel shares: which backend runs the accelerated kernels.
 //   --accel auto|board|sim|off   auto (default): the board if its accelerator is present, else software
-//   --backend B                  alias kept from the issue texts: auto|board|sim as --accel; off, sw, bf and flann
+//   --backend B                  alias of --accel: auto|board|sim as --accel; off, sw, bf and flann
 //                                mean --accel off (bf / flann also pick the software search, as --search does)
 //   --search bf|flann            software search of subcommands that have two (match, recognize; WithSearchOption):
 //                                bf = exact SIMD brute force (default), flann = approximate FLANN. It is what runs

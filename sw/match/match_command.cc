@@ -142,7 +142,7 @@ int RunMatchCommand(const std::vector<std::string>& argv) {
 
   match::MatcherOptions options;
   // --accel picks the accelerator (auto|board|sim) or none (off -> the --search software engine, bf or flann);
-  // --backend auto|board|sim|bf|flann is the alias the issue texts use.
+  // --backend auto|board|sim|bf|flann is its alias.
   const drivers::AccelOptions accel = cli::AccelOptionsFrom(args);
   options.backend = match::ParseBackend(cli::KernelBackendName(accel, cli::SoftwareSearchFrom(args)));
   options.quantize.scale = args.GetDouble("--scale", options.quantize.scale);

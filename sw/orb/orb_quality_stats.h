@@ -5,7 +5,7 @@
 
 namespace covis {
 
-// Paired statistics for the quality protocols of issue 3: two extractors ("a" and the reference "b") measured on the
+// Paired statistics for the ORB quality protocols: two extractors ("a" and the reference "b") measured on the
 // same list of items (frame pairs), one error per item, lower is better. Errors may be +inf (a failed estimate);
 // NaN is rejected.
 

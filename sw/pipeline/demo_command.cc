@@ -35,7 +35,7 @@ constexpr const char* kUsage =
     "                       fast = the FAST IP on every pyramid level (the rest of ORB in software), auto\n"
     "                       (default) = orb when it runs here, else fast; demo.md says which ran\n"
     "  --quiet              no progress lines\n"
-    "The FAST-only check of session 1 (golden == HLS == RTL on one generated image) is `covis demo-fast`.\n";
+    "A FAST-only check (golden == HLS == RTL on one generated image) is `covis demo-fast`.\n";
 
 void ParseSize(const std::string& text, int* w, int* h) {
   const size_t x = text.find('x');

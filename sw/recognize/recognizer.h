@@ -55,7 +55,7 @@ struct RecognizedInstance {
 };
 
 // Host CPU time of each stage [ms]: CPU time of this process, all threads summed (so a stage on N busy threads
-// counts N times its elapsed time); the columns of seed 000's table. wall_total is the elapsed time of the call.
+// counts N times its elapsed time); the CubeSat reference's columns. wall_total is the elapsed time of the call.
 struct StageTimes {
   double resolution = 0;  // model resolution (resolution-relative mode only)
   double model_normals = 0, scene_normals = 0;  // include building the cloud's kd-tree (reused by later stages)

@@ -11,7 +11,7 @@
 
 namespace covis::sfm {
 
-// The per-stage table of seed 000.
+// The per-stage table of the CubeSat reference system.
 enum class Stage { kDetection, kMatching, kSelection, kEssential, kTriangulation, kPnp, kEgoMotion, kBundleAdjustment, kCount };
 inline constexpr int kStageCount = static_cast<int>(Stage::kCount);
 const char* StageName(Stage stage);

@@ -7,12 +7,12 @@ add_executable(orb_quality orb/orb_quality_main.cc)
 target_link_libraries(orb_quality PRIVATE covis_orb)
 covis_target_defaults(orb_quality)
 
-# The learned-vs-rotationally-symmetric pattern experiment of issue 3 (software only; docs/kernels/orb.md section 7).
+# The learned-vs-rotationally-symmetric pattern experiment (software only; docs/kernels/orb.md section 7).
 add_executable(orb_pattern_experiment orb/orb_pattern_experiment.cc)
 target_link_libraries(orb_pattern_experiment PRIVATE covis_orb)
 covis_target_defaults(orb_pattern_experiment)
 
-# The KITTI rotation goal of issue 3 on every frame pair with many seeds and paired statistics (bootstrap CI,
+# ORB's KITTI rotation error against cv::ORB on every frame pair with many seeds and paired statistics (bootstrap CI,
 # Wilcoxon): cv::ORB, covis, cv::ORB at 64 angle bins, the seed noise floor, optional finer-angle experiment arms.
 # Not a test: minutes of CPU.
 add_executable(orb_kitti_protocol orb/orb_kitti_protocol.cc)

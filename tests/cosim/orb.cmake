@@ -14,7 +14,7 @@ if(TARGET covis_sim_orb AND EXISTS ${PROJECT_SOURCE_DIR}/sim/pl/pl_orb_twin.cc)
   set_tests_properties(covis_cosim_orb_backpressure_cli PROPERTIES LABELS cosim TIMEOUT 600
                        PASS_REGULAR_EXPRESSION "1 image\\(s\\), 0 mismatch\\(es\\)"
                        SKIP_REGULAR_EXPRESSION "none of the ORB test images is there;not a directory")
-  # The issue's full set: graf1-6, box, box_in_scene, 20 KITTI frames, the RGB-D pair, 1000 features, with and
+  # The full ORB image set: graf1-6, box, box_in_scene, 20 KITTI frames, the RGB-D pair, 1000 features, with and
   # without stalls.
   add_test(NAME covis_cosim_orb_full COMMAND covis cosim orb --data ${COVIS_DATA_DIR} --phases)
   set_tests_properties(covis_cosim_orb_full PROPERTIES LABELS slow TIMEOUT 3600

@@ -1,6 +1,6 @@
 # SfM with the front-end kernels in the PL twin (--accel sim) against the software path: covis::Matcher's "sim"
 # engine from drivers/match and covis::Orb's accelerated backend from drivers/orb (covis_orb_accel). Both twins are
-# needed: without one of them the accelerated path is not the one issue 6 measures.
+# needed: without one of them the accelerated path would not run the whole front end on the fabric.
 if(TARGET covis_match_driver AND TARGET covis_orb_accel AND
    EXISTS ${PROJECT_SOURCE_DIR}/drivers/match/match_engine_registration.cc)
   add_library(covis_sfm_accel_compare STATIC sfm/sfm_accel_compare.cc)

@@ -14,7 +14,7 @@ namespace covis::test {
 // A real image of ../shared/data (or $COVIS_DATA_DIR) by a short name (sw/core/real_images.h).
 using NamedImage = ::covis::NamedImage;
 
-// Every grey-convertible 8-bit image of the real data set the issues list for the kernels: graf1–6, box,
+// Every grey-convertible 8-bit image of the real data set the kernels are checked on: graf1–6, box,
 // box_in_scene, the 160 KITTI frames and the RGB-D pair's colour frames. Empty when the data is missing.
 std::vector<NamedImage> AllRealImages();
 

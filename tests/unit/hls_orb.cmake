@@ -5,7 +5,7 @@ target_include_directories(orb_patch_accel_test PRIVATE ${COVIS_GENERATED_DIR}/h
 # The test calls the kernel's angle quantiser (hls/orb/orb_angle.h) directly; its HLS pragmas are for Vitis.
 target_compile_options(orb_patch_accel_test PRIVATE -Wno-unknown-pragmas)
 covis_add_gtest(orb_csim_test SOURCES hls_orb/orb_csim_test.cc LIBS covis_hls_orb LABELS unit)
-# The issue's full image list (graf1-6, box, box_in_scene, 20 KITTI frames, the RGB-D pair) at 500 and 1000 features.
+# The full ORB image list (graf1-6, box, box_in_scene, 20 KITTI frames, the RGB-D pair) at 500 and 1000 features.
 add_test(NAME hls_orb_frame_full COMMAND orb_csim_test --gtest_filter=OrbCsimTest.WholeFrameEqualsGoldenOnRealImages)
 set_tests_properties(hls_orb_frame_full PROPERTIES LABELS slow TIMEOUT 3600
   ENVIRONMENT "COVIS_HLS_ORB_FULL=1;COVIS_SOURCE_DIR=${PROJECT_SOURCE_DIR}" SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")

@@ -19,7 +19,7 @@ if(COVIS_MATCH_RTL_SOURCES)
     add_test(NAME match_rtl_yosys_parse
              COMMAND ${COVIS_YOSYS} -q -p "read_verilog -sv ${_covis_match_rtl_words}; hierarchy -check -top match_accel; proc; check -assert")
     set_tests_properties(match_rtl_yosys_parse PROPERTIES LABELS unit TIMEOUT 300)
-    # Issue 4's resource goals for the default IP (LANES 26, L2_LANES 12, TRAIN_WORDS 4096): <= 40 % of an
+    # The resource budget of the default IP (LANES 26, L2_LANES 12, TRAIN_WORDS 4096): <= 40 % of an
     # xc7z020's LUTs (21,280), <= 220 DSP48, <= 140 BRAM36, by the full Yosys estimate (~1 min CPU; slow).
     add_test(NAME match_synth_budget
              COMMAND ${PROJECT_SOURCE_DIR}/scripts/synth_match --out ${CMAKE_BINARY_DIR}/synth/match_budget

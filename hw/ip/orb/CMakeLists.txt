@@ -23,7 +23,7 @@ set(COVIS_ORB_LEVEL_RTL_SOURCES
 set(COVIS_ORB_LEVEL_LINT_WAIVERS ${CMAKE_CURRENT_SOURCE_DIR}/lint/orb_level_accel.vlt
     CACHE INTERNAL "orb_level Verilator waivers")
 
-# orb_patch_accel (engineer D): register block, RTL sources (top last), and the rotated-test ROM generator.
+# orb_patch_accel: register block, RTL sources (top last), and the rotated-test ROM generator.
 covis_regtool(orb_patch ${CMAKE_CURRENT_SOURCE_DIR}/data/orb_patch.regs.json)
 # rtl/orb_brief_rom.sv and rtl/orb_brief_extent.sv are generated from the golden table by util/orb_brief_rom_gen
 # (committed so that lint, synthesis and the twins need no build step; ctest orb_brief_rom_check fails when stale).

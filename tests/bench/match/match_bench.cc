@@ -242,7 +242,7 @@ void BM_FabricOrb(benchmark::State& state) {
   SetShape(state, p);
 }
 
-// Exactly 1000 x 1000 (ORB may find fewer features): the cycle goal.
+// Exactly 1000 x 1000 (ORB may find fewer features): the case of the matcher's cycle target.
 void BM_FabricHamming1000(benchmark::State& state) {
   cv::Mat q(1000, 32, CV_8UC1), t(1000, 32, CV_8UC1);
   cv::randu(q, 0, 256);

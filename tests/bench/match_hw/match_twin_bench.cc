@@ -36,7 +36,7 @@ void Run(benchmark::State& state, Metric metric, const cv::Mat& q, const cv::Mat
   Report(state, stats, static_cast<double>(q.rows) * t.rows);
 }
 
-// The goal case: 1000 x 1000 ORB (graf1 against graf2), Hamming 2-NN.
+// The matcher's reference case: 1000 x 1000 ORB (graf1 against graf2), Hamming 2-NN.
 void BM_TwinOrbGraf1Graf2K2(benchmark::State& state) {
   const auto& pairs = covis::test::RealOrbPairs();
   if (pairs.empty()) return state.SkipWithError("real data not found");

@@ -1,5 +1,5 @@
 #pragma once
-// Experiment only (issue 3, KITTI rotation goal): the golden model with a finer integer angle quantiser. Keypoints,
+// Experiment only (KITTI rotation error): the golden model with a finer integer angle quantiser. Keypoints,
 // moments and the blurred levels are the golden model's; only the angle rule and the rotated-test table change:
 // `bins` (a multiple of 8, >= 64) bins centred on k * 360 / bins degrees, found with the contract's own integer
 // scheme (fold into the first octant, compare |m01'| * 2^43 against |m10'| * tan(boundary) in Q43 for the bins / 8

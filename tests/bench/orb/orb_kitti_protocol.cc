@@ -1,4 +1,4 @@
-// orb_kitti_protocol: the KITTI relative-rotation goal of issue 3 measured so that a 10 % difference can be resolved.
+// orb_kitti_protocol: ORB's KITTI relative-rotation error against cv::ORB, measured so that 10 % can be resolved.
 //
 // Pairs: every (i, i+1) and (i, i+5) of kitti07-mini's 160 frames (159 + 155), and within them the issue's fixed
 // subset, i = 0, 8, ..., 152 for both gaps (20 + 20). Per arm (extractor) every frame is described once and every

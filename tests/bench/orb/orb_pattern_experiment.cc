@@ -1,4 +1,4 @@
-// orb_pattern_experiment: the open "learned vs rotationally symmetric pattern" comparison of issue 3, in software
+// orb_pattern_experiment: the "learned vs rotationally symmetric pattern" comparison behind the contract, in software
 // only. Same keypoints and angle bins (the golden model's), same blurred levels; only the 256 tests differ:
 //   learned: the contract (rBRIEF of the ORB paper, steered through the 64 x 256 rotated table);
 //   symmetric L: 256 / L base pairs (the first tests of the learned pattern), each rotated to L equally spaced

@@ -1,4 +1,4 @@
-// orb_quality: the quality tables of issue 3 for covis::Orb against cv::ORB on the real data (markdown on stdout).
+// orb_quality: the quality tables of covis::Orb against cv::ORB on the real data (markdown on stdout).
 //   oxford-graf 1->2, 1->3, 1->4 (nfeatures 1000 and 2000): correct ratio-0.8 matches under the true H, and the
 //   error of the RANSAC homography; kitti07-mini pairs (i, i+1) and (i, i+5), i = 0, 8, ..., 152: median relative
 //   rotation error of E-RANSAC + recoverPose; Hamming distances between covis and cv::ORB descriptors at the same

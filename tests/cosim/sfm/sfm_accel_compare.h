@@ -1,6 +1,6 @@
 #pragma once
 // Runs the SfM pipeline twice on the same frames -- front end in the PL twin (--accel sim) and in software
-// (--accel off) -- and checks what issue 6 asks of the accelerated path: the kernels are bit-exact, so every pose,
+// (--accel off) -- and checks what the accelerated path guarantees: the kernels are bit-exact, so every pose,
 // the map and the written outputs are identical, and the accelerated table gives detection and matching in fabric
 // time from the twin.
 

@@ -1,6 +1,6 @@
 // The whole frame through the accelerated schedule with both HLS kernels as C-simulation (ExtractOrbHls) against the
 // golden model: bit-identical keypoints (level, x, y, FAST score, Harris, moments, angle bin) and descriptors.
-// Default run: a subset at 500 and 1000 features; the full list of the issue (graf1-6, box, box_in_scene, 20 KITTI
+// Default run: a subset at 500 and 1000 features; the full ORB image list (graf1-6, box, box_in_scene, 20 KITTI
 // frames, the RGB-D pair) is the `slow` test hls_orb_frame_full_test.
 #include "hls/orb/orb_csim.h"
 

@@ -10,7 +10,7 @@
 namespace covis {
 namespace {
 
-// The quality criterion of issue 3 on a subset (graf 1->3 at 1000 features, two KITTI pairs); the full table is
+// ORB's quality criterion against cv::ORB on a subset (graf 1->3 at 1000 features, two KITTI pairs); the full table is
 // printed by orb_quality (tests/bench/orb.cmake).
 TEST(OrbQualityTest, GrafPairAtParityWithCvOrb) {
   const auto g1 = FindDataFile("oxford-graf/graf1.png");

@@ -1,4 +1,4 @@
-// The accuracy target on real data: kitti07-mini (160 frames, 90.6 m), Sim(3)-aligned ATE <= 0.20 m and
+// The VO accuracy target on real data: kitti07-mini (160 frames, 90.6 m), Sim(3)-aligned ATE <= 0.20 m and
 // no tracking loss, with the default options (nothing tuned per sequence).
 #include <cstdlib>
 

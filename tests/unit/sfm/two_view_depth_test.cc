@@ -1,5 +1,5 @@
-// Seed 002's depth experiment: on pairs with known geometry, the depth error of linear (DLT) triangulation next
-// to the optimal (Hartley–Zisserman) correction. Prints the table docs/sfm.md quotes.
+// Linear vs optimal depth: on pairs with known geometry, the depth error of linear (DLT) triangulation next
+// to the optimal (Hartley–Zisserman) correction. Prints the table docs/benchmarks.md quotes.
 #include <cstdio>
 #include <numeric>
 #include <random>

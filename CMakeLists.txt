@@ -35,6 +35,11 @@ find_package(Threads REQUIRED)
 set(COVIS_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
 file(MAKE_DIRECTORY ${COVIS_GENERATED_DIR})
 
+if(COVIS_BUILD_TESTS AND NOT COVIS_WITH_TWIN)
+  # The suites cosimulate on the twin throughout; a twin-less build is the board's (ARM) build.
+  message(STATUS "COVIS_WITH_TWIN=OFF: the test suite needs the twin and is not built")
+  set(COVIS_BUILD_TESTS OFF)
+endif()
 if(COVIS_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

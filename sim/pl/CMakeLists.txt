@@ -10,9 +10,14 @@ if(NOT COVIS_WITH_TWIN)
   return()
 endif()
 
+# The DDR model behind an HP port, also used alone by the harnesses of single IPs (tests/cosim).
+add_library(covis_ddr_model STATIC ddr_model.cc)
+target_link_libraries(covis_ddr_model PUBLIC covis_twin_options)
+covis_target_defaults(covis_ddr_model)
+
 # Our C++ (full warnings).
-add_library(covis_sim_pl STATIC ddr_model.cc pl_twin.cc)
-target_link_libraries(covis_sim_pl PUBLIC covis_twin_options covis_device covis_sim_pl_models)
+add_library(covis_sim_pl STATIC pl_twin.cc)
+target_link_libraries(covis_sim_pl PUBLIC covis_ddr_model covis_device covis_sim_pl_models)
 covis_target_defaults(covis_sim_pl)
 
 # The Verilated models and the per-top harness instantiations. Verilator 5.006's generated code and runtime

@@ -7,11 +7,10 @@ if(COVIS_ORB_LEVEL_RTL_SOURCES)
            PREFIX Vorb_level_accel OPT_SLOW ${COVIS_VERILATOR_OPT_SLOW}
            VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast -I${COVIS_PRIM_RTL_DIR}
                           ${COVIS_ORB_LEVEL_LINT_WAIVERS})
-  # The DDR model is compiled in directly: the standalone IP needs none of the verilated PL tops of covis_sim_pl.
-  add_library(covis_orb_level_harness STATIC orb_level/orb_level_harness.cc orb_level/orb_level_checks.cc
-              ${PROJECT_SOURCE_DIR}/sim/pl/ddr_model.cc)
+  # The DDR model alone: the standalone IP needs none of the verilated PL tops of covis_sim_pl.
+  add_library(covis_orb_level_harness STATIC orb_level/orb_level_harness.cc orb_level/orb_level_checks.cc)
   target_link_libraries(covis_orb_level_harness
-    PUBLIC covis_core covis_orb covis_fast GTest::gtest
+    PUBLIC covis_ddr_model covis_core covis_orb covis_fast GTest::gtest
     PRIVATE covis_orb_level_vmodel covis_orb_level_regs)
   covis_target_defaults(covis_orb_level_harness)
   # Verilator 5.006's runtime headers trip -Wunused-parameter in the one file that includes them.

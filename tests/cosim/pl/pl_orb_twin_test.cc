@@ -27,6 +27,8 @@ namespace covis::drivers {
 namespace {
 
 namespace lr = covis::regs::orb_level;
+using sim::SimOptions;
+using sim::SimPlatform;
 using std::chrono::microseconds;
 
 SimOptions OrbTop(double stalls = 0.0) {

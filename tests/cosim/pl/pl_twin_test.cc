@@ -13,6 +13,8 @@ namespace covis::drivers {
 namespace {
 
 using namespace std::chrono_literals;
+using sim::SimOptions;
+using sim::SimPlatform;
 
 SimOptions Loopback(int length_bits = 23) {
   SimOptions o;

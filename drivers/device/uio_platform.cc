@@ -92,6 +92,10 @@ Fd OpenOrThrow(const std::string& path, int flags, const std::string& why) {
   return Fd(fd);
 }
 
+// Physical addresses from 0x8000_0000 (M_AXI_GP1) do not fit the 32-bit off_t of an armhf build without
+// _FILE_OFFSET_BITS=64, so file offsets are off64_t and go through mmap64.
+static_assert(sizeof(off64_t) == 8, "mmap offsets need 64 bits");
+
 // A mapping that unmaps itself.
 struct Mapping {
   void* base = MAP_FAILED;
@@ -102,8 +106,8 @@ struct Mapping {
   ~Mapping() {
     if (base != MAP_FAILED) ::munmap(base, length);
   }
-  void Map(int fd, size_t bytes, off_t offset, const std::string& path) {
-    base = ::mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_SHARED, fd, offset);
+  void Map(int fd, size_t bytes, uint64_t offset, const std::string& path) {
+    base = ::mmap64(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_SHARED, fd, static_cast<off64_t>(offset));
     if (base == MAP_FAILED) throw DeviceError(Errno("cannot mmap " + std::to_string(bytes) + " bytes of", path));
     length = bytes;
   }
@@ -153,11 +157,13 @@ class UioDevice final : public Device {
     const size_t length = ((node_.map_offset + node_.info.window_size + page - 1) / page) * page;
     if (options.use_devmem) {
       const std::string mem = (fs::path(options.dev_root) / "mem").string();
-      mem_fd_ = OpenOrThrow(mem, O_RDWR | O_SYNC, "register access through /dev/mem needs root");
-      const uint64_t page_base = node_.info.base_address & ~static_cast<uint64_t>(page - 1);
-      const size_t span = ((node_.info.base_address - page_base + node_.info.window_size + page - 1) / page) * page;
-      map_.Map(mem_fd_.get(), span, static_cast<off_t>(page_base), mem);
-      regs_ = static_cast<uint8_t*>(map_.base) + (node_.info.base_address - page_base);
+      mem_fd_ = OpenOrThrow(mem, O_RDWR | O_SYNC | O_LARGEFILE, "register access through /dev/mem needs root");
+      // uio_pdrv_genirq reports the page the registers start in (map0/addr) and their place in it (map0/offset).
+      const uint64_t registers = node_.info.base_address + node_.map_offset;
+      const uint64_t page_base = registers & ~static_cast<uint64_t>(page - 1);
+      const size_t span = ((registers - page_base + node_.info.window_size + page - 1) / page) * page;
+      map_.Map(mem_fd_.get(), span, page_base, mem);
+      regs_ = static_cast<uint8_t*>(map_.base) + (registers - page_base);
     }
     irq_path_ = dev;
     dev_fd_ = OpenOrThrow(dev, O_RDWR, "UIO device of '" + node_.info.name + "'");

@@ -21,8 +21,9 @@ struct UioOptions {
   std::string sysfs_root = "/sys";
   std::string dev_root = "/dev";
   std::string udmabuf = "udmabuf0";
-  // Map registers through <dev_root>/mem at the address sysfs reports instead of mmapping /dev/uioN (for kernels
-  // where the UIO mapping is unavailable; needs root and a kernel without STRICT_DEVMEM on that range).
+  // Map registers through <dev_root>/mem at the physical address sysfs reports (map0/addr + map0/offset) instead
+  // of mmapping /dev/uioN (for kernels where the UIO mapping is unavailable; needs root and a kernel without
+  // STRICT_DEVMEM on that range).
   bool use_devmem = false;
   // Test hook: read interrupts from <fake_irq_dir>/uioN (a FIFO) and write re-enables to
   // <fake_irq_dir>/uioN.enable (a regular file), because a regular file stands in for /dev/uioN's mapping but

@@ -47,8 +47,9 @@ class FakeBoard {
     fs::remove_all(root_, ec);
   }
 
-  // uioN named `name` with a register window at `addr` of `size` bytes.
-  void AddUio(int n, const std::string& name, uint64_t addr, uint64_t size) {
+  // uioN named `name` with a register window of `size` bytes. As uio_pdrv_genirq reports it, `addr` is the page
+  // the registers start in and `offset` their place inside that page (map0/offset).
+  void AddUio(int n, const std::string& name, uint64_t addr, uint64_t size, uint64_t offset = 0) {
     const fs::path sys = root_ / "sys" / "class" / "uio" / ("uio" + std::to_string(n));
     WriteFile(sys / "name", name + "\n");
     char text[32];
@@ -56,7 +57,8 @@ class FakeBoard {
     WriteFile(sys / "maps" / "map0" / "addr", text);
     std::snprintf(text, sizeof(text), "0x%08llx\n", static_cast<unsigned long long>(size));
     WriteFile(sys / "maps" / "map0" / "size", text);
-    WriteFile(sys / "maps" / "map0" / "offset", "0x0\n");
+    std::snprintf(text, sizeof(text), "0x%llx\n", static_cast<unsigned long long>(offset));
+    WriteFile(sys / "maps" / "map0" / "offset", text);
     SizedFile(dev(n), std::max<uint64_t>(size, 4096));
     ::mkfifo(irq(n).c_str(), 0600);
     SizedFile(irq(n).string() + ".enable", 0);

@@ -208,7 +208,7 @@ TEST(UioPlatform, ThousandOpenCloseCyclesLeakNothing) {
 }
 
 TEST(UioPlatform, DevMemFallbackMapsThePhysicalAddress) {
-  // use_devmem: the registers come from <dev_root>/mem at the address sysfs reports (map0/addr), not from the UIO
+  // use_devmem: the registers come from <dev_root>/mem at the address sysfs reports (map0/addr + offset), not the UIO
   // node's mapping; the UIO node still carries the interrupt.
   FakeBoard board;
   board.AddUio(0, "fast_accel", 0x4000'0000, 0x1'0000);
@@ -234,6 +234,33 @@ TEST(UioPlatform, DevMemFallbackMapsThePhysicalAddress) {
   ::close(uio);
   EXPECT_EQ(v, 0u);
   EXPECT_FALSE(dev->WaitInterrupt(0us));
+}
+
+TEST(UioPlatform, BoardDevMemMapsAddrPlusOffsetAboveTwoGiB) {
+  // M_AXI_GP1 starts at 0x8000_0000, past a 32-bit off_t. uio_pdrv_genirq reports the page of a window in
+  // map0/addr and the window's place inside it in map0/offset: the registers are at addr + offset.
+  FakeBoard board;
+  const uint64_t page = static_cast<uint64_t>(::sysconf(_SC_PAGESIZE));
+  const uint64_t addr = 0x8000'0000 + 4 * page;
+  const uint64_t offset = page / 4;
+  board.AddUio(0, "gp1_accel", addr, page, offset);
+  board.AddDevMem(addr + 2 * page);
+  UioOptions o = board.options();
+  o.use_devmem = true;
+  UioPlatform platform(o);
+  auto dev = platform.Open("gp1_accel");
+  dev->Write32(0x10, 0xA5A5'0001);
+  const int fd = ::open(board.devmem().c_str(), O_RDWR);
+  ASSERT_GE(fd, 0);
+  uint32_t v = 0;
+  ASSERT_EQ(::pread(fd, &v, 4, static_cast<off_t>(addr + offset + 0x10)), 4);
+  EXPECT_EQ(v, 0xA5A5'0001u) << "the write did not land at addr + offset + 0x10";
+  ASSERT_EQ(::pread(fd, &v, 4, static_cast<off_t>(addr + 0x10)), 4);
+  EXPECT_EQ(v, 0u) << "the write landed at addr + 0x10, ignoring map0/offset";
+  v = 0x4750'3121;
+  ASSERT_EQ(::pwrite(fd, &v, 4, static_cast<off_t>(addr + offset + 0x20)), 4);
+  ::close(fd);
+  EXPECT_EQ(dev->Read32(0x20), 0x4750'3121u);
 }
 
 TEST(UioPlatform, DevMemFallbackWithoutDevMemNamesTheFile) {

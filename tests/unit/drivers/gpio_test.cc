@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+
 #include "sw/core/error.h"
 
 namespace covis::drivers::gpio {
@@ -10,20 +12,57 @@ namespace {
 using namespace std::chrono_literals;
 
 TEST(Gpio, ResetLinePulsesActiveLow) {
-  FakeChip chip;
+  auto chip = std::make_unique<FakeChip>();
+  const auto log = chip->log();
+  ResetLineOptions o;
+  o.chip = "fake";
+  o.line = 54;
+  o.active_low = true;
+  o.pulse = 1us;
+  o.settle = 0us;
+  ResetLine reset(std::move(chip), o);
+  reset.Pulse();
+  // Released (high) at request, asserted (low), released (high).
+  ASSERT_EQ(log->writes.size(), 3u);
+  EXPECT_TRUE(log->writes[0].value);
+  EXPECT_FALSE(log->writes[1].value);
+  EXPECT_TRUE(log->writes[2].value);
+  EXPECT_EQ(log->writes[1].offset, 54u);
+}
+
+TEST(Gpio, BoardResetLineKeepsItsChipOpenForTheLinesLifetime) {
+  // OpenResetLine opens the chip itself; with libgpiod 1.6 closing the chip frees the line, so the reset line
+  // must keep its chip until the line is released. The fake's lines die with their chip as libgpiod's do.
+  auto log = std::make_shared<FakeChip::Log>();
   ResetLineOptions o;
   o.chip = "fake";
   o.line = 54;
   o.pulse = 1us;
   o.settle = 0us;
-  ResetLine reset(chip.RequestOutput(o.line, o.active_low, false, "test"), o);
-  reset.Pulse();
-  // Released (high) at request, asserted (low), released (high).
-  ASSERT_EQ(chip.writes().size(), 3u);
-  EXPECT_TRUE(chip.writes()[0].value);
-  EXPECT_FALSE(chip.writes()[1].value);
-  EXPECT_TRUE(chip.writes()[2].value);
-  EXPECT_EQ(chip.writes()[1].offset, 54u);
+  auto reset = OpenResetLine(o, [&](const std::string&) { return std::make_unique<FakeChip>(64, log); });
+  EXPECT_NO_THROW(reset->Pulse());
+  EXPECT_NO_THROW(reset->Pulse());
+  reset.reset();
+  EXPECT_EQ(log->uses_after_close, 0u) << "the line was used or released after its chip was closed";
+  ASSERT_EQ(log->writes.size(), 5u);  // deasserted at request, then two pulses
+  for (size_t i = 0; i < log->writes.size(); ++i) {
+    EXPECT_EQ(log->writes[i].offset, 54u);
+    EXPECT_EQ(log->writes[i].value, i % 2 == 1) << "write " << i;  // the default reset is active high
+  }
+}
+
+TEST(Gpio, FakeLinesDieWithTheirChip) {
+  auto chip = std::make_unique<FakeChip>();
+  const auto log = chip->log();
+  auto out = chip->RequestOutput(1, false, false, "test");
+  auto done = chip->RequestRisingEdge(2, "test");
+  chip.reset();
+  EXPECT_THROW(out->Set(true), std::logic_error);
+  EXPECT_THROW(done->WaitRisingEdge(0us), std::logic_error);
+  out.reset();
+  done.reset();
+  EXPECT_EQ(log->uses_after_close, 4u);  // two uses, two releases
+  EXPECT_EQ(log->writes.size(), 1u);     // only the level at request
 }
 
 TEST(Gpio, DoneLineWaitsWithTimeout) {

@@ -6,9 +6,14 @@ covis_add_gtest(accel_test SOURCES drivers/accel_test.cc LIBS covis_fast_driver 
 covis_add_gtest(accel_fallback_test SOURCES drivers/accel_fallback_test.cc LIBS covis_accel LABELS unit)
 covis_add_gtest(ip_identity_test SOURCES drivers/ip_identity_test.cc LIBS covis_accel LABELS unit)
 covis_add_gtest(gpio_test SOURCES drivers/gpio_test.cc LIBS covis_gpio LABELS unit)
+# The overlay, the block design and scripts/deploy --dry-run checked against each other (reads the source tree).
+covis_add_gtest(board_deploy_test SOURCES drivers/board_deploy_test.cc LIBS covis_gpio LABELS unit)
+target_compile_definitions(board_deploy_test PRIVATE COVIS_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# Deployment artefacts (not run against a board here): the overlay compiles with dtc, scripts/deploy --dry-run
-# prints every step, and refuses to run without a board.
+# Deployment artefacts (not run against a board here): the overlay compiles with dtc, the overlay and the
+# block design's slot Tcl are what hw/util/pl_deploy.py renders from covis_pl.json, the block design runs to its
+# end under a Vivado stub in tclsh, scripts/deploy --dry-run prints every step and refuses to run without a board
+# (board_deploy_test checks what those files and steps say).
 find_program(COVIS_DTC dtc)
 if(COVIS_DTC)
   add_test(NAME deploy_overlay_dtc
@@ -16,9 +21,21 @@ if(COVIS_DTC)
                    ${PROJECT_SOURCE_DIR}/hw/top/deploy/covis-pl.dtso)
   set_tests_properties(deploy_overlay_dtc PROPERTIES LABELS unit)
 endif()
+add_test(NAME deploy_files_rendered
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/hw/util/pl_deploy.py
+                 ${PROJECT_SOURCE_DIR}/hw/top/deploy/covis_pl.json --check)
+set_tests_properties(deploy_files_rendered PROPERTIES LABELS unit)
+find_program(COVIS_TCLSH NAMES tclsh tclsh8.6)
+if(COVIS_TCLSH)
+  add_test(NAME deploy_block_design_stub
+           COMMAND ${COVIS_TCLSH} ${CMAKE_CURRENT_SOURCE_DIR}/drivers/vivado_stub.tcl
+                   ${PROJECT_SOURCE_DIR}/hw/top/deploy/covis_bd.tcl)
+  set_tests_properties(deploy_block_design_stub PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION
+    "PCW_FPGA0_PERIPHERAL_FREQMHZ 150 .*PCW_GPIO_EMIO_GPIO_ENABLE 1 .*connect_bd_net fast_accel/interrupt irq_concat/In0.*connect_bd_net irq_concat/dout ps7/IRQ_F2P.*set_property CONFIG.C_AUX_RESET_HIGH 1 rst_ps7_150M.*connect_bd_net ps7/GPIO_O rst_ps7_150M/aux_reset_in.*assign_bd_address -offset 0x40000000 -range 64K fast_accel/s_axi_control/Reg.*write_cfgmem .*covis_pl.bit.bin.*block design script completed")
+endif()
 add_test(NAME deploy_dry_run COMMAND ${PROJECT_SOURCE_DIR}/scripts/deploy --board root@zynq.example --dry-run)
 set_tests_properties(deploy_dry_run PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION
-  "arm-linux-gnueabihf-g\\+\\+.*dtc -@.*scp .*covis root@zynq.example:/opt/covis/covis.*fpga_manager/fpga0/firmware.*device-tree/overlays/covis/dtbo.*covis info --accel board")
+  "env PKG_CONFIG_PATH= PKG_CONFIG_LIBDIR=/usr/lib/arm-linux-gnueabihf/pkgconfig[^\n]* cmake -S .*arm-linux-gnueabihf-g\\+\\+.*dtc -@.*scp .*covis root@zynq.example:/opt/covis/covis.*root@zynq.example:/lib/firmware/covis_pl.bit.bin.*rmdir /sys/kernel/config/device-tree/overlays/covis.*modprobe uio_pdrv_genirq of_id=generic-uio.*modprobe u-dma-buf.*mkdir /sys/kernel/config/device-tree/overlays/covis && cat /lib/firmware/covis-pl.dtbo > /sys/kernel/config/device-tree/overlays/covis/dtbo.*covis info --accel board")
 add_test(NAME deploy_needs_board COMMAND ${PROJECT_SOURCE_DIR}/scripts/deploy --dry-run)
 set_tests_properties(deploy_needs_board PROPERTIES LABELS unit WILL_FAIL TRUE)
 

@@ -2,15 +2,16 @@
 # bitstream). Usage, from this folder:
 #   vivado -mode batch -source covis_bd.tcl -tclargs <part> <path to exported fast_accel IP repo>
 # e.g. xc7z020clg400-1 (PYNQ-Z2 / Zybo Z7-20). It builds what hw/top/rtl/pl_fast_top.sv models in the twin:
-#   PS7: M_AXI_GP0 (control, 0x4000_0000 + n*0x1_0000), S_AXI_HP0 (64-bit, DDR), IRQ_F2P, FCLK_CLK0 = 150 MHz
-#   slot 0 fast_accel   (HLS export of hls/fast, or the RTL of hw/ip/fast packaged as IP)
-#   slot 1 fast_dma     (AXI DMA, simple mode, length register 23 bits, MM2S 8-bit, S2MM 32-bit)
-#   slot 2 fast_framer  (hw/top/rtl/axis_video_framer.sv packaged as IP)
-#   slot 3 match_accel  (HLS export of hls/match, or hw/ip/match packaged as IP; what pl_match_top.sv models)
-#   slot 4 match_dma    (AXI DMA, simple mode, length register 23 bits, MM2S 64-bit, S2MM 64-bit)
-# IRQ_F2P[0] = fast_accel interrupt, [1] = fast_dma s2mm_introut, [2] = match_accel, [3] = match_dma s2mm_introut
-# (the device-tree overlay matches). The twin models each accelerator in a top of its own (slot 0 and 1 there);
-# the drivers find devices by UIO name, so the addresses may differ between the twin and the board.
+#   PS7: M_AXI_GP0 (control), S_AXI_HP0 (64-bit, DDR), IRQ_F2P, FCLK_CLK0, one EMIO GPIO (the PL reset)
+#   slot fast_accel   (HLS export of hls/fast, or the RTL of hw/ip/fast packaged as IP)
+#   slot fast_dma     (AXI DMA, simple mode, length register 23 bits, MM2S 8-bit, S2MM 32-bit)
+#   slot fast_framer  (hw/top/rtl/axis_video_framer.sv packaged as IP)
+#   slot match_accel  (HLS export of hls/match, or hw/ip/match packaged as IP; what pl_match_top.sv models)
+#   slot match_dma    (AXI DMA, simple mode, length register 23 bits, MM2S 64-bit, S2MM 64-bit)
+# The slots' GP0 addresses, their IRQ_F2P bits and the FCLK0 rate come from covis_pl_slots.tcl, which
+# hw/util/pl_deploy.py renders from covis_pl.json together with the device-tree overlay covis-pl.dtso, so the two
+# cannot disagree. The twin models each accelerator in a top of its own (slot 0 and 1 there); the drivers find
+# devices by UIO name, so the addresses may differ between the twin and the board.
 
 set part [lindex $argv 0]
 set ip_repo [lindex $argv 1]
@@ -19,12 +20,14 @@ if {$part eq "" || $ip_repo eq ""} {
   exit 2
 }
 
+source [file join [file dirname [file normalize [info script]]] covis_pl_slots.tcl]
+
 create_project covis_pl ./covis_pl -part $part -force
 set_property ip_repo_paths [list $ip_repo] [current_project]
 update_ip_catalog
 create_bd_design covis_pl
 
-# Processing system: one GP master, one HP slave, fabric interrupts, FCLK0 at 150 MHz.
+# Processing system: one GP master, one HP slave, fabric interrupts, FCLK0, one EMIO GPIO for the PL reset.
 set ps [create_bd_cell -type ip -vlnv xilinx.com:ip:processing_system7 ps7]
 set_property -dict [list \
   CONFIG.PCW_USE_M_AXI_GP0 {1} \
@@ -32,7 +35,7 @@ set_property -dict [list \
   CONFIG.PCW_S_AXI_HP0_DATA_WIDTH {64} \
   CONFIG.PCW_USE_FABRIC_INTERRUPT {1} \
   CONFIG.PCW_IRQ_F2P_INTR {1} \
-  CONFIG.PCW_FPGA0_PERIPHERAL_FREQMHZ {150} \
+  CONFIG.PCW_FPGA0_PERIPHERAL_FREQMHZ $covis_fclk0_mhz \
   CONFIG.PCW_EN_CLK0_PORT {1} \
   CONFIG.PCW_EN_RST0_PORT {1} \
   CONFIG.PCW_GPIO_EMIO_GPIO_ENABLE {1} \
@@ -41,7 +44,7 @@ set_property -dict [list \
 apply_bd_automation -rule xilinx.com:bd_rule:processing_system7 -config {make_external "FIXED_IO, DDR"} $ps
 
 set fast [create_bd_cell -type ip -vlnv covis:hls:fast_accel:1.0 fast_accel]
-set dma [create_bd_cell -type ip -vlnv xilinx.com:ip:axi_dma dma]
+set dma [create_bd_cell -type ip -vlnv xilinx.com:ip:axi_dma fast_dma]
 set_property -dict [list \
   CONFIG.c_include_sg {0} \
   CONFIG.c_sg_length_width {23} \
@@ -66,41 +69,40 @@ set_property -dict [list \
   CONFIG.c_s2mm_burst_size {16} \
 ] $match_dma
 
-# Control: GP0 -> interconnect -> the three register windows.
-apply_bd_automation -rule xilinx.com:bd_rule:axi4 -config {Master "/ps7/M_AXI_GP0" Clk "/ps7/FCLK_CLK0 (150 MHz)"} [get_bd_intf_pins fast_accel/s_axi_control]
-apply_bd_automation -rule xilinx.com:bd_rule:axi4 -config {Master "/ps7/M_AXI_GP0" Clk "/ps7/FCLK_CLK0 (150 MHz)"} [get_bd_intf_pins dma/S_AXI_LITE]
-apply_bd_automation -rule xilinx.com:bd_rule:axi4 -config {Master "/ps7/M_AXI_GP0" Clk "/ps7/FCLK_CLK0 (150 MHz)"} [get_bd_intf_pins fast_framer/s_axi]
-apply_bd_automation -rule xilinx.com:bd_rule:axi4 -config {Master "/ps7/M_AXI_GP0" Clk "/ps7/FCLK_CLK0 (150 MHz)"} [get_bd_intf_pins match_accel/s_axi_control]
-apply_bd_automation -rule xilinx.com:bd_rule:axi4 -config {Master "/ps7/M_AXI_GP0" Clk "/ps7/FCLK_CLK0 (150 MHz)"} [get_bd_intf_pins match_dma/S_AXI_LITE]
+# Control: GP0 -> interconnect -> the register windows.
+covis_slot_control
 # Data: every DMA master -> HP0 (one 64-bit port shared, as the twin's DDR model assumes per top).
-apply_bd_automation -rule xilinx.com:bd_rule:axi4 -config {Slave "/ps7/S_AXI_HP0" Clk "/ps7/FCLK_CLK0 (150 MHz)"} [get_bd_intf_pins dma/M_AXI_MM2S]
-apply_bd_automation -rule xilinx.com:bd_rule:axi4 -config {Slave "/ps7/S_AXI_HP0" Clk "/ps7/FCLK_CLK0 (150 MHz)"} [get_bd_intf_pins dma/M_AXI_S2MM]
-apply_bd_automation -rule xilinx.com:bd_rule:axi4 -config {Slave "/ps7/S_AXI_HP0" Clk "/ps7/FCLK_CLK0 (150 MHz)"} [get_bd_intf_pins match_dma/M_AXI_MM2S]
-apply_bd_automation -rule xilinx.com:bd_rule:axi4 -config {Slave "/ps7/S_AXI_HP0" Clk "/ps7/FCLK_CLK0 (150 MHz)"} [get_bd_intf_pins match_dma/M_AXI_S2MM]
+foreach master {fast_dma/M_AXI_MM2S fast_dma/M_AXI_S2MM match_dma/M_AXI_MM2S match_dma/M_AXI_S2MM} {
+  apply_bd_automation -rule xilinx.com:bd_rule:axi4 \
+    -config [list Slave /ps7/S_AXI_HP0 Clk "/ps7/FCLK_CLK0 ($covis_fclk0_mhz MHz)"] [get_bd_intf_pins $master]
+}
 
 # Streams: DMA MM2S -> framer -> FAST src; FAST corners -> DMA S2MM.
-connect_bd_intf_net [get_bd_intf_pins dma/M_AXIS_MM2S] [get_bd_intf_pins fast_framer/in]
+connect_bd_intf_net [get_bd_intf_pins fast_dma/M_AXIS_MM2S] [get_bd_intf_pins fast_framer/in]
 connect_bd_intf_net [get_bd_intf_pins fast_framer/out] [get_bd_intf_pins fast_accel/src]
-connect_bd_intf_net [get_bd_intf_pins fast_accel/corners] [get_bd_intf_pins dma/S_AXIS_S2MM]
+connect_bd_intf_net [get_bd_intf_pins fast_accel/corners] [get_bd_intf_pins fast_dma/S_AXIS_S2MM]
 # Matcher: DMA MM2S (train + query rows) -> match src; match knn (result beats) -> DMA S2MM.
 connect_bd_intf_net [get_bd_intf_pins match_dma/M_AXIS_MM2S] [get_bd_intf_pins match_accel/src]
 connect_bd_intf_net [get_bd_intf_pins match_accel/knn] [get_bd_intf_pins match_dma/S_AXIS_S2MM]
 
-# Interrupts: IRQ_F2P[0] = FAST done, [1] = FAST DMA S2MM, [2] = matcher done, [3] = matcher DMA S2MM.
-set irq [create_bd_cell -type ip -vlnv xilinx.com:ip:xlconcat irq_concat]
-set_property CONFIG.NUM_PORTS {4} $irq
-connect_bd_net [get_bd_pins fast_accel/interrupt] [get_bd_pins irq_concat/In0]
-connect_bd_net [get_bd_pins dma/s2mm_introut] [get_bd_pins irq_concat/In1]
-connect_bd_net [get_bd_pins match_accel/interrupt] [get_bd_pins irq_concat/In2]
-connect_bd_net [get_bd_pins match_dma/s2mm_introut] [get_bd_pins irq_concat/In3]
-connect_bd_net [get_bd_pins irq_concat/dout] [get_bd_pins ps7/IRQ_F2P]
+# Interrupts: one IRQ_F2P bit per slot that has one (covis_pl.json).
+covis_slot_interrupts
 
-# Fixed addresses (the driver finds devices by name, but the overlay and docs list these).
-assign_bd_address -offset 0x40000000 -range 64K [get_bd_addr_segs fast_accel/s_axi_control/Reg]
-assign_bd_address -offset 0x40010000 -range 64K [get_bd_addr_segs dma/S_AXI_LITE/Reg]
-assign_bd_address -offset 0x40020000 -range 64K [get_bd_addr_segs fast_framer/s_axi/reg0]
-assign_bd_address -offset 0x40030000 -range 64K [get_bd_addr_segs match_accel/s_axi_control/Reg]
-assign_bd_address -offset 0x40040000 -range 64K [get_bd_addr_segs match_dma/S_AXI_LITE/Reg]
+# PL reset: EMIO GPIO 0 (Linux: line 54 of the PS GPIO controller, label zynq_gpio; covis --reset-gpio
+# zynq_gpio:54) drives the auxiliary reset of the processor-system reset block the AXI automation created for
+# FCLK0, whose outputs reset the interconnects, the IPs and the DMAs. Active high: the EMIO output reads 0 from PS
+# reset until Linux requests the line, so the PL runs whether or not the line is ever used, and
+# gpio::ResetLineOptions defaults to active high to match.
+set pl_reset [get_bd_cells -filter {VLNV =~ "xilinx.com:ip:proc_sys_reset:*"}]
+if {[llength $pl_reset] != 1} {
+  puts "covis_bd.tcl: expected the one processor-system reset of FCLK0, found '$pl_reset'"
+  exit 1
+}
+set_property CONFIG.C_AUX_RESET_HIGH {1} $pl_reset
+connect_bd_net [get_bd_pins ps7/GPIO_O] [get_bd_pins $pl_reset/aux_reset_in]
+
+# Fixed addresses (the drivers find devices by name; the overlay lists the same addresses).
+covis_slot_addresses
 
 validate_bd_design
 save_bd_design
@@ -108,6 +110,6 @@ make_wrapper -files [get_files covis_pl.bd] -top
 add_files -norecurse ./covis_pl/covis_pl.gen/sources_1/bd/covis_pl/hdl/covis_pl_wrapper.v
 launch_runs impl_1 -to_step write_bitstream -jobs 2
 wait_on_run impl_1
-# .bit -> .bit.bin for fpga_manager
+# .bit -> .bit.bin, the format the Zynq FPGA manager loads (the overlay's firmware-name)
 write_cfgmem -force -format bin -interface smapx32 -disablebitswap \
   -loadbit "up 0 ./covis_pl/covis_pl.runs/impl_1/covis_pl_wrapper.bit" ./covis_pl.bit.bin

@@ -6,8 +6,9 @@
               and Linux headers, libgpiod
     sim/      the Verilator twin, one implementation of the device interface: sim/, drivers/, hls/, regs/, the
               Verilated models, and sw/core/ (images and data paths for the cosimulation tools)
-    sw/       the vision library: sw/; drivers/ only through the seam sw/accel/ (and sw/core/error.h, which
-              re-exports the error types of the device layer); sim/ only in the seam and in the tools that exist to
+    sw/       the vision library: sw/; drivers/ only through the seam sw/accel/, in each kernel's accelerated
+              engine sw/<k>/<k>_accel_engine.* (its own driver drivers/<k>/ only), and in sw/core/error.h, which
+              re-exports the error types of the device layer; sim/ only in the seam and in the tools that exist to
               drive the twin (sw/cosim/, sw/cli/)
 No layer below sw/ includes sw/ (but for sim's use of sw/core), and nothing but sim/, the seam, the twin tools and
 tests includes sim/. Exit status 1 with one line per forbidden include; 0 when the tree is clean.
@@ -53,6 +54,7 @@ def any_angle(name):
 
 
 # (files, allowed quoted-include prefixes, angle-include predicate). The first rule whose glob matches a file wins.
+# "{kernel}" in a prefix stands for the file's second path component (sw/<kernel>/...).
 RULES = [
     # Vitis testbenches compare a kernel with OpenCV, as the vendor's own testbenches do.
     ("hls/*_tb.cc", ("hls/", "regs/", "orb_brief_rom.h"), lambda n: std_only(n) or n.startswith("opencv2/")),
@@ -62,6 +64,7 @@ RULES = [
     ("sim/*", ("sim/", "drivers/", "hls/", "regs/", "sw/core/", "V", "verilated"), any_angle),
     ("sw/accel/*", ("sw/", "drivers/", "sim/device/", "sim/pl/twin_options.h", "regs/"), any_angle),
     ("sw/core/error.h", ("drivers/device/errors.h",), any_angle),
+    ("sw/*/*_accel_engine.*", ("sw/", "drivers/{kernel}/"), any_angle),
     ("sw/cosim/*", ("sw/", "sim/", "hls/", "regs/"), any_angle),
     ("sw/cli/*", ("sw/", "sim/", "hls/", "regs/"), any_angle),
     ("sw/*", ("sw/",), any_angle),
@@ -71,6 +74,9 @@ RULES = [
 def rule_for(path):
     for pattern, quoted, angle in RULES:
         if fnmatch.fnmatch(path, pattern):
+            if quoted:
+                kernel = path.split("/")[1]
+                quoted = tuple(q.format(kernel=kernel) for q in quoted)
             return quoted, angle
     return None, None
 

@@ -4,11 +4,10 @@
 #include <cstdio>
 #include <cstring>
 
-#include "drivers/device/ip_identity.h"
-#include "hls/fast/fast_types.h"
-#include "regs/fast_regs.h"
 #include "drivers/device/errors.h"
 #include "drivers/device/hex.h"
+#include "drivers/device/ip_identity.h"
+#include "regs/fast_regs.h"
 
 namespace covis::drivers {
 
@@ -50,30 +49,27 @@ void FastDriver::SoftReset() {
   accel_->EnableInterrupt();
 }
 
-std::vector<FastCorner> FastDriver::Detect(const cv::Mat& image, const FastOptions& options) {
-  if (image.empty() || image.type() != CV_8UC1) {
-    throw InputError("FAST accelerator needs a non-empty 8-bit single-channel image");
+std::vector<FastRecord> FastDriver::Detect(const uint8_t* pixels, size_t stride, uint32_t width, uint32_t height,
+                                           uint32_t threshold) {
+  if (!pixels || width == 0 || height == 0 || stride < width) {
+    throw InputError("FAST driver: needs a frame of at least one pixel (got " + std::to_string(width) + "x" +
+                     std::to_string(height) + ", stride " + std::to_string(stride) + ")");
   }
-  options.Check();
-  const auto width = static_cast<uint32_t>(image.cols);
-  const auto height = static_cast<uint32_t>(image.rows);
   if (width > max_width_ || height > regs::kMaxHeight) {
     throw DeviceError(DeviceWhere(*accel_) + ": image " + std::to_string(width) + "x" + std::to_string(height) +
                       " exceeds the IP's limits (MAX_WIDTH " + std::to_string(max_width_) + ", max height " +
                       std::to_string(regs::kMaxHeight) + ")");
   }
-  const size_t pixels = static_cast<size_t>(width) * height;
-  // With 3x3 suppression no two corners touch, so at most one pixel in four is kept; +1 for the terminator.
-  const size_t max_records = (static_cast<size_t>(width) + 1) / 2 * ((height + 1) / 2) + 1;
-  const size_t record_bytes = ((max_records * 4 + 7) / 8) * 8;
+  const size_t pixel_bytes = static_cast<size_t>(width) * height;
+  const size_t record_bytes = ((FastMaxRecords(width, height) * 4 + 7) / 8) * 8;
 
-  auto pixels_buffer = platform_.Allocate(pixels, 64);
+  auto pixels_buffer = platform_.Allocate(pixel_bytes, 64);
   auto records_buffer = platform_.Allocate(record_bytes, 64);
   // Every limit is checked before the first register write.
-  dma_->CheckTransfer(*pixels_buffer, pixels, "FAST pixel");
+  dma_->CheckTransfer(*pixels_buffer, pixel_bytes, "FAST pixel");
   dma_->CheckTransfer(*records_buffer, record_bytes, "FAST record");
 
-  for (uint32_t y = 0; y < height; ++y) std::memcpy(pixels_buffer->data() + y * width, image.ptr<uint8_t>(y), width);
+  for (uint32_t y = 0; y < height; ++y) std::memcpy(pixels_buffer->data() + y * width, pixels + y * stride, width);
   pixels_buffer->SyncForDevice();
 
   const auto counters_before = platform_.Counters();
@@ -82,10 +78,10 @@ std::vector<FastCorner> FastDriver::Detect(const cv::Mat& image, const FastOptio
   framer_->Write32(framer::kLineBeats, width);
   accel_->Write32(regs::kWidth, width);
   accel_->Write32(regs::kHeight, height);
-  accel_->Write32(regs::kThreshold, static_cast<uint32_t>(options.threshold));
+  accel_->Write32(regs::kThreshold, threshold);
   dma_->StartS2mm(*records_buffer, record_bytes);
   accel_->Write32(regs::kCtrl, regs::kCtrlStart);
-  dma_->StartMm2s(*pixels_buffer, pixels);
+  dma_->StartMm2s(*pixels_buffer, pixel_bytes);
   const size_t received = dma_->WaitS2mm(options_.timeout);
 
   // The records are in memory; the IP signals done right after its last beat.
@@ -112,7 +108,7 @@ std::vector<FastCorner> FastDriver::Detect(const cv::Mat& image, const FastOptio
                       Hex(records_buffer->bus_address()) + " but the IP reports " + std::to_string(count) +
                       " corners (+1 terminator record of 4 bytes)");
   }
-  std::vector<FastCorner> corners;
+  std::vector<FastRecord> corners;
   corners.reserve(count);
   const uint8_t* p = records_buffer->data();
   for (uint32_t i = 0; i <= count; ++i) {
@@ -120,22 +116,20 @@ std::vector<FastCorner> FastDriver::Detect(const cv::Mat& image, const FastOptio
     std::memcpy(&record, p + 4 * i, 4);
     const uint64_t address = records_buffer->bus_address() + 4 * i;
     if (i == count) {
-      if (!FastIsTerminator(record)) {
+      if (!IsFastTerminator(record)) {
         throw DeviceError(DeviceWhere(*accel_) + ": record " + std::to_string(i) + " at " + Hex(address) + " is " +
                           Hex(record) + ", expected the terminator " + Hex(kFastTerminatorRecord));
       }
       break;
     }
-    const FastRecord r = FastUnpackCorner(record);
-    const bool raster = corners.empty() || r.y > static_cast<unsigned>(corners.back().y) ||
-                        (r.y == static_cast<unsigned>(corners.back().y) && r.x > static_cast<unsigned>(corners.back().x));
-    if (r.x < 3 || r.y < 3 || r.x + 3 >= width || r.y + 3 >= height || r.score == 0 || !raster) {
+    const FastRecord r = UnpackFastRecord(record);
+    if (!IsValidFastCorner(r, corners.empty() ? nullptr : &corners.back(), width, height)) {
       throw DeviceError(DeviceWhere(*accel_) + ": record " + std::to_string(i) + " at " + Hex(address) + " (" +
                         Hex(record) + ": x " + std::to_string(r.x) + ", y " + std::to_string(r.y) + ", score " +
                         std::to_string(r.score) + ") is not a valid corner of a " + std::to_string(width) + "x" +
                         std::to_string(height) + " image in raster order");
     }
-    corners.push_back(FastCorner{static_cast<int32_t>(r.x), static_cast<int32_t>(r.y), static_cast<uint8_t>(r.score)});
+    corners.push_back(r);
   }
 
   last_run_ = FastRunStats{};

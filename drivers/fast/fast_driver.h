@@ -1,18 +1,17 @@
 #pragma once
 // Driver of the FAST accelerator (hw/ip/fast, hls/fast) with its stream DMA and video framer, written only
 // against the device interface and the constants generated from hw/ip/fast/data/fast.regs.json, so the same
-// code runs on the board and in the twin.
+// code runs on the board and in the twin. It speaks pixels, registers and records (fast_records.h); the vision
+// side (cv::Mat, FastCorner, the fallback to software) is sw/fast/fast_accel_engine.
 
 #include <chrono>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include <opencv2/core.hpp>
-
 #include "drivers/device/axi_dma.h"
 #include "drivers/device/device.h"
-#include "sw/fast/fast9.h"
+#include "drivers/fast/fast_records.h"
 
 namespace covis::drivers {
 
@@ -41,10 +40,13 @@ class FastDriver {
   // bitstream, or a register map this driver does not know).
   FastDriver(Platform& platform, const FastDriverOptions& options);
 
-  // FAST-9/16 + 3x3 NMS on the accelerator. InputError for an empty / non-CV_8UC1 image (as the golden model);
-  // DeviceError when the accelerator cannot take the image (size limits, DMA limits) — checked before any
-  // register is touched — or fails (timeout, bus/DMA error, status bits, malformed records).
-  std::vector<FastCorner> Detect(const cv::Mat& image, const FastOptions& options);
+  // FAST-9/16 + 3x3 NMS of one 8-bit grey frame on the accelerator: `height` rows of `width` pixels, rows
+  // `stride` bytes apart; `threshold` goes to the THRESHOLD register as it is (the IP flags values above 255 in
+  // STATUS). Returns the corner records in raster order. InputError for no pixels or a zero side; DeviceError
+  // when the accelerator cannot take the frame (size limits, DMA limits) — checked before any register is
+  // touched — or fails (timeout, bus/DMA error, status bits, malformed records).
+  std::vector<FastRecord> Detect(const uint8_t* pixels, size_t stride, uint32_t width, uint32_t height,
+                                 uint32_t threshold);
 
   // The IP's soft path back to a known state: DMA soft reset (the FAST IP has no reset register).
   void SoftReset();

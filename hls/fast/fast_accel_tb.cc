@@ -1,17 +1,20 @@
 // Vitis-HLS-style C-simulation testbench for fast_accel (csim_design in script.tcl; also built and run here as the
-// ctest fast_accel_tb). Returns 0 when the kernel equals the golden model on every generated frame, 1 otherwise.
+// ctest fast_accel_tb). Returns 0 when the kernel's record stream equals cv::FAST(t, NMS, TYPE_9_16) — the
+// reference the golden model sw/fast is held to as well — on every generated frame, 1 otherwise.
 //
-// Frames are generated (no data files, so the vendor flow needs nothing but this tree): seeded noise, blocky
-// blobs with plateaus, and a frame at the maximum width, streamed exactly as the AXI4-Stream video convention says.
+// Frames are generated (no data files, so the vendor flow needs nothing but this tree and OpenCV): seeded noise,
+// blocky blobs with plateaus, and a frame at the maximum width, streamed exactly as the AXI4-Stream video
+// convention says. The expected records are cv::FAST's keypoints in raster order, packed as the kernel packs them.
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <vector>
 
 #include <opencv2/core.hpp>
+#include <opencv2/features2d.hpp>
 
-#include "hls/fast/fast_accel.h"
-#include "sw/fast/fast9.h"
 #include "hls/common/xorshift_tb.h"
+#include "hls/fast/fast_accel.h"
 
 namespace {
 
@@ -30,6 +33,22 @@ cv::Mat MakeFrame(int width, int height, int kind, uint32_t seed) {
   return img;
 }
 
+// cv::FAST's corners (x, y, score = response) as the kernel's records, in raster order.
+std::vector<unsigned> OpenCvRecords(const cv::Mat& img, unsigned threshold) {
+  std::vector<cv::KeyPoint> keypoints;
+  cv::FAST(img, keypoints, static_cast<int>(threshold), true, cv::FastFeatureDetector::TYPE_9_16);
+  std::sort(keypoints.begin(), keypoints.end(), [](const cv::KeyPoint& a, const cv::KeyPoint& b) {
+    return a.pt.y != b.pt.y ? a.pt.y < b.pt.y : a.pt.x < b.pt.x;
+  });
+  std::vector<unsigned> records;
+  for (const cv::KeyPoint& k : keypoints) {
+    records.push_back(FastPackCorner(static_cast<unsigned>(k.pt.x), static_cast<unsigned>(k.pt.y),
+                                     static_cast<unsigned>(k.response))
+                          .to_uint());
+  }
+  return records;
+}
+
 bool RunCase(const cv::Mat& img, unsigned threshold, const char* name) {
   hls::stream<FastPixelBeat> src("src");
   hls::stream<FastCornerBeat> out("corners");
@@ -45,22 +64,18 @@ bool RunCase(const cv::Mat& img, unsigned threshold, const char* name) {
   ap_uint<32> count = 0, status = 0;
   fast_accel(src, out, img.cols, img.rows, threshold, count, status);
 
-  const std::vector<covis::FastCorner> golden = covis::DetectFast9(img, {static_cast<int>(threshold)});
+  const std::vector<unsigned> golden = OpenCvRecords(img, threshold);
   bool ok = status == 0 && src.empty() && count == golden.size();
   size_t i = 0;
   bool terminated = false;
   while (!out.empty()) {
     const FastCornerBeat beat = out.read();
     const unsigned data = beat.data.to_uint();
-    if (FastIsTerminator(data)) {
+    if (data == kFastTerminatorRecord) {
       terminated = beat.last != 0 && out.empty();
       break;
     }
-    const FastRecord r = FastUnpackCorner(data);
-    if (beat.last != 0 || i >= golden.size() || static_cast<int>(r.x) != golden[i].x ||
-        static_cast<int>(r.y) != golden[i].y || r.score != golden[i].score) {
-      ok = false;
-    }
+    if (beat.last != 0 || i >= golden.size() || data != golden[i]) ok = false;
     ++i;
   }
   ok = ok && terminated && i == golden.size();

@@ -1,7 +1,7 @@
 #pragma once
-// Compile-time limits, stream beat types, record layout and status bits of the FAST accelerator. Shared by the
-// kernel (fast_accel.cc), its host wrapper (fast_csim.cc), the RTL twin's harness and the driver, so that all of
-// them agree on one layout.
+// Compile-time limits, stream beat types, record packing and status bits of the FAST kernel (fast_accel.cc). The
+// host's side of the same stream formats (unpacking, the record-stream decoder, frame packing) is the codec
+// drivers/fast/fast_records.h; the tests hold FastPackCorner and the codec to each other.
 
 #include "hls/common/hls_compat.h"
 
@@ -39,15 +39,3 @@ constexpr unsigned kFastStatusParamMask = kFastStatusBadWidth | kFastStatusBadHe
 inline ap_uint<32> FastPackCorner(unsigned x, unsigned y, unsigned score) {
   return ap_uint<32>(((score & 0xFFu) << 24) | ((y & 0xFFFu) << 12) | (x & 0xFFFu));
 }
-
-struct FastRecord {
-  unsigned x;
-  unsigned y;
-  unsigned score;
-};
-
-inline FastRecord FastUnpackCorner(unsigned record) {
-  return FastRecord{record & 0xFFFu, (record >> 12) & 0xFFFu, (record >> 24) & 0xFFu};
-}
-
-inline bool FastIsTerminator(unsigned record) { return record == kFastTerminatorRecord; }

@@ -15,12 +15,14 @@ else()
 endif()
 set_target_properties(covis_fast_vmodel PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-add_library(covis_sim_fast STATIC fast_twin.cc fast_report.cc demo_scene.cc)
+# The kernel's C-simulation runner (no Verilator): the HLS source on the codec's pixel beats and record decoder.
+add_library(covis_fast_csim STATIC fast_csim.cc fast_frame.cc)
+target_link_libraries(covis_fast_csim PUBLIC covis_fast_records covis_hls_fast_kernel ${OpenCV_LIBS})
+covis_target_defaults(covis_fast_csim)
+
+# The twin harness and the generated test scene; the golden == HLS == RTL tools on top of them are sw/cosim.
+add_library(covis_sim_fast STATIC fast_twin.cc demo_scene.cc)
 target_link_libraries(covis_sim_fast
-  PUBLIC covis_core covis_fast covis_hls_fast
+  PUBLIC covis_core covis_fast_csim covis_fast_records
   PRIVATE covis_fast_vmodel covis_fast_regs)
 covis_target_defaults(covis_sim_fast)
-
-# `covis cosim fast` (handler for sim/common's dispatcher) and `covis demo`.
-target_sources(covis PRIVATE fast_cosim.cc demo_command.cc)
-target_link_libraries(covis PRIVATE covis_sim_fast)

@@ -13,11 +13,11 @@
 
 #include "Vfast_accel.h"
 #pragma GCC diagnostic pop
-#include "hls/fast/fast_csim.h"
-#include "regs/fast_regs.h"
-#include "sim/common/hls_control_master.h"
 #include "drivers/device/errors.h"
 #include "drivers/device/hex.h"
+#include "regs/fast_regs.h"
+#include "sim/common/hls_control_master.h"
+#include "sim/fast/fast_frame.h"
 
 namespace covis::sim {
 
@@ -199,7 +199,7 @@ uint32_t FastTwin::CheckIdentity() {
   return ReadRegister(regs::kMaxWidth);
 }
 
-TwinResult FastTwin::Run(const std::vector<FastPixelBeat>& beats, uint32_t width, uint32_t height,
+TwinResult FastTwin::Run(const std::vector<drivers::FastPixel>& beats, uint32_t width, uint32_t height,
                          uint32_t threshold) {
   Impl& m = *impl_;
   auto* top = m.top.get();
@@ -221,7 +221,7 @@ TwinResult FastTwin::Run(const std::vector<FastPixelBeat>& beats, uint32_t width
   }
 
   TwinResult result;
-  FastCornerDecoder decoder;
+  drivers::FastCornerDecoder decoder;
   size_t next = 0;
   bool presenting = false;
   enum class Poll { kIdle, kAddress, kData } poll = Poll::kIdle;
@@ -239,9 +239,9 @@ TwinResult FastTwin::Run(const std::vector<FastPixelBeat>& beats, uint32_t width
     if (!presenting && next < beats.size() && !done) presenting = !m.Chance(o.valid_gap);
     top->src_TVALID = presenting;
     if (presenting) {
-      top->src_TDATA = beats[next].data.to_uint();
-      top->src_TUSER = beats[next].user.to_uint();
-      top->src_TLAST = beats[next].last.to_uint();
+      top->src_TDATA = beats[next].data;
+      top->src_TUSER = beats[next].user;
+      top->src_TLAST = beats[next].last;
     }
     top->corners_TREADY = !m.Chance(o.backpressure);
     // Background CTRL poll, the way a driver without interrupts would wait.
@@ -313,21 +313,21 @@ TwinResult FastTwin::Run(const std::vector<FastPixelBeat>& beats, uint32_t width
   result.pixels_consumed = next;
   result.corners = decoder.corners();
   result.terminated = decoder.terminated();
-  result.stream_error = decoder.terminated() ? "" : (decoder.error().empty() ? "no terminator" : decoder.error());
+  result.stream_error = decoder.StreamError();
   return result;
 }
 
 TwinResult RunFastTwin(const cv::Mat& gray, uint32_t threshold, const TwinOptions& options) {
-  std::vector<FastPixelBeat> beats = PackFrame(gray);  // throws InputError for empty / non-8-bit-grey
+  const std::vector<drivers::FastPixel> beats = PackFrame(gray);  // InputError for empty / non-8-bit-grey
   FastTwin twin(options);
   const uint32_t max_width = twin.CheckIdentity();
   if (static_cast<uint32_t>(gray.cols) > max_width) {
     throw InputError("image is " + std::to_string(gray.cols) + " pixels wide; the FAST RTL (MAX_WIDTH) takes at most " +
                      std::to_string(max_width));
   }
-  if (static_cast<uint32_t>(gray.rows) > kFastMaxHeight) {
+  if (static_cast<uint32_t>(gray.rows) > drivers::kFastMaxHeight) {
     throw InputError("image is " + std::to_string(gray.rows) + " lines tall; the FAST RTL takes at most " +
-                     std::to_string(kFastMaxHeight));
+                     std::to_string(drivers::kFastMaxHeight));
   }
   return twin.Run(beats, static_cast<uint32_t>(gray.cols), static_cast<uint32_t>(gray.rows), threshold);
 }

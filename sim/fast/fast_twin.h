@@ -9,8 +9,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "hls/fast/fast_types.h"
-#include "sw/fast/fast9.h"
+#include "drivers/fast/fast_records.h"
 
 namespace covis::sim {
 
@@ -32,15 +31,15 @@ struct TwinOptions {
 };
 
 struct TwinResult {
-  std::vector<FastCorner> corners;  // decoded records before the terminator, in stream order
-  uint32_t corner_count = 0;        // CORNER_COUNT register
-  uint32_t status = 0;              // STATUS register (kFastStatus* bits)
-  bool terminated = false;          // exactly one terminator with TLAST, last
-  std::string stream_error;         // why not terminated
-  size_t pixels_consumed = 0;       // src beats the RTL accepted
-  uint64_t cycles = 0;              // from the cycle the start write completes to the cycle ap_done is seen
-                                    // (interrupt rises), at the simulated clock
-  bool done_seen_by_poll = false;   // the CTRL poll saw ap_done (the interrupt and the register agree)
+  std::vector<drivers::FastRecord> corners;  // decoded records before the terminator, in stream order
+  uint32_t corner_count = 0;                 // CORNER_COUNT register
+  uint32_t status = 0;                       // STATUS register (regs::fast::kStatus* bits)
+  bool terminated = false;                   // exactly one terminator with TLAST, last
+  std::string stream_error;                  // why not terminated
+  size_t pixels_consumed = 0;                // src beats the RTL accepted
+  uint64_t cycles = 0;                       // from the cycle the start write completes to the cycle ap_done is
+                                             // seen (interrupt rises), at the simulated clock
+  bool done_seen_by_poll = false;            // the CTRL poll saw ap_done (the interrupt and the register agree)
 };
 
 // One RTL instance, reusable across frames (so tests also cover a second frame after a first).
@@ -61,7 +60,7 @@ class FastTwin {
   uint32_t CheckIdentity();
 
   // One frame with raw register values (so tests can pass bad sizes and mis-framed beats).
-  TwinResult Run(const std::vector<FastPixelBeat>& beats, uint32_t width, uint32_t height, uint32_t threshold);
+  TwinResult Run(const std::vector<drivers::FastPixel>& beats, uint32_t width, uint32_t height, uint32_t threshold);
 
  private:
   struct Impl;
@@ -69,7 +68,7 @@ class FastTwin {
 };
 
 // FAST on a CV_8UC1 image through the RTL (throws covis::InputError for an empty or non-8-bit-grey image, or one
-// wider than the twin's MAX_WIDTH or taller than kFastMaxHeight).
+// wider than the twin's MAX_WIDTH or taller than drivers::kFastMaxHeight).
 TwinResult RunFastTwin(const cv::Mat& gray, uint32_t threshold, const TwinOptions& options = {});
 
 }  // namespace covis::sim

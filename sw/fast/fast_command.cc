@@ -1,25 +1,27 @@
-// covis fast: FAST-9/16 corners of one image on the accelerator (board or the PL twin, through the FAST driver) or
-// in software, per the shared --accel option, with CSV and overlay output. The kernel-level HLS C-sim / RTL runs
-// are `covis cosim fast`.
+// covis fast: FAST-9/16 corners of one image on the accelerator (board or the PL twin) or in software, per the
+// shared --accel option (FastDetector), with CSV and overlay output. The kernel-level HLS C-sim / RTL runs are
+// `covis cosim fast`.
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
-#include "drivers/fast/accelerated_fast.h"
 #include "sw/cli/accel_option.h"
 #include "sw/cli/args.h"
 #include "sw/cli/command.h"
 #include "sw/core/error.h"
 #include "sw/core/image_io.h"
 #include "sw/fast/fast9.h"
+#include "sw/fast/fast_detector.h"
 #include "sw/fast/fast_output.h"
 
 namespace covis {
 namespace {
 
-constexpr char kUsage[] =
+std::string Usage() {
+  return
     "usage: covis fast --image FILE [--threshold T] [--accel auto|board|sim|off] [--out OVERLAY.png]\n"
     "                  [--csv CORNERS.csv] [--force]\n"
     "\n"
@@ -28,24 +30,25 @@ constexpr char kUsage[] =
     "The HLS C-simulation and the bare RTL are checked by `covis cosim fast`.\n"
     "\n"
     "  --image FILE     8-bit image (colour is converted to grey with BGR2GRAY; 16-bit images are refused)\n"
-    "  --threshold T    0..255, default 20\n"
+    "  --threshold T    0..255, default " + std::to_string(FastOptions{}.threshold) + "\n"
     "  --out FILE       overlay image (.png/.jpg) with a circle around each corner\n"
     "  --csv FILE       corners as CSV: header x,y,score, one corner per line, raster order\n"
     "  --force          overwrite existing output files (otherwise an existing file is an error)\n";
+}
 
 int RunFastCommand(const std::vector<std::string>& argv) {
   if (std::find_if(argv.begin(), argv.end(), [](const std::string& a) { return a == "--help" || a == "-h"; }) !=
       argv.end()) {
-    std::cout << kUsage << cli::AccelUsage();
+    std::cout << Usage() << cli::AccelUsage();
     return 0;
   }
   const cli::Args args(argv, cli::WithAccelOptions({"--image", "--threshold", "--out", "--csv"}), {"--force"});
   if (!args.Positional().empty()) throw InputError("unexpected argument '" + args.Positional()[0] + "' (see --help)");
   const std::string image_path = args.Require("--image");
-  FastOptions options;
-  options.threshold = args.GetInt("--threshold", 20);
-  options.Check();
-  const drivers::AccelOptions accel = cli::AccelOptionsFrom(args);
+  FastDetectorOptions options;
+  options.fast.threshold = args.GetInt("--threshold", options.fast.threshold);
+  options.accel = cli::AccelFrom(args);
+  const std::unique_ptr<FastDetector> fast = FastDetector::Create(options);
   const std::string out_path = args.Get("--out", "");
   const std::string csv_path = args.Get("--csv", "");
   const bool force = args.Flag("--force");
@@ -55,21 +58,21 @@ int RunFastCommand(const std::vector<std::string>& argv) {
   if (!out_path.empty() && out_path == csv_path) throw InputError("--out and --csv name the same file: " + out_path);
 
   const cv::Mat gray = LoadGray8(image_path);
-  drivers::AcceleratedFast fast(accel);
-  const std::vector<FastCorner> corners = fast.Detect(gray, options);
+  const std::vector<FastCorner> corners = fast->Detect(gray);
 
   std::string detail;
-  const drivers::FastRunStats run = fast.last_run();
+  const AccelRunStats run = fast->last_run();
   if (run.clock_hz > 0) {
     char text[200];
     std::snprintf(text, sizeof(text),
                   ", %llu simulated fabric cycles (%.4f cycles/pixel; %.3f ms at %.0f MHz, transfers included)",
-                  static_cast<unsigned long long>(run.cycles), static_cast<double>(run.cycles) / gray.total(),
-                  static_cast<double>(run.cycles) / run.clock_hz * 1e3, run.clock_hz / 1e6);
+                  static_cast<unsigned long long>(run.fabric_cycles),
+                  static_cast<double>(run.fabric_cycles) / gray.total(), run.fabric_seconds() * 1e3,
+                  run.clock_hz / 1e6);
     detail = text;
   }
-  std::cout << image_path << ": " << gray.cols << "x" << gray.rows << ", threshold " << options.threshold
-            << ", ran on " << fast.last_backend() << ": " << corners.size() << " corners" << detail << "\n";
+  std::cout << image_path << ": " << gray.cols << "x" << gray.rows << ", threshold " << options.fast.threshold
+            << ", ran on " << run.backend << ": " << corners.size() << " corners" << detail << "\n";
   if (!csv_path.empty()) {
     WriteCornersCsv(corners, csv_path);
     std::cout << "corners written to " << csv_path << "\n";

@@ -6,7 +6,7 @@ add_library(covis_pipeline STATIC
   demo.cc
 )
 target_link_libraries(covis_pipeline
-  PUBLIC covis_core covis_orb covis_match covis_fast_driver covis_accel_legacy covis_sfm covis_synth)
+  PUBLIC covis_core covis_orb covis_match covis_fast_detector covis_accel_legacy covis_sfm covis_synth)
 covis_target_defaults(covis_pipeline)
 
 target_sources(covis PRIVATE demo_command.cc)

@@ -6,9 +6,11 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "drivers/fast/accelerated_fast.h"
+#include "sw/accel/accelerator.h"
 #include "sw/core/error.h"
 #include "sw/fast/fast9.h"
+#include "sw/fast/fast_accel_engine.h"
+#include "sw/fast/fast_detector.h"
 #include "sw/orb/gaussian_blur7.h"
 #include "sw/orb/orb_golden.h"
 #include "sw/orb/orb_pyramid.h"
@@ -54,6 +56,18 @@ std::string CompareFeatures(const OrbFeatures& hw, const OrbFeatures& golden) {
     }
   }
   return "";
+}
+
+// The legacy accelerator options the constructor still takes, as the seam's (FastDetector's) options.
+accel::AccelOptions SeamOptions(const drivers::AccelOptions& legacy) {
+  accel::AccelOptions o;
+  o.backend = accel::ParseBackend(drivers::AccelBackendName(legacy.backend));
+  o.board = legacy.board;
+  o.sim = legacy.sim;
+  o.reset_line = legacy.reset_line;
+  o.timeout = legacy.timeout;
+  o.log = legacy.log;
+  return o;
 }
 
 }  // namespace
@@ -109,8 +123,11 @@ CosimOrb::CosimOrb(const OrbOptions& options, const drivers::AccelOptions& accel
   if (orb_hw_) {
     hardware_ = "ORB accelerator (" + backend_name_ + "): pyramid, FAST, Harris, orientation and rBRIEF on the fabric";
   } else {
-    drivers::AccelOptions fast = accel;
-    fast_hw_ = std::make_unique<drivers::AcceleratedFast>(fast);
+    FastDetectorOptions fast;
+    fast.fast.threshold = options_.fast_threshold;
+    fast.accel = SeamOptions(accel);
+    fast_accelerator_ = accel::Accelerator::Create(fast.accel);
+    fast_hw_ = FastDetector::Create(fast, fast_accelerator_);
     hardware_ = "FAST-9 + NMS of every pyramid level on the FAST IP (" + backend_name_ +
                 "); pyramid, selection, orientation and rBRIEF in software (no ORB accelerator: " + why + ")";
   }
@@ -118,7 +135,11 @@ CosimOrb::CosimOrb(const OrbOptions& options, const drivers::AccelOptions& accel
 
 CosimOrb::~CosimOrb() = default;
 
-drivers::Platform* CosimOrb::fast_platform() { return fast_hw_ ? fast_hw_->platform() : nullptr; }
+drivers::Platform* CosimOrb::fast_platform() {
+  if (!fast_accelerator_) return nullptr;
+  std::string why;
+  return fast_accelerator_->PlatformFor(FastKernelSite(), &why);
+}
 
 OrbFeatures CosimOrb::ExtractWithFastIp(const cv::Mat& gray, const cv::Mat& mask) {
   // The golden model's phases with the detect phase replaced by the IP; the replaced phase is compared level by
@@ -134,15 +155,15 @@ OrbFeatures CosimOrb::ExtractWithFastIp(const cv::Mat& gray, const cv::Mat& mask
     const cv::Mat level_mask = masks.empty() ? cv::Mat() : masks[level];
     std::vector<FastCorner> kept;
     if (image.cols > 2 * edge && image.rows > 2 * edge) {
-      const std::vector<FastCorner> corners = fast_hw_->Detect(image, FastOptions{options_.fast_threshold});
-      if (fast_hw_->last_backend() != backend_name_) {
-        throw CosimMismatch("cosim ORB: level " + std::to_string(level) + " ran on '" + fast_hw_->last_backend() +
+      const std::vector<FastCorner> corners = fast_hw_->Detect(image);
+      const AccelRunStats run = fast_hw_->last_run();
+      if (run.backend != backend_name_) {
+        throw CosimMismatch("cosim ORB: level " + std::to_string(level) + " ran on '" + run.backend +
                             "', not the FAST IP (" + fast_hw_->last_fallback_reason() + ")");
       }
-      const drivers::FastRunStats run = fast_hw_->last_run();
-      last_run_.fabric_cycles += run.cycles;
+      last_run_.fabric_cycles += run.fabric_cycles;
       last_run_.clock_hz = run.clock_hz;
-      last_run_.phases.emplace_back("level" + std::to_string(level) + ".fast", run.cycles);
+      last_run_.phases.emplace_back("level" + std::to_string(level) + ".fast", run.fabric_cycles);
       for (const FastCorner& c : corners) {
         if (c.x < edge || c.x >= image.cols - edge || c.y < edge || c.y >= image.rows - edge) continue;
         if (!level_mask.empty() && level_mask.at<uint8_t>(c.y, c.x) == 0) continue;

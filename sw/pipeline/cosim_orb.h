@@ -20,9 +20,12 @@
 #include "sw/orb/orb_options.h"
 #include "sw/pipeline/cosim_check.h"
 
-namespace covis::drivers {
-class AcceleratedFast;
+namespace covis {
+class FastDetector;
+namespace accel {
+class Accelerator;
 }
+}  // namespace covis
 
 namespace covis::pipeline {
 
@@ -63,7 +66,8 @@ class CosimOrb : public cv::Feature2D {
   OrbOptions options_;
   std::string backend_name_;
   cv::Ptr<Orb> orb_hw_;  // the ORB accelerator, when there is one
-  std::unique_ptr<drivers::AcceleratedFast> fast_hw_;
+  std::shared_ptr<accel::Accelerator> fast_accelerator_;
+  std::unique_ptr<FastDetector> fast_hw_;
   std::string hardware_;
   AccelRunStats last_run_;
   CosimTotals totals_;

@@ -11,7 +11,7 @@ endforeach()
 target_compile_definitions(fast9_simd_emulated_test PRIVATE CV_FORCE_SIMD128_CPP)
 target_compile_definitions(fast9_simd_scalar_test PRIVATE COVIS_FAST9_SCALAR)
 
-covis_add_gtest(fast_accel_test SOURCES fast_accel_test.cc LIBS covis_hls_fast LABELS unit)
+covis_add_gtest(fast_accel_test SOURCES fast_accel_test.cc LIBS covis_fast_csim covis_fast LABELS unit)
 
 # Synthesizable-style check over hls/ (host-only files excluded, see the script's header), its self-test on
 # embedded bad/good snippets, and a fixture file whose exact violation count must be reported.
@@ -24,11 +24,13 @@ set_tests_properties(hls_check_synthesizable hls_check_synthesizable_self_test h
                      PROPERTIES LABELS unit TIMEOUT 60)
 set_tests_properties(hls_check_synthesizable_fixture PROPERTIES
                      PASS_REGULAR_EXPRESSION "1 file\\(s\\), 8 violation\\(s\\)")
-covis_add_gtest(fast_csim_test SOURCES fast_csim_test.cc LIBS covis_hls_fast LABELS unit)
+# The stream codec (drivers/fast/fast_records) against the kernel's record packing and the register map.
+covis_add_gtest(fast_csim_test SOURCES fast_csim_test.cc LIBS covis_fast_csim covis_fast LABELS unit)
 
-# The Vitis-style testbench of hls/fast/script.tcl, built and run here too (exit status 0 = pass).
+# The Vitis-style testbench of hls/fast/script.tcl (the kernel against cv::FAST), built and run here too (exit
+# status 0 = pass).
 add_executable(fast_accel_tb ${PROJECT_SOURCE_DIR}/hls/fast/fast_accel_tb.cc)
-target_link_libraries(fast_accel_tb PRIVATE covis_hls_fast_kernel covis_fast)
+target_link_libraries(fast_accel_tb PRIVATE covis_hls_fast_kernel ${OpenCV_LIBS})
 covis_target_defaults(fast_accel_tb)
 add_test(NAME fast_accel_tb COMMAND fast_accel_tb)
 set_tests_properties(fast_accel_tb PROPERTIES LABELS unit TIMEOUT 120)

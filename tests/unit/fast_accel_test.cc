@@ -5,28 +5,39 @@
 
 #include <gtest/gtest.h>
 
-#include "hls/fast/fast_csim.h"
+#include "sim/fast/fast_csim.h"
+#include "sim/fast/fast_frame.h"
 #include "sw/core/data_dir.h"
 #include "sw/core/error.h"
 #include "sw/fast/fast9.h"
+#include "sw/fast/fast_accel_engine.h"
 #include "tests/support/test_data.h"
 
 namespace covis {
 namespace {
 
+using sim::FastAccelResult;
+using sim::PackFrame;
+using sim::RunFastAccelCsimRaw;
+
+std::vector<FastCorner> HlsCorners(const cv::Mat& gray, uint32_t threshold) {
+  return ToFastCorners(sim::RunFastAccelCsim(gray, threshold).corners);
+}
+
 void ExpectEqualsGolden(const cv::Mat& gray, int threshold, const std::string& what) {
-  const FastAccelResult hls = RunFastAccelCsim(gray, static_cast<uint32_t>(threshold));
+  const FastAccelResult hls = sim::RunFastAccelCsim(gray, static_cast<uint32_t>(threshold));
+  const std::vector<FastCorner> hls_corners = ToFastCorners(hls.corners);
   const std::vector<FastCorner> golden = DetectFast9(gray, {threshold});
   const std::string ctx = what + " t=" + std::to_string(threshold);
   EXPECT_EQ(hls.status, 0u) << ctx;
   EXPECT_TRUE(hls.terminated) << ctx << ": " << hls.stream_error;
   EXPECT_EQ(hls.pixels_consumed, gray.total()) << ctx;
   EXPECT_EQ(hls.corner_count, hls.corners.size()) << ctx;
-  ASSERT_EQ(hls.corners.size(), golden.size()) << ctx;
+  ASSERT_EQ(hls_corners.size(), golden.size()) << ctx;
   // Element-wise: same corners, same scores, same (raster) order.
   for (size_t i = 0; i < golden.size(); ++i) {
-    ASSERT_EQ(hls.corners[i], golden[i]) << ctx << " corner " << i << ": hls (" << hls.corners[i].x << ","
-                                         << hls.corners[i].y << "," << int(hls.corners[i].score) << ") golden ("
+    ASSERT_EQ(hls_corners[i], golden[i]) << ctx << " corner " << i << ": hls (" << hls_corners[i].x << ","
+                                         << hls_corners[i].y << "," << int(hls_corners[i].score) << ") golden ("
                                          << golden[i].x << "," << golden[i].y << "," << int(golden[i].score) << ")";
   }
 }
@@ -55,7 +66,7 @@ TEST(FastAccelTest, EqualsGoldenOnEdgeCases) {
   cv::RNG rng(12345);
   cv::Mat flat(64, 64, CV_8UC1, cv::Scalar(128));
   ExpectEqualsGolden(flat, 0, "flat");
-  EXPECT_TRUE(RunFastAccelCsim(flat, 0).corners.empty());
+  EXPECT_TRUE(sim::RunFastAccelCsim(flat, 0).corners.empty());
 
   cv::Mat checker(64, 80, CV_8UC1);
   for (int y = 0; y < checker.rows; ++y)
@@ -96,8 +107,8 @@ TEST(FastAccelTest, BackToBackFramesAreIndependent) {
   cv::Mat a(40, 60, CV_8UC1), b(40, 60, CV_8UC1);
   rng.fill(a, cv::RNG::UNIFORM, 0, 256);
   rng.fill(b, cv::RNG::UNIFORM, 0, 256);
-  EXPECT_EQ(RunFastAccelCsim(b, 5).corners, DetectFast9(b, {5}));
-  EXPECT_EQ(RunFastAccelCsim(a, 5).corners, DetectFast9(a, {5}));
+  EXPECT_EQ(HlsCorners(b, 5), DetectFast9(b, {5}));
+  EXPECT_EQ(HlsCorners(a, 5), DetectFast9(a, {5}));
 }
 
 TEST(FastAccelTest, BadParametersSetStatusAndOnlyTerminate) {
@@ -130,25 +141,25 @@ TEST(FastAccelTest, FramingErrorsAreFlaggedAndFrameStillConsumed) {
   const auto golden = DetectFast9(img, {10});
   ASSERT_EQ(RunFastAccelCsimRaw(good, 40, 30, 10).status, 0u);
 
-  auto check = [&](std::vector<FastPixelBeat> beats, const char* what) {
+  auto check = [&](std::vector<drivers::FastPixel> beats, const char* what) {
     beats.push_back(good[0]);  // one extra beat must stay in the stream: exactly width*height are read
     const auto r = RunFastAccelCsimRaw(beats, 40, 30, 10);
     EXPECT_EQ(r.status, kFastStatusFraming) << what;
     EXPECT_EQ(r.pixels_consumed, good.size()) << what;
     EXPECT_TRUE(r.terminated) << what << ": " << r.stream_error;
-    EXPECT_EQ(r.corners, golden) << what << ": the pixel data itself was fine";
+    EXPECT_EQ(ToFastCorners(r.corners), golden) << what << ": the pixel data itself was fine";
   };
   auto no_sof = good;
-  no_sof[0].user = 0;
+  no_sof[0].user = false;
   check(no_sof, "missing TUSER on the first pixel");
   auto extra_sof = good;
-  extra_sof[41].user = 1;
+  extra_sof[41].user = true;
   check(extra_sof, "TUSER on a later pixel");
   auto early_eol = good;
-  early_eol[38].last = 1;
+  early_eol[38].last = true;
   check(early_eol, "TLAST before the line end");
   auto missing_eol = good;
-  missing_eol[79].last = 0;
+  missing_eol[79].last = false;
   check(missing_eol, "TLAST missing at a line end");
 }
 

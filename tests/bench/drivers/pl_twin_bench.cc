@@ -6,9 +6,11 @@
 // Google Benchmark's own time column is host time of the simulation, not fabric time.
 #include <benchmark/benchmark.h>
 
-#include "drivers/fast/accelerated_fast.h"
+#include <chrono>
+
 #include "drivers/match/accelerated_match.h"
 #include "sw/core/data_dir.h"
+#include "sw/fast/fast_detector.h"
 #include "sw/match/knn_golden.h"
 #include "tests/cosim/match/shot_descriptors.h"
 #include "tests/support/test_data.h"
@@ -38,16 +40,25 @@ void Report(benchmark::State& state, uint64_t cycles, double clock_hz, double wa
 
 void RunFast(benchmark::State& state, const cv::Mat& image) {
   if (image.empty()) return state.SkipWithError("real data not found");
-  covis::drivers::AcceleratedFast fast(Sim("fast"));
-  const auto expected = covis::DetectFast9(image, covis::FastOptions{20});
-  covis::drivers::FastRunStats s;
+  covis::FastDetectorOptions options;
+  options.accel.backend = covis::accel::Backend::kSim;
+  options.accel.timeout = std::chrono::milliseconds(500);  // fabric time
+  options.accel.log = false;
+  const std::unique_ptr<covis::FastDetector> fast = covis::FastDetector::Create(options);
+  const auto expected = covis::DetectFast9(image, options.fast);
+  fast->Detect(image);  // opens the twin and the driver outside the measured calls
+  covis::AccelRunStats s;
+  double wall_seconds = 0.0;
   for (auto _ : state) {
-    if (fast.Detect(image, covis::FastOptions{20}) != expected || fast.last_backend() != "sim") {
-      return state.SkipWithError(("twin != golden or fallback: " + fast.last_fallback_reason()).c_str());
+    const auto before = std::chrono::steady_clock::now();
+    const auto corners = fast->Detect(image);
+    wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - before).count();
+    s = fast->last_run();
+    if (corners != expected || s.backend != "sim") {
+      return state.SkipWithError(("twin != golden or fallback: " + fast->last_fallback_reason()).c_str());
     }
-    s = fast.last_run();
   }
-  Report(state, s.cycles, s.clock_hz, s.wall_seconds);
+  Report(state, s.fabric_cycles, s.clock_hz, wall_seconds);
   state.counters["pixels"] = static_cast<double>(image.total());
 }
 

@@ -10,9 +10,11 @@
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 
-#include "hls/fast/fast_csim.h"
+#include "sim/fast/fast_csim.h"
+#include "sim/fast/fast_frame.h"
 #include "sim/fast/fast_twin.h"
 #include "sw/fast/fast9.h"
+#include "sw/fast/fast_accel_engine.h"
 
 namespace covis {
 // Readable failure messages for corner lists (ADL finds it).
@@ -52,13 +54,15 @@ inline uint64_t ExpectGoldenHlsRtlEqual(const cv::Mat& gray, int t, const sim::T
   FastOptions fo;
   fo.threshold = t;
   const std::vector<FastCorner> golden = DetectFast9(gray, fo);
-  const FastAccelResult hls = RunFastAccelCsim(gray, static_cast<uint32_t>(t));
+  const sim::FastAccelResult hls = sim::RunFastAccelCsim(gray, static_cast<uint32_t>(t));
   const sim::TwinResult rtl =
-      twin ? twin->Run(PackFrame(gray), gray.cols, gray.rows, static_cast<uint32_t>(t))
+      twin ? twin->Run(sim::PackFrame(gray), gray.cols, gray.rows, static_cast<uint32_t>(t))
            : sim::RunFastTwin(gray, static_cast<uint32_t>(t), options);
-  EXPECT_EQ(FirstDifference(hls.corners, golden), "") << "HLS vs golden";
-  EXPECT_EQ(FirstDifference(rtl.corners, golden), "") << "RTL vs golden";
-  EXPECT_EQ(FirstDifference(rtl.corners, hls.corners), "") << "RTL vs HLS";
+  const std::vector<FastCorner> hls_corners = ToFastCorners(hls.corners);
+  const std::vector<FastCorner> rtl_corners = ToFastCorners(rtl.corners);
+  EXPECT_EQ(FirstDifference(hls_corners, golden), "") << "HLS vs golden";
+  EXPECT_EQ(FirstDifference(rtl_corners, golden), "") << "RTL vs golden";
+  EXPECT_EQ(FirstDifference(rtl_corners, hls_corners), "") << "RTL vs HLS";
   EXPECT_EQ(rtl.corner_count, golden.size());
   EXPECT_EQ(rtl.status, 0u);
   EXPECT_EQ(hls.status, 0u);

@@ -19,7 +19,11 @@ namespace covis {
 namespace {
 
 namespace regs = covis::regs::fast;
+using drivers::FastPixel;
+using sim::FastAccelResult;
 using sim::FastTwin;
+using sim::PackFrame;
+using sim::RunFastAccelCsimRaw;
 using sim::TwinOptions;
 using sim::TwinResult;
 using test::ExpectGoldenHlsRtlEqual;
@@ -169,14 +173,14 @@ TEST(FastTwinTest, BadArgumentsSetStatusAndFinish) {
     uint32_t w, h, t, status;
   };
   const Case cases[] = {
-      {0, 16, 20, kFastStatusBadWidth},
-      {max_width + 1, 16, 20, kFastStatusBadWidth},
-      {0xFFFFFFFFu, 16, 20, kFastStatusBadWidth},
-      {16, 0, 20, kFastStatusBadHeight},
-      {16, kFastMaxHeight + 1, 20, kFastStatusBadHeight},
-      {16, 16, 256, kFastStatusBadThreshold},
-      {16, 16, 0x80000000u, kFastStatusBadThreshold},
-      {0, 0, 300, kFastStatusBadWidth | kFastStatusBadHeight | kFastStatusBadThreshold},
+      {0, 16, 20, regs::kStatusBadWidth},
+      {max_width + 1, 16, 20, regs::kStatusBadWidth},
+      {0xFFFFFFFFu, 16, 20, regs::kStatusBadWidth},
+      {16, 0, 20, regs::kStatusBadHeight},
+      {16, regs::kMaxHeight + 1, 20, regs::kStatusBadHeight},
+      {16, 16, 256, regs::kStatusBadThreshold},
+      {16, 16, 0x80000000u, regs::kStatusBadThreshold},
+      {0, 0, 300, regs::kStatusBadWidth | regs::kStatusBadHeight | regs::kStatusBadThreshold},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE("w=" + std::to_string(c.w) + " h=" + std::to_string(c.h) + " t=" + std::to_string(c.t));
@@ -201,19 +205,19 @@ TEST(FastTwinTest, FramingErrorsAreFlaggedAndTheFrameStillProcessed) {
   fo.threshold = 10;
   const auto golden = DetectFast9(img, fo);
   FastTwin twin;
-  using Mutation = void (*)(std::vector<FastPixelBeat>&);
+  using Mutation = void (*)(std::vector<FastPixel>&);
   const Mutation mutations[] = {
-      [](std::vector<FastPixelBeat>& b) { b[0].user = 0; },          // missing start of frame
-      [](std::vector<FastPixelBeat>& b) { b[100].user = 1; },        // second start of frame
-      [](std::vector<FastPixelBeat>& b) { b[47].last = 0; },         // missing end of line
-      [](std::vector<FastPixelBeat>& b) { b[20].last = 1; },         // early end of line
+      [](std::vector<FastPixel>& b) { b[0].user = false; },   // missing start of frame
+      [](std::vector<FastPixel>& b) { b[100].user = true; },  // second start of frame
+      [](std::vector<FastPixel>& b) { b[47].last = false; },  // missing end of line
+      [](std::vector<FastPixel>& b) { b[20].last = true; },   // early end of line
   };
   for (const auto& mutate : mutations) {
     auto beats = PackFrame(img);
     mutate(beats);
     const TwinResult r = twin.Run(beats, img.cols, img.rows, 10);
-    EXPECT_EQ(r.status, kFastStatusFraming);
-    EXPECT_EQ(r.corners, golden);
+    EXPECT_EQ(r.status, regs::kStatusFraming);
+    EXPECT_EQ(ToFastCorners(r.corners), golden);
     EXPECT_EQ(r.pixels_consumed, img.total());
     const FastAccelResult hls = RunFastAccelCsimRaw(beats, img.cols, img.rows, 10);
     EXPECT_EQ(hls.status, r.status);
@@ -223,7 +227,7 @@ TEST(FastTwinTest, FramingErrorsAreFlaggedAndTheFrameStillProcessed) {
   const auto extra = PackFrame(Noise(8, 1, 1));
   beats.insert(beats.end(), extra.begin(), extra.end());
   const TwinResult r = twin.Run(beats, img.cols, img.rows, 10);
-  EXPECT_EQ(r.corners, golden);
+  EXPECT_EQ(ToFastCorners(r.corners), golden);
   EXPECT_EQ(r.pixels_consumed, img.total());
 }
 

@@ -5,43 +5,47 @@
 #include <string>
 #include <vector>
 
-#include "hls/fast/fast_csim.h"
 #include "sim/common/cosim_registry.h"
-#include "sim/fast/fast_report.h"
 #include "sim/fast/fast_twin.h"
 #include "sw/cli/args.h"
 #include "sw/core/data_dir.h"
-#include "drivers/device/errors.h"
+#include "sw/core/error.h"
 #include "sw/core/image_io.h"
 #include "sw/core/real_images.h"
+#include "sw/cosim/fast_report.h"
+#include "sw/fast/fast9.h"
 
-namespace covis::sim {
+namespace covis::cosim {
 namespace {
 
-constexpr const char* kUsage =
+std::string Usage() {
+  return
     "usage: covis cosim fast [--data DIR] [--threshold T] [--backpressure SEED] [--limit N]\n"
     "Runs FAST (golden sw/fast, HLS C-sim hls/fast, RTL hw/ip/fast on the Verilator twin) on every real image\n"
     "under DIR (oxford-graf/graf1-6, opencv-box/box*, kitti07-mini/image_0/*, rgbd-pair/1-2) and prints:\n"
     "image, size, corners, golden=HLS=RTL, cycles, cycles/pixel. Exit code 1 on any mismatch.\n"
     "  --data DIR           data folder (default: $COVIS_DATA_DIR or the configured ../shared/data)\n"
-    "  --threshold T        FAST threshold 0..255 (default 20)\n"
+    "  --threshold T        FAST threshold 0..255 (default " + std::to_string(FastOptions{}.threshold) + ")\n"
     "  --backpressure SEED  stream with seeded random TVALID gaps (30%) and TREADY back-pressure (50%)\n"
     "  --limit N            only the first N images found\n";
+}
 
 int RunFastCosim(const std::vector<std::string>& argv) {
   const cli::Args args(argv, {"--data", "--threshold", "--backpressure", "--limit"}, {"--help"});
   if (args.Flag("--help")) {
-    std::cout << kUsage;
+    std::cout << Usage();
     return 0;
   }
-  if (!args.Positional().empty()) throw InputError("unexpected argument '" + args.Positional()[0] + "'\n" + kUsage);
+  if (!args.Positional().empty()) throw InputError("unexpected argument '" + args.Positional()[0] + "'\n" + Usage());
   const std::filesystem::path dir = args.Get("--data", DataDir().string());
   if (!std::filesystem::is_directory(dir)) throw InputError("--data " + dir.string() + ": not a directory");
-  const int threshold = args.GetInt("--threshold", 20);
-  if (threshold < 0 || threshold > 255) throw InputError("--threshold " + std::to_string(threshold) + ": expected 0..255");
+  FastOptions fast;
+  fast.threshold = args.GetInt("--threshold", fast.threshold);
+  fast.Check();
+  const int threshold = fast.threshold;
   const int limit = args.GetInt("--limit", 0);
   if (limit < 0) throw InputError("--limit " + std::to_string(limit) + ": expected >= 0");
-  TwinOptions options;
+  sim::TwinOptions options;
   if (args.Has("--backpressure")) {
     const int seed = args.GetInt("--backpressure", 1);
     if (seed < 0) throw InputError("--backpressure " + std::to_string(seed) + ": expected a seed >= 0");
@@ -60,7 +64,7 @@ int RunFastCosim(const std::vector<std::string>& argv) {
                                            : ", no stalls")
             << "\n";
   FastCheckTable table(std::cout);
-  FastTwin twin(options);
+  sim::FastTwin twin(options);
   twin.CheckIdentity();
   for (const auto& e : images) {
     const cv::Mat gray = LoadGray8(e.path);
@@ -70,6 +74,6 @@ int RunFastCosim(const std::vector<std::string>& argv) {
 }
 
 }  // namespace
-}  // namespace covis::sim
+}  // namespace covis::cosim
 
-COVIS_COSIM_KERNEL("fast", "FAST-9 corners: golden == HLS == RTL on the real images", covis::sim::RunFastCosim);
+COVIS_COSIM_KERNEL("fast", "FAST-9 corners: golden == HLS == RTL on the real images", covis::cosim::RunFastCosim);

@@ -6,27 +6,31 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "regs/fast_regs.h"
 #include "sim/fast/demo_scene.h"
-#include "sim/fast/fast_report.h"
 #include "sim/fast/fast_twin.h"
 #include "sw/cli/args.h"
 #include "sw/cli/command.h"
-#include "drivers/device/errors.h"
+#include "sw/core/error.h"
+#include "sw/cosim/fast_report.h"
+#include "sw/fast/fast9.h"
 
-namespace covis::sim {
+namespace covis::cosim {
 namespace {
 
-constexpr const char* kUsage =
+std::string Usage() {
+  return
     "usage: covis demo-fast [--size WxH] [--threshold T] [--seed S] [--backpressure SEED] [--out overlay.png]\n"
     "Draws a scene (shapes on a shaded background, noise; no file needed), runs FAST-9 with NMS through the\n"
     "golden model, the HLS C-simulation and the RTL on the Verilator twin, and prints whether all three agree\n"
     "bit-exactly, with the twin's cycle count. Exit code 1 on a mismatch.\n"
     "  --size WxH           scene size (default 640x480; width at most the RTL's MAX_WIDTH)\n"
-    "  --threshold T        FAST threshold 0..255 (default 20)\n"
+    "  --threshold T        FAST threshold 0..255 (default " + std::to_string(FastOptions{}.threshold) + ")\n"
     "  --seed S             scene seed (default 1)\n"
     "  --backpressure SEED  seeded random TVALID gaps (30%) and TREADY back-pressure (50%) on the twin's streams\n"
     "  --out FILE           write the scene with the corners drawn (PNG)\n"
     "The main demo (synthetic sequence through SfM with the kernels on the twin) is `covis demo`.\n";
+}
 
 cv::Size ParseSize(const std::string& text) {
   const size_t x = text.find('x');
@@ -45,27 +49,29 @@ cv::Size ParseSize(const std::string& text) {
 int RunDemo(const std::vector<std::string>& argv) {
   const cli::Args args(argv, {"--size", "--threshold", "--seed", "--backpressure", "--out"}, {"--help"});
   if (args.Flag("--help")) {
-    std::cout << kUsage;
+    std::cout << Usage();
     return 0;
   }
-  if (!args.Positional().empty()) throw InputError("unexpected argument '" + args.Positional()[0] + "'\n" + kUsage);
+  if (!args.Positional().empty()) throw InputError("unexpected argument '" + args.Positional()[0] + "'\n" + Usage());
   const cv::Size size = ParseSize(args.Get("--size", "640x480"));
-  const int threshold = args.GetInt("--threshold", 20);
-  if (threshold < 0 || threshold > 255) throw InputError("--threshold " + std::to_string(threshold) + ": expected 0..255");
+  FastOptions fast;
+  fast.threshold = args.GetInt("--threshold", fast.threshold);
+  fast.Check();
+  const int threshold = fast.threshold;
   const int seed = args.GetInt("--seed", 1);
-  TwinOptions options;
+  sim::TwinOptions options;
   if (args.Has("--backpressure")) {
     options.valid_gap = 0.3;
     options.backpressure = 0.5;
     options.seed = static_cast<uint64_t>(args.GetInt("--backpressure", 1));
   }
-  const cv::Mat scene = DrawDemoScene(size, static_cast<uint64_t>(seed));
+  const cv::Mat scene = sim::DrawDemoScene(size, static_cast<uint64_t>(seed));
 
-  FastTwin twin(options);
+  sim::FastTwin twin(options);
   const uint32_t max_width = twin.CheckIdentity();
-  if (static_cast<uint32_t>(size.width) > max_width || static_cast<uint32_t>(size.height) > kFastMaxHeight) {
+  if (static_cast<uint32_t>(size.width) > max_width || static_cast<uint32_t>(size.height) > regs::fast::kMaxHeight) {
     throw InputError("--size " + args.Get("--size", "") + ": the FAST RTL takes at most " + std::to_string(max_width) +
-                     "x" + std::to_string(kFastMaxHeight));
+                     "x" + std::to_string(regs::fast::kMaxHeight));
   }
   std::cout << "covis demo-fast: FAST-9/16 + 3x3 NMS, t = " << threshold << ", generated scene " << size.width << "x"
             << size.height << " (seed " << seed << ")"
@@ -82,11 +88,9 @@ int RunDemo(const std::vector<std::string>& argv) {
             << check.rtl_corners << "; host CPU wall time of the three runs: " << host_s << " s\n";
 
   if (args.Has("--out")) {
-    FastOptions fo;
-    fo.threshold = threshold;
     cv::Mat overlay;
     cv::cvtColor(scene, overlay, cv::COLOR_GRAY2BGR);
-    for (const auto& c : DetectFast9(scene, fo)) cv::circle(overlay, {c.x, c.y}, 3, {0, 0, 255}, 1);
+    for (const auto& c : DetectFast9(scene, fast)) cv::circle(overlay, {c.x, c.y}, 3, {0, 0, 255}, 1);
     const std::string out = args.Get("--out", "");
     if (!cv::imwrite(out, overlay)) throw InputError("--out " + out + ": cannot write the image");
     std::cout << "overlay written to " << out << "\n";
@@ -96,7 +100,7 @@ int RunDemo(const std::vector<std::string>& argv) {
 }
 
 }  // namespace
-}  // namespace covis::sim
+}  // namespace covis::cosim
 
 COVIS_CLI_COMMAND("demo-fast", "FAST on a generated scene through golden, HLS and the RTL twin (check table)",
-                  covis::sim::RunDemo);
+                  covis::cosim::RunDemo);

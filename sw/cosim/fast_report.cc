@@ -1,13 +1,15 @@
-#include "sim/fast/fast_report.h"
+#include "sw/cosim/fast_report.h"
 
 #include <algorithm>
 #include <cstdio>
 #include <sstream>
 
-#include "hls/fast/fast_csim.h"
+#include "sim/fast/fast_csim.h"
+#include "sim/fast/fast_frame.h"
 #include "sw/fast/fast9.h"
+#include "sw/fast/fast_accel_engine.h"
 
-namespace covis::sim {
+namespace covis::cosim {
 
 namespace {
 
@@ -31,21 +33,21 @@ std::string Diff(const char* what, const std::vector<FastCorner>& a, const std::
 
 }  // namespace
 
-FastCheck CheckFastOnImage(const cv::Mat& gray, uint32_t threshold, FastTwin* twin) {
+FastCheck CheckFastOnImage(const cv::Mat& gray, uint32_t threshold, sim::FastTwin* twin) {
   FastCheck c;
   c.width = gray.cols;
   c.height = gray.rows;
   FastOptions fo;
   fo.threshold = static_cast<int>(threshold);
   const std::vector<FastCorner> golden = DetectFast9(gray, fo);
-  const FastAccelResult hls = RunFastAccelCsim(gray, threshold);
-  const TwinResult rtl = twin->Run(PackFrame(gray), gray.cols, gray.rows, threshold);
+  const sim::FastAccelResult hls = sim::RunFastAccelCsim(gray, threshold);
+  const sim::TwinResult rtl = twin->Run(sim::PackFrame(gray), gray.cols, gray.rows, threshold);
   c.golden_corners = golden.size();
   c.hls_corners = hls.corners.size();
   c.rtl_corners = rtl.corners.size();
   c.cycles = rtl.cycles;
-  std::string why = Diff("HLS/golden", hls.corners, golden);
-  if (why.empty()) why = Diff("RTL/golden", rtl.corners, golden);
+  std::string why = Diff("HLS/golden", ToFastCorners(hls.corners), golden);
+  if (why.empty()) why = Diff("RTL/golden", ToFastCorners(rtl.corners), golden);
   if (why.empty() && rtl.corner_count != golden.size()) why = "CORNER_COUNT " + std::to_string(rtl.corner_count);
   if (why.empty() && (rtl.status != 0 || hls.status != 0)) {
     why = "status RTL " + std::to_string(rtl.status) + " HLS " + std::to_string(hls.status);
@@ -94,4 +96,4 @@ int FastCheckTable::Finish() {
   return mismatches_ == 0 ? 0 : 1;
 }
 
-}  // namespace covis::sim
+}  // namespace covis::cosim

@@ -1,6 +1,6 @@
 #pragma once
 // One FAST check (golden, HLS C-sim, RTL twin on the same image) and the table `covis cosim fast` and
-// `covis demo` print.
+// `covis demo-fast` print.
 
 #include <cstdint>
 #include <ostream>
@@ -10,7 +10,7 @@
 
 #include "sim/fast/fast_twin.h"
 
-namespace covis::sim {
+namespace covis::cosim {
 
 struct FastCheck {
   int width = 0;
@@ -24,7 +24,7 @@ struct FastCheck {
 };
 
 // Runs the three models on a CV_8UC1 image; `twin` is reused (it must be idle).
-FastCheck CheckFastOnImage(const cv::Mat& gray, uint32_t threshold, FastTwin* twin);
+FastCheck CheckFastOnImage(const cv::Mat& gray, uint32_t threshold, sim::FastTwin* twin);
 
 // Columns: image, size, corners, golden=HLS=RTL, cycles, cycles/pixel; Finish() prints the totals, with the
 // fabric time at the stated clock, and returns the exit code (1 if any row mismatched).
@@ -43,4 +43,4 @@ class FastCheckTable {
   uint64_t pixels_ = 0;
 };
 
-}  // namespace covis::sim
+}  // namespace covis::cosim

@@ -25,6 +25,10 @@ std::string NoDevice(const AccelOptions& options, const std::string& device) {
   return "no UIO device '" + device + "' under " + options.board.sysfs_root + "/class/uio";
 }
 
+std::string NoBoardDevice(const AccelOptions& options, const std::string& device) {
+  return "--accel board: no UIO device named '" + device + "' under " + options.board.sysfs_root + "/class/uio";
+}
+
 std::string ResolvedTwinTop(const AccelOptions& options, const std::string& kernel_top) {
   return options.sim.twin.top == sim::PlTwinOptions{}.top ? kernel_top : options.sim.twin.top;
 }
@@ -43,7 +47,7 @@ std::unique_ptr<drivers::Platform> OpenPlatform(const AccelOptions& options, con
       return OpenTwin(options, ResolvedTwinTop(options, twin_top));
     case Backend::kBoard:
       if (!drivers::UioDevicePresent(options.board, device)) {
-        throw DeviceError("--accel board: " + NoDevice(options, device));
+        throw DeviceError(NoBoardDevice(options, device));
       }
       *why = "board";
       return std::make_unique<drivers::UioPlatform>(options.board);
@@ -89,7 +93,7 @@ drivers::Platform* Accelerator::PlatformFor(const KernelSite& site, std::string*
     case Backend::kBoard:
     case Backend::kAuto: {
       if (!drivers::UioDevicePresent(options_.board, site.device)) {
-        if (options_.backend == Backend::kBoard) throw DeviceError("--accel board: " + NoDevice(options_, site.device));
+        if (options_.backend == Backend::kBoard) throw DeviceError(NoBoardDevice(options_, site.device));
         *why = NoDevice(options_, site.device);
         return nullptr;
       }

@@ -104,7 +104,7 @@ TEST(KernelFallback, BoardAskedForAndAbsentIsTheFirstFault) {
   testing::internal::CaptureStderr();
   EXPECT_EQ(f.Run([](drivers::Platform&) { return 1; }, [] { return 2; }), 2);
   const std::string err = testing::internal::GetCapturedStderr();
-  EXPECT_NE(err.find("warning: loopback accelerator failed: --accel board: no UIO device 'loopback_dma'"),
+  EXPECT_NE(err.find("warning: loopback accelerator failed: --accel board: no UIO device named 'loopback_dma'"),
             std::string::npos)
       << err;
   EXPECT_EQ(accelerator->FaultCount("loopback"), 1);

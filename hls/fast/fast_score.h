@@ -1,6 +1,6 @@
 #pragma once
-// The FAST-9 score of a 7x7 window centre and the strict 3x3 maximum test, shared by the kernels that run FAST in
-// their streaming pass (fast_accel, and orb_level_accel in hls/orb). Bit-exact with covis::DetectFast9.
+// The FAST-9 score of a 7x7 window centre and the strict 3x3 maximum test of the FAST + NMS stage (fast_stage.h,
+// which fast_accel and orb_level_accel in hls/orb run). Bit-exact with covis::DetectFast9.
 
 #include "hls/fast/fast_window.h"
 

@@ -1,16 +1,15 @@
 #include "hls/orb/orb_level_accel.h"
 
-#include "hls/fast/fast_score.h"
-#include "hls/fast/fast_window.h"
+#include "hls/fast/fast_stage.h"
 
 // Theory of operation (docs/kernels/orb.md, "HLS kernels", has the full story).
 //
 // Dataflow: ReadLevel (m_axi -> row words) -> LevelPass (one II=1 loop) -> WriteCorners / WriteRows (blur) /
-// WriteRows (next level). LevelPass is fast_accel's linear-raster delay design (hls/fast/fast_accel.cc) with two
-// more consumers of the same 6-line buffer and 7x7 window:
-//   cycle t, pixel (x, y) enters                      -> window whose bottom-right pixel is (x, y)
+// WriteRows (next level). LevelPass is fast_accel's linear-raster pass (hls/fast/fast_accel.cc) around the same
+// FAST + NMS stage (hls/fast/fast_stage.h), with two more consumers of the stage's entering pixel column:
+//   cycle t, pixel (x, y) enters                      -> the stage's 7x7 window whose bottom-right pixel is (x, y)
 //   FAST score and blur output of centre (x-3, y-3)   (raster index t - 3w - 3; one row up when x < 3)
-//   NMS decision for centre t - 4w - 4                (the 2-line score buffer, as fast_accel)
+//   NMS decision for centre t - 4w - 4                (the stage's, kept inside the corner window [edge, size-edge))
 //   resize: the pixel itself and the previous one     (horizontal taps), the Q8 line of the previous row (vertical)
 // The blur is computed vertical-first (a Q8 column sum per entering column, then a 7-tap sum over a register
 // window of column sums): the integer result is the same as horizontal-first because nothing is rounded before the
@@ -25,10 +24,9 @@
 
 namespace {
 
-using fast_kernel::CentreScore;
-using fast_kernel::IsStrictMax;
+using fast_kernel::FastStage;
 using fast_kernel::Pixel;
-using fast_kernel::Score;
+using fast_kernel::StageDecision;
 using Q8 = ap_uint<17>;  // horizontal / vertical Q8 sums (<= 255 * 256)
 
 constexpr unsigned kBlurTaps[7] = {18, 34, 48, 56, 48, 34, 18};
@@ -114,14 +112,8 @@ void LevelPass(hls::stream<ap_uint<64>>& in, unsigned w, unsigned h, unsigned th
   const unsigned pixels = w * h;
   const unsigned total = pixels + 3 * w + 3;
   const unsigned blur_start = 3 * w + 3;  // first cycle whose blur centre is pixel 0
-  const unsigned nms_start = 4 * w + 4;   // first cycle whose NMS centre is pixel 0
-  const ap_uint<8> t8 = threshold;
 
-  // Storage shapes (partitioning, RAM binding): hls/fast/fast_window.h. The Q8 line is one RAM of kOrbLevelMaxWidth.
-  LineBuffer<Pixel, 6, kOrbLevelMaxWidth> pixel_lines;
-  LineBuffer<Score, 2, kOrbLevelMaxWidth> score_lines;
-  Window<Pixel, 7> win;
-  Window<Score, 3> score_win;
+  FastStage<kOrbLevelMaxWidth> fast(w, h, threshold);  // its line buffers hold kOrbLevelMaxWidth
   Q8 column_sums[7];  // blur: Q8 vertical sums of the last 7 entering columns, [6] newest
 #pragma HLS ARRAY_PARTITION variable = column_sums complete
   Q8 resize_line[kOrbLevelMaxWidth];  // resize: horizontal Q8 samples of the previous source row
@@ -145,27 +137,16 @@ pass:
       pixel = static_cast<unsigned>(word.range(8 * (x & 7u) + 7, 8 * (x & 7u)));
     }
 
-    Pixel col[7];
+    Pixel col[7];  // rows y-6 .. y of column x, shared by FAST and the blur
 #pragma HLS ARRAY_PARTITION variable = col complete
-    pixel_lines.ShiftColumn(x, pixel, col);
-    win.ShiftIn(col);
-
-    // FAST score of centre (x-3, y-3), forced to 0 outside the scanned region [3, w-4] x [3, h-4] (fast_accel).
-    const bool scored = x >= 6 && y >= 6 && y < h;
-    const Score score = scored ? CentreScore(win, t8) : Score(0);
-    Score score_col[3];
-#pragma HLS ARRAY_PARTITION variable = score_col complete
-    score_lines.ShiftColumn(x, score, score_col);
-    score_win.ShiftIn(score_col);
-    if (t >= nms_start && IsStrictMax(score_win)) {
-      const unsigned cx = x >= 4 ? x - 4 : x + w - 4;
-      const unsigned cy = x >= 4 ? y - 4 : y - 5;
-      if (cx >= edge && cx + edge < w && cy >= edge && cy + edge < h) {
-        CornerToken token;
-        token.record = OrbPackCorner(cx, cy, score_win.px[1][1].to_uint());
-        token.last = 0;
-        corners_out.write(token);
-      }
+    const StageDecision decision = fast.Step(t, x, y, pixel, col);
+    const unsigned cx = decision.x;
+    const unsigned cy = decision.y;
+    if (decision.kept && cx >= edge && cx + edge < w && cy >= edge && cy + edge < h) {
+      CornerToken token;
+      token.record = OrbPackCorner(cx, cy, decision.score.to_uint());
+      token.last = 0;
+      corners_out.write(token);
     }
 
     // Blur, vertical half: the column entering now, centred on row y - 3, rows reflected into [0, h).

@@ -6,6 +6,7 @@ set(COVIS_FAST_RTL_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/rtl/fast_line_buffer.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rtl/fast_score.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rtl/fast_nms.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rtl/fast_stage.sv
   ${COVIS_PRIM_FIFO_SV}
   ${CMAKE_CURRENT_SOURCE_DIR}/rtl/fast_core.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rtl/fast_accel.sv

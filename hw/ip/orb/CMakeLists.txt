@@ -3,12 +3,14 @@
 # data/*.regs.json, RTL in rtl/ (lint waivers in lint/).
 covis_regtool(orb_level ${CMAKE_CURRENT_SOURCE_DIR}/data/orb_level.regs.json)
 
-# orb_level_accel: the FAST IP's line buffer, score and NMS are instantiated, not copied (hw/ip/fast).
+# orb_level_accel: the FAST IP's FAST + NMS stage (fast_stage and its line buffer, score and NMS) is instantiated,
+# not copied (hw/ip/fast).
 set(COVIS_ORB_LEVEL_RTL_SOURCES
   ${COVIS_ORB_LEVEL_REG_TOP_SV}
   ${PROJECT_SOURCE_DIR}/hw/ip/fast/rtl/fast_line_buffer.sv
   ${PROJECT_SOURCE_DIR}/hw/ip/fast/rtl/fast_score.sv
   ${PROJECT_SOURCE_DIR}/hw/ip/fast/rtl/fast_nms.sv
+  ${PROJECT_SOURCE_DIR}/hw/ip/fast/rtl/fast_stage.sv
   ${COVIS_PRIM_FIFO_SV}
   ${CMAKE_CURRENT_SOURCE_DIR}/rtl/orb_sdp_ram.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rtl/orb_axi_reader.sv

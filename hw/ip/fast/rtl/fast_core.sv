@@ -1,12 +1,10 @@
 // FAST-9/16 corner core: AXI4-Stream pixels in, corner records out, one raster step per clock.
 //
-// Linear-raster design (the same schedule as hls/fast/fast_accel.cc, so both are bit-exact by construction):
-// every structure advances by one raster position per step with line wrap ignored, so "one line up" is always
-// "width steps earlier" and one column counter addresses both line buffers. At step t (input position (x, y)):
-//   - the 7x7 window's newest pixel is (x, y), its centre (x-3, y-3), scored when x >= 6, 6 <= y < height;
-//   - the NMS centre is raster position t - 4w - 4, decided when 4w + 4 <= t <= (h + 1) w.
+// Linear-raster design (the same schedule as hls/fast/fast_accel.cc, so both are bit-exact by construction): the
+// core steps the raster position (x, y) and fast_stage (the FAST + NMS stage orb_level_core runs too) scores the
+// centre (x-3, y-3) and decides the NMS centre at raster position t - 4w - 4, for 4w + 4 <= t <= (h + 1) w.
 // The last centre, (w-4, h-4), is decided at t = (h + 1) w, so after the w*h pixel steps come w + 1 flush steps
-// plus the pipeline depth (9): cycles per frame = w*h + w + 10 + a few control cycles, stalls excluded.
+// plus the stage's latency (9): cycles per frame = w*h + w + 10 + a few control cycles, stalls excluded.
 //
 // Every pipeline register advances on the same `step` enable, so a TVALID gap or a full output FIFO freezes the
 // whole pipeline: nothing is lost or duplicated. The only stall from the output side happens when a record is
@@ -48,7 +46,7 @@ module fast_core #(
   localparam logic [31:0] StatusBadThreshold = 32'h4;
   localparam logic [31:0] StatusFraming      = 32'h8;
   localparam logic [31:0] TerminatorRecord   = 32'h00FF_FFFF;
-  localparam int unsigned FlushExtra         = 9;  // pipeline depth from pixel to record
+  localparam int unsigned FlushExtra         = 9;  // fast_stage's latency from pixel to decision
 
   typedef enum logic [1:0] {StIdle, StRun, StTerm, StDrain} state_e;
   state_e state_q;
@@ -74,81 +72,41 @@ module fast_core #(
   // ---------------------------------------------------------------- step control
   logic fifo_full, fifo_empty, fifo_push;
   logic [32:0] fifo_wdata;
-  logic keep, push_due, step;
-  logic [7:0] nms_centre;
+  logic corner, step;
+  logic [11:0] x12, cx, cy;
+  logic [7:0] score;
+  assign x12          = 12'(x_q);
+  assign step         = state_q == StRun && (!in_pixels_q || src_tvalid_i) && !(fifo_full && corner);
+  assign src_tready_o = state_q == StRun && in_pixels_q && !(fifo_full && corner);
 
-  // nms tags at the decision stage (8 steps after their pixel)
-  localparam int unsigned TagDepth = 9;
-  logic [TagDepth-1:0] nms_ok_q;
-  logic [TagDepth*12-1:0] cx_q, cy_q;
-
-  assign push_due     = nms_ok_q[TagDepth-1] && keep;
-  assign step         = state_q == StRun && (!in_pixels_q || src_tvalid_i) && !(fifo_full && push_due);
-  assign src_tready_o = state_q == StRun && in_pixels_q && !(fifo_full && push_due);
-
-  // ---------------------------------------------------------------- stage 0 tags
-  logic [11:0] x12;
-  logic        scored0, nms0;
-  logic [11:0] cx0, cy0;
-  assign x12 = 12'(x_q);
-  assign scored0 = x12 >= 12'd6 && y_q >= 13'd6 && y_q < {1'b0, h_q};
-  // 4w + 4 <= t <= (h + 1) w; the lower bound as written assumes w >= 4, and no corner exists below w = 7.
-  assign nms0 = (y_q > 13'd4 || (y_q == 13'd4 && x12 >= 12'd4)) &&
-                (y_q < {1'b0, h_q} + 13'd1 || (y_q == {1'b0, h_q} + 13'd1 && x12 == 12'd0));
-  assign cx0 = x12 >= 12'd4 ? x12 - 12'd4 : x12 + w_q - 12'd4;
-  assign cy0 = x12 >= 12'd4 ? y_q[11:0] - 12'd4 : y_q[11:0] - 12'd5;
-
-  // ---------------------------------------------------------------- datapath
+  // ---------------------------------------------------------------- FAST + NMS
   logic [7:0] pixel;
   assign pixel = in_pixels_q ? src_tdata_i : 8'd0;
 
-  logic [7*8-1:0] col;
-  fast_line_buffer #(.DEPTH(MAX_WIDTH), .LINES(6), .DW(8)) u_pixel_lines (
+  logic [7*8-1:0] unused_col;
+  fast_stage #(.MAX_WIDTH(MAX_WIDTH)) u_stage (
     .clk_i,
-    .en_i   (step),
-    .addr_i (x_q),
-    .data_i (pixel),
-    .col_o  (col)
-  );
-
-  // Window element (c, r) at [(c*7 + r)*8 +: 8]: newest column c = 0.
-  logic [7*7*8-1:0] win_q;
-  logic [1:0]       scored_q;
-  logic [7*AW-1:0]  xs_q;   // column of the step, delayed to the score stage
-  always_ff @(posedge clk_i) begin
-    if (step) begin
-      win_q    <= {win_q[6*7*8-1:0], col};
-      scored_q <= {scored_q[0], scored0};
-      xs_q     <= {xs_q[6*AW-1:0], x_q};
-      cx_q     <= {cx_q[(TagDepth-1)*12-1:0], cx0};
-      cy_q     <= {cy_q[(TagDepth-1)*12-1:0], cy0};
-    end
-  end
-
-  logic [7:0] score;
-  fast_score u_score (
-    .clk_i,
+    .rst_i,
+    .clear_i     (state_q == StIdle && start_i),  // decisions of an earlier frame must not come out
     .en_i        (step),
-    .win_i       (win_q),
-    .valid_i     (scored_q[1]),
+    .w_i         (w_q),
+    .h_i         ({1'b0, h_q}),
     .threshold_i (t_q),
+    .x_i         (x12),
+    .y_i         (y_q),
+    .pixel_i     (pixel),
+    .col_o       (unused_col),
+    .corner_o    (corner),
+    .cx_o        (cx),
+    .cy_o        (cy),
     .score_o     (score)
-  );
-
-  fast_nms #(.DEPTH(MAX_WIDTH)) u_nms (
-    .clk_i,
-    .en_i     (step),
-    .addr_i   (xs_q[6*AW +: AW]),
-    .score_i  (score),
-    .keep_o   (keep),
-    .centre_o (nms_centre)
   );
 
   // ---------------------------------------------------------------- output records
   logic [32:0] fifo_rdata;
-  assign fifo_push  = (step && push_due) || (state_q == StTerm && !fifo_full);
+  assign fifo_push  = (step && corner) || (state_q == StTerm && !fifo_full);
   assign fifo_wdata = state_q == StTerm ? {1'b1, TerminatorRecord}
-                                        : {1'b0, nms_centre, cy_q[(TagDepth-1)*12 +: 12], cx_q[(TagDepth-1)*12 +: 12]};
+                                        : {1'b0, score, cy, cx};
 
   logic [$clog2(FIFO_DEPTH):0] unused_fifo_count;
   prim_fifo_sync #(.DEPTH(FIFO_DEPTH), .DW(33), .SyncReset(1'b1)) u_fifo (
@@ -176,7 +134,6 @@ module fast_core #(
   always_ff @(posedge clk_i) begin
     if (rst_i) begin
       state_q      <= StIdle;
-      nms_ok_q     <= '0;
       count_q      <= '0;
       status_q     <= '0;
       in_pixels_q  <= 1'b0;
@@ -201,7 +158,6 @@ module fast_core #(
             y_q          <= '0;
             flush_cnt_q  <= '0;
             in_pixels_q  <= 1'b1;
-            nms_ok_q     <= '0;  // records of an earlier frame still in the pipeline must not come out
             count_q      <= '0;
             status_q     <= arg_err;
             state_q      <= arg_err != '0 ? StTerm : StRun;
@@ -209,8 +165,7 @@ module fast_core #(
         end
         StRun: begin
           if (step) begin
-            nms_ok_q <= {nms_ok_q[TagDepth-2:0], nms0};
-            if (push_due) count_q <= count_q + 32'd1;
+            if (corner) count_q <= count_q + 32'd1;
             if (x12 == wm1_q) begin
               x_q <= '0;
               y_q <= y_q + 13'd1;

@@ -11,15 +11,14 @@
 // orb_blur7); flush the corner packer; wait for every write response.
 //
 // The raster pipeline is the FAST core's (hw/ip/fast/rtl/fast_core.sv): every structure advances by one raster
-// position per step with line wrap ignored, the line buffer, score and NMS are the FAST IP's modules, and all
-// stages share one `step` enable, so a missing pixel or a full output FIFO freezes the whole pipeline and nothing
-// is lost or duplicated. The step waits only when a word is due at an output whose FIFO is full.
+// position per step with line wrap ignored, FAST + NMS is the FAST IP's fast_stage (whose pixel column also feeds
+// the blur), and all stages share one `step` enable, so a missing pixel or a full output FIFO freezes the whole
+// pipeline and nothing is lost or duplicated. The step waits only when a word is due at an output whose FIFO is full.
 `include "prim_axi_ports.svh"
 
 module orb_level_core #(
   parameter int unsigned MAX_WIDTH  = 2048,
-  parameter int unsigned MAX_HEIGHT = 2048,
-  localparam int unsigned AW = $clog2(MAX_WIDTH)
+  parameter int unsigned MAX_HEIGHT = 2048
 ) (
   `PRIM_AP_CTRL_PORTS,  // clock, synchronous reset, ap_ctrl_hs handshake
   // arguments (sampled at start)
@@ -51,7 +50,6 @@ module orb_level_core #(
   localparam logic [31:0] StatusAxiError = 32'h4;
   localparam logic [31:0] StatusBadAlign = 32'h8;
   localparam int unsigned MinSize  = 7;
-  localparam int unsigned TagDepth = 9;   // FAST: pipeline depth from pixel to NMS decision (as fast_core)
   localparam int unsigned Drain    = 8;   // steps after the last blur input: blur depth 4 + packer push + margin
 
   typedef enum logic [2:0] {StIdle, StCoefStart, StCoef, StPassStart, StPass, StFlush, StDrain, StDone} state_e;
@@ -144,68 +142,30 @@ module orb_level_core #(
   assign pix_pop_word = step && in_pixels_q && (x_q[2:0] == 3'd7 || x_q == wm1_q);
   assign rd_pop = pix_pop_word || (coef_valid && (coef_half_q || coef_words_q == 13'd1));
 
-  // ---------------------------------------------------------------- FAST (the FAST IP's line buffer/score/NMS)
-  logic        scored0, nms0;
-  logic [11:0] cx0, cy0;
-  assign scored0 = x_q >= 12'd6 && y_q >= 13'd6 && y_q < h_q;
-  assign nms0 = (y_q > 13'd4 || (y_q == 13'd4 && x_q >= 12'd4)) &&
-                (y_q < h_q + 13'd1 || (y_q == h_q + 13'd1 && x_q == 12'd0));
-  assign cx0 = x_q >= 12'd4 ? x_q - 12'd4 : x_q + w_q - 12'd4;
-  assign cy0 = x_q >= 12'd4 ? y_q[11:0] - 12'd4 : y_q[11:0] - 12'd5;
-
+  // ---------------------------------------------------------------- FAST + NMS (the FAST IP's fast_stage)
   logic [7*8-1:0] col;
-  fast_line_buffer #(.DEPTH(MAX_WIDTH), .LINES(6), .DW(8)) u_pixel_lines (
+  logic [11:0]    ccx, ccy;
+  logic [7:0]     nms_centre;
+  logic           nms_corner, corner, corner_kept;
+  fast_stage #(.MAX_WIDTH(MAX_WIDTH)) u_fast (
     .clk_i,
-    .en_i   (step),
-    .addr_i (AW'(x_q)),
-    .data_i (pixel),
-    .col_o  (col)
-  );
-
-  logic [7*7*8-1:0]      win_q;
-  logic [1:0]            scored_q;
-  logic [7*AW-1:0]       xs_q;
-  logic [TagDepth-1:0]   nms_ok_q;
-  logic [TagDepth*12-1:0] cx_q, cy_q;
-  always_ff @(posedge clk_i) begin
-    if (step) begin
-      win_q    <= {win_q[6*7*8-1:0], col};
-      scored_q <= {scored_q[0], scored0};
-      xs_q     <= {xs_q[6*AW-1:0], AW'(x_q)};
-      cx_q     <= {cx_q[(TagDepth-1)*12-1:0], cx0};
-      cy_q     <= {cy_q[(TagDepth-1)*12-1:0], cy0};
-    end
-  end
-  always_ff @(posedge clk_i) begin
-    if (rst_i || state_q == StPassStart) nms_ok_q <= '0;
-    else if (step) nms_ok_q <= {nms_ok_q[TagDepth-2:0], nms0};
-  end
-
-  logic [7:0] score, nms_centre;
-  logic       keep;
-  fast_score u_score (
-    .clk_i,
+    .rst_i,
+    .clear_i     (state_q == StPassStart),
     .en_i        (step),
-    .win_i       (win_q),
-    .valid_i     (scored_q[1]),
+    .w_i         (w_q),
+    .h_i         (h_q),
     .threshold_i (t_q),
-    .score_o     (score)
-  );
-  fast_nms #(.DEPTH(MAX_WIDTH)) u_nms (
-    .clk_i,
-    .en_i     (step),
-    .addr_i   (xs_q[6*AW +: AW]),
-    .score_i  (score),
-    .keep_o   (keep),
-    .centre_o (nms_centre)
+    .x_i         (x_q),
+    .y_i         (y_q),
+    .pixel_i     (pixel),
+    .col_o       (col),
+    .corner_o    (nms_corner),
+    .cx_o        (ccx),
+    .cy_o        (ccy),
+    .score_o     (nms_centre)
   );
 
-  logic [11:0] ccx, ccy;
-  logic        corner, corner_kept;
-  assign ccx = cx_q[(TagDepth-1)*12 +: 12];
-  assign ccy = cy_q[(TagDepth-1)*12 +: 12];
-  assign corner = nms_ok_q[TagDepth-1] && keep && 13'(ccx) >= xlo_q && 13'(ccx) < xhi_q &&
-                  13'(ccy) >= ylo_q && 13'(ccy) < yhi_q;
+  assign corner = nms_corner && 13'(ccx) >= xlo_q && 13'(ccx) < xhi_q && 13'(ccy) >= ylo_q && 13'(ccy) < yhi_q;
   assign corner_kept = corner && count_q < cap_q;
 
   // ---------------------------------------------------------------- blur and resize

@@ -1,8 +1,8 @@
 # The seam between the vision library and the hardware: the accelerator options every kernel's options carry,
 # the Accelerator (board or twin platforms, shared by the kernels, with their fault state) and the one fallback
 # to software. It is the only part of sw/ that includes drivers/ (and, in a build with the twin, sim/device).
-add_library(covis_accel STATIC accel_options.cc accelerator.cc kernel_fallback.cc)
-target_link_libraries(covis_accel PUBLIC covis_core covis_device covis_twin_options)
+add_library(covis_accel STATIC accel_options.cc accelerator.cc kernel_fallback.cc reset_line.cc)
+target_link_libraries(covis_accel PUBLIC covis_core covis_device covis_gpio covis_twin_options)
 if(COVIS_WITH_TWIN)
   target_link_libraries(covis_accel PUBLIC covis_sim_device)
   target_compile_definitions(covis_accel PRIVATE COVIS_WITH_TWIN=1)

@@ -2,7 +2,7 @@
 
 #include <memory>
 
-#include "drivers/gpio/gpio.h"
+#include "sw/accel/reset_line.h"
 #include "sw/core/error.h"
 
 namespace covis::cli {
@@ -54,32 +54,7 @@ accel::AccelOptions AccelFrom(const Args& args) {
     o.board.dev_root = root + "/dev";
   }
   o.board.use_devmem = args.GetChoice("--uio-map", {"uio", "devmem"}, "uio") == "devmem";
-  if (args.Has("--reset-gpio")) {
-    const std::string spec = args.Get("--reset-gpio", "");
-    const size_t colon = spec.rfind(':');
-    drivers::gpio::ResetLineOptions r;
-    try {
-      if (colon == std::string::npos || colon == 0) throw std::invalid_argument("no colon");
-      r.chip = spec.substr(0, colon);
-      size_t used = 0;
-      r.line = static_cast<unsigned>(std::stoul(spec.substr(colon + 1), &used));
-      if (used != spec.size() - colon - 1) throw std::invalid_argument("trailing text");
-    } catch (const std::exception&) {
-      throw InputError("option --reset-gpio expects CHIP:LINE (e.g. gpiochip0:54), got '" + spec + "'");
-    }
-    r.Check();
-    // Opened lazily, on the first fault: a board without that line still runs until it needs the reset.
-    auto line = std::make_shared<std::unique_ptr<drivers::gpio::ResetLine>>();
-    o.reset_line = [r, line]() {
-      try {
-        if (!*line) *line = drivers::gpio::OpenResetLine(r);
-        (*line)->Pulse();
-        return true;
-      } catch (const DeviceError&) {
-        return false;
-      }
-    };
-  }
+  if (args.Has("--reset-gpio")) o.reset_line = accel::GpioResetLine(args.Get("--reset-gpio", ""));
   o.Check();
   return o;
 }

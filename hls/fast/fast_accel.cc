@@ -52,7 +52,7 @@ void fast_accel(hls::stream<FastPixelBeat>& src, hls::stream<FastCornerBeat>& co
   unsigned param_status = 0;
   if (width == 0 || width > kFastMaxWidth) param_status |= kFastStatusBadWidth;
   if (height == 0 || height > kFastMaxHeight) param_status |= kFastStatusBadHeight;
-  if (threshold > 255) param_status |= kFastStatusBadThreshold;
+  if (threshold > kFastMaxThreshold) param_status |= kFastStatusBadThreshold;
   if (param_status != 0) {
     WriteRecord(corners, kFastTerminatorRecord, true);
     corner_count = 0;

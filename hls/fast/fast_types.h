@@ -4,15 +4,17 @@
 // them agree on one layout.
 
 #include "hls/common/hls_compat.h"
+#include "regs/fast_consts.h"  // generated from hw/ip/fast/data/fast.regs.json
 
 #ifndef COVIS_FAST_MAX_WIDTH
-#define COVIS_FAST_MAX_WIDTH 2048
+#define COVIS_FAST_MAX_WIDTH covis::regs::fast::kMaxWidthDefault
 #endif
 
 // Widest line the line buffers hold; a -DCOVIS_FAST_MAX_WIDTH=1024 build halves the line-buffer memory.
 constexpr unsigned kFastMaxWidth = COVIS_FAST_MAX_WIDTH;
 // Coordinates travel in 12-bit fields, and 4095 is reserved for the terminator record.
-constexpr unsigned kFastMaxHeight = 4095;
+constexpr unsigned kFastMaxHeight = covis::regs::fast::kMaxHeight;
+constexpr unsigned kFastMaxThreshold = covis::regs::fast::kMaxThreshold;
 static_assert(kFastMaxWidth >= 7 && kFastMaxWidth <= 4095, "FAST max width must fit the 12-bit x field");
 
 // Input: one 8-bit grey pixel per beat, raster order. TUSER = 1 on the first pixel of the frame only,
@@ -25,13 +27,13 @@ using FastPixelBeat = ap_axiu<8, 1, 0, 0>;
 // terminator (score 0) is unambiguous.
 using FastCornerBeat = ap_axiu<32, 1, 0, 0>;
 
-constexpr unsigned kFastTerminatorRecord = 0x00FFFFFFu;  // x = y = 4095, score 0
+constexpr unsigned kFastTerminatorRecord = covis::regs::fast::kTerminatorRecord;  // x = y = 4095, score 0
 
 // Bits of the status output.
-constexpr unsigned kFastStatusBadWidth = 1u << 0;      // width == 0 or width > kFastMaxWidth
-constexpr unsigned kFastStatusBadHeight = 1u << 1;     // height == 0 or height > kFastMaxHeight
-constexpr unsigned kFastStatusBadThreshold = 1u << 2;  // threshold > 255
-constexpr unsigned kFastStatusFraming = 1u << 3;       // TUSER/TLAST not where the raster says; frame still consumed
+constexpr unsigned kFastStatusBadWidth = covis::regs::fast::kStatusBadWidth;  // width == 0 or width > kFastMaxWidth
+constexpr unsigned kFastStatusBadHeight = covis::regs::fast::kStatusBadHeight;  // height == 0 or height > kFastMaxHeight
+constexpr unsigned kFastStatusBadThreshold = covis::regs::fast::kStatusBadThreshold;  // threshold > kFastMaxThreshold
+constexpr unsigned kFastStatusFraming = covis::regs::fast::kStatusFraming;  // TUSER/TLAST not where the raster says; frame still consumed
 
 constexpr unsigned kFastStatusParamMask = kFastStatusBadWidth | kFastStatusBadHeight | kFastStatusBadThreshold;
 

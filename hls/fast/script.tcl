@@ -9,16 +9,19 @@
 #
 # The testbench links the golden model (sw/fast) and OpenCV core; point OPENCV_PREFIX at an OpenCV install if it is
 # not under /usr. The exported IP's ports follow the project convention (ap_clk, ap_rst_n, s_axi_control_*,
-# interrupt, src_T*, corners_T*), so drivers/ and sim/ work with it as with hw/ip/fast.
+# interrupt, src_T*, corners_T*), so drivers/ and sim/ work with it as with hw/ip/fast. The kernel includes
+# regs/fast_consts.h, generated from hw/ip/fast/data/fast.regs.json by the CMake configure step: COVIS_GENERATED names
+# the build's generated dir (default build/generated).
 
 set max_width 2048
 if {[llength $argv] > 0} { set max_width [lindex $argv 0] }
 if {[info exists ::env(OPENCV_PREFIX)]} { set opencv $::env(OPENCV_PREFIX) } else { set opencv /usr }
+if {[info exists ::env(COVIS_GENERATED)]} { set generated $::env(COVIS_GENERATED) } else { set generated build/generated }
 
 set root [file normalize [file join [file dirname [info script]] .. ..]]
-set cflags "-std=c++14 -I$root -DCOVIS_USE_VENDOR_HLS_HEADERS -DCOVIS_FAST_MAX_WIDTH=$max_width"
+set cflags "-std=c++14 -I$root -I$generated -DCOVIS_USE_VENDOR_HLS_HEADERS -DCOVIS_FAST_MAX_WIDTH=$max_width"
 # The testbench compiles the golden model, which is C++20.
-set tbflags "-std=c++20 -I$root -DCOVIS_USE_VENDOR_HLS_HEADERS -DCOVIS_FAST_MAX_WIDTH=$max_width -I$opencv/include/opencv4"
+set tbflags "-std=c++20 -I$root -I$generated -DCOVIS_USE_VENDOR_HLS_HEADERS -DCOVIS_FAST_MAX_WIDTH=$max_width -I$opencv/include/opencv4"
 
 open_project -reset fast_accel_w$max_width
 set_top fast_accel

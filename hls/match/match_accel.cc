@@ -76,6 +76,191 @@ shift:
   }
 }
 
+// The phases of a run. Each is inlined into the top: they share its partitioned lane arrays and run one after the
+// other, as one function body would.
+
+// Parameter check (status bits 0..6): a nonzero result ends the run before either stream is touched.
+unsigned ParamStatus(unsigned nt, unsigned nq, unsigned kk, unsigned m, unsigned d, bool keep) {
+#pragma HLS INLINE
+  const bool l2 = m == kMatchMetricSquaredL2;
+  unsigned err = 0;
+  if (nq == 0) err |= kMatchStatusBadNQuery;
+  if (kk == 0 || kk > static_cast<unsigned>(kMatchMaxK)) err |= kMatchStatusBadK;
+  if (m != kMatchMetricHamming && m != kMatchMetricSquaredL2) err |= kMatchStatusBadMetric;
+  if (d == 0 || (m == kMatchMetricHamming && d > static_cast<unsigned>(kMatchHammingBytes)) ||
+      (m != kMatchMetricHamming && d > static_cast<unsigned>(kMatchMaxL2Dims))) {
+    err |= kMatchStatusBadDims;
+  }
+  if (keep) {
+    if (!g_have_train || g_train_l2 != l2 || g_train_dims != d) err |= kMatchStatusNoTrain;
+  } else if (nt == 0) {
+    err |= kMatchStatusBadNTrain;
+  }
+  const unsigned rw = l2 ? (d + 31) / 32 : 1;
+  if (err == 0 && !keep && static_cast<uint64_t>(nt) * rw > static_cast<uint64_t>(kMatchTrainWords)) {
+    err |= kMatchStatusTrainTooLarge;
+  }
+  return err;
+}
+
+// nt train rows of `beats` beats into the four train banks, |t|^2 of each row into g_norm; records what the train
+// memory now holds (for keep_train). Returns the framing bit if a train beat carries TLAST.
+unsigned LoadTrain(hls::stream<MatchBeat>& src, unsigned nt, unsigned beats, bool l2, unsigned d) {
+#pragma HLS INLINE
+  unsigned err = 0;
+  g_have_train = false;
+  unsigned norm = 0, b = 0, row = 0;
+load_train:
+  for (unsigned w = 0; w < nt * beats; ++w) {
+#pragma HLS PIPELINE II = 1
+#pragma HLS LOOP_TRIPCOUNT min = 4 max = 16384
+    const MatchBeat beat = src.read();
+    if (beat.last) err |= kMatchStatusFraming;  // TLAST belongs to the last query beat
+    g_train[w % 4][w / 4] = beat.data;
+    norm = (b == 0 ? 0u : norm) + SquaredBytes8(beat.data);
+    if (b + 1 == beats) {
+      g_norm[row] = norm;
+      ++row;
+      b = 0;
+    } else {
+      ++b;
+    }
+  }
+  g_have_train = true;
+  g_train_l2 = l2;
+  g_train_dims = d;
+  g_train_rows = nt;
+  return err;
+}
+
+// The nb queries of one batch, one per lane. TLAST must sit on the run's last beat (final_batch); returns the
+// framing bit otherwise.
+unsigned LoadQueries(hls::stream<MatchBeat>& src, unsigned nb, unsigned beats, bool final_batch, bool l2,
+                     ap_uint<64> hq[kMatchLanes][4], ap_uint<64> qmem[kMatchL2Lanes][4][kMatchQueryDepth],
+                     MatchNorm qn[kMatchL2Lanes]) {
+#pragma HLS INLINE
+  unsigned err = 0;
+  unsigned lane = 0, c = 0, norm = 0;
+load_queries:
+  for (unsigned w = 0; w < nb * beats; ++w) {
+#pragma HLS PIPELINE II = 1
+#pragma HLS LOOP_TRIPCOUNT min = 4 max = 528
+    const MatchBeat beat = src.read();
+    const bool expect_last = final_batch && w + 1 == nb * beats;
+    if (static_cast<bool>(beat.last) != expect_last) err |= kMatchStatusFraming;
+    if (l2) {
+      qmem[lane][c % 4][c / 4] = beat.data;
+      norm = (c == 0 ? 0u : norm) + SquaredBytes8(beat.data);
+      if (c + 1 == beats) qn[lane] = norm;
+    } else {
+      hq[lane][c] = beat.data;
+    }
+    if (c + 1 == beats) {
+      c = 0;
+      ++lane;
+    } else {
+      ++c;
+    }
+  }
+  return err;
+}
+
+// Empty k-best lists: every slot holds the "no neighbour" sentinel.
+void ClearLists(MatchDist best_d[kMatchLanes][kMatchMaxK], MatchIdx best_i[kMatchLanes][kMatchMaxK]) {
+#pragma HLS INLINE
+init:
+  for (int l = 0; l < kMatchLanes; ++l) {
+#pragma HLS UNROLL
+    for (int j = 0; j < kMatchMaxK; ++j) {
+#pragma HLS UNROLL
+      best_d[l][j] = MatchDist(MatchDist::kMask);
+      best_i[l][j] = 0;
+    }
+  }
+}
+
+// One 256-bit train word per step past every lane (rows of rw words, contiguous in the banks); each lane inserts
+// the distance of a row into its list after the row's last word.
+void Scan(unsigned rows, unsigned rw, bool l2, const ap_uint<64> hq[kMatchLanes][4],
+          const ap_uint<64> qmem[kMatchL2Lanes][4][kMatchQueryDepth], const MatchNorm qn[kMatchL2Lanes],
+          MatchDist best_d[kMatchLanes][kMatchMaxK], MatchIdx best_i[kMatchLanes][kMatchMaxK]) {
+#pragma HLS INLINE
+  unsigned acc[kMatchL2Lanes];
+#pragma HLS ARRAY_PARTITION variable = acc complete
+  unsigned t = 0, step = 0;
+scan:
+  for (unsigned s = 0; s < rows * rw; ++s) {
+#pragma HLS PIPELINE II = 1
+#pragma HLS LOOP_TRIPCOUNT min = 1 max = 4096
+    ap_uint<64> tw[4];
+#pragma HLS ARRAY_PARTITION variable = tw complete
+    for (int b = 0; b < 4; ++b) {
+#pragma HLS UNROLL
+      tw[b] = g_train[b][s];  // rows are contiguous: word s is word `step` of row t
+    }
+    const bool first = step == 0;
+    const bool last = step + 1 == rw;
+    if (l2) {
+    l2_lanes:
+      for (int l = 0; l < kMatchL2Lanes; ++l) {
+#pragma HLS UNROLL
+        const unsigned part = Dot8(qmem[l][0][step], tw[0]) + Dot8(qmem[l][1][step], tw[1]) +
+                              Dot8(qmem[l][2][step], tw[2]) + Dot8(qmem[l][3][step], tw[3]);
+        acc[l] = (first ? 0u : acc[l]) + part;
+        if (last) {
+          const unsigned dist = static_cast<unsigned>(qn[l]) + static_cast<unsigned>(g_norm[t]) - 2u * acc[l];
+          Insert(best_d[l], best_i[l], MatchDist(dist), MatchIdx(t));
+        }
+      }
+    } else {
+    ham_lanes:
+      for (int l = 0; l < kMatchLanes; ++l) {
+#pragma HLS UNROLL
+        const unsigned dist = Popcount64(hq[l][0] ^ tw[0]) + Popcount64(hq[l][1] ^ tw[1]) +
+                              Popcount64(hq[l][2] ^ tw[2]) + Popcount64(hq[l][3] ^ tw[3]);
+        Insert(best_d[l], best_i[l], MatchDist(dist), MatchIdx(t));
+      }
+    }
+    if (last) {
+      step = 0;
+      ++t;
+    } else {
+      ++step;
+    }
+  }
+}
+
+// kk beats per query of the batch, rank 0 first (TUSER), TLAST on the run's last beat; a sentinel slot becomes
+// the all-ones "no neighbour" beat, any other slot {distance, train_base + index}.
+void Emit(hls::stream<MatchBeat>& knn, unsigned nb, unsigned kk, bool final_batch, unsigned train_base,
+          const MatchDist best_d[kMatchLanes][kMatchMaxK], const MatchIdx best_i[kMatchLanes][kMatchMaxK]) {
+#pragma HLS INLINE
+  unsigned out_lane = 0, rank = 0;
+emit:
+  for (unsigned o = 0; o < nb * kk; ++o) {
+#pragma HLS PIPELINE II = 1
+#pragma HLS LOOP_TRIPCOUNT min = 1 max = 104
+    MatchBeat beat;
+    const MatchDist dist = best_d[out_lane][rank];
+    if (static_cast<uint64_t>(dist) == MatchDist::kMask) {
+      beat.data = ap_uint<64>((static_cast<uint64_t>(covis::regs::match::kNoNeighbourBeat) << 32) |
+                              covis::regs::match::kNoNeighbourBeat);
+    } else {
+      const uint64_t index = static_cast<uint32_t>(train_base + static_cast<unsigned>(best_i[out_lane][rank]));
+      beat.data = ap_uint<64>((static_cast<uint64_t>(dist) << 32) | index);
+    }
+    beat.user = rank == 0 ? 1 : 0;
+    beat.last = final_batch && o + 1 == nb * kk ? 1 : 0;
+    knn.write(beat);
+    if (rank + 1 == kk) {
+      rank = 0;
+      ++out_lane;
+    } else {
+      ++rank;
+    }
+  }
+}
+
 }  // namespace
 
 void match_accel(hls::stream<MatchBeat>& src, hls::stream<MatchBeat>& knn, ap_uint<32> n_train, ap_uint<32> n_query,
@@ -100,67 +285,28 @@ void match_accel(hls::stream<MatchBeat>& src, hls::stream<MatchBeat>& knn, ap_ui
   const unsigned nt = static_cast<unsigned>(n_train);
   const unsigned nq = static_cast<unsigned>(n_query);
   const unsigned kk = static_cast<unsigned>(k);
-  const unsigned m = static_cast<unsigned>(metric);
   const unsigned d = static_cast<unsigned>(dims);
   const bool keep = (static_cast<unsigned>(flags) & kMatchFlagKeepTrain) != 0;
-  const bool l2 = m == 1;
+  const bool l2 = static_cast<unsigned>(metric) == kMatchMetricSquaredL2;
 
-  unsigned err = 0;
-  if (nq == 0) err |= kMatchStatusBadNQuery;
-  if (kk == 0 || kk > static_cast<unsigned>(kMatchMaxK)) err |= kMatchStatusBadK;
-  if (m > 1) err |= kMatchStatusBadMetric;
-  if (d == 0 || (m == 0 && d > static_cast<unsigned>(kMatchHammingBytes)) ||
-      (m != 0 && d > static_cast<unsigned>(kMatchMaxL2Dims))) {
-    err |= kMatchStatusBadDims;
-  }
-  if (keep) {
-    if (!g_have_train || g_train_l2 != l2 || g_train_dims != d) err |= kMatchStatusNoTrain;
-  } else if (nt == 0) {
-    err |= kMatchStatusBadNTrain;
-  }
-  const unsigned rw = l2 ? (d + 31) / 32 : 1;  // 256-bit words per row
-  const unsigned beats = 4 * rw;               // stream beats per row
-  if (err == 0 && !keep && static_cast<uint64_t>(nt) * rw > static_cast<uint64_t>(kMatchTrainWords)) {
-    err |= kMatchStatusTrainTooLarge;
-  }
+  unsigned err = ParamStatus(nt, nq, kk, static_cast<unsigned>(metric), d, keep);
   if (err != 0) {
     status = err;
     cycles = 0;
     return;
   }
+  const unsigned rw = l2 ? (d + 31) / 32 : 1;  // 256-bit words per row
+  const unsigned beats = 4 * rw;               // stream beats per row
 
   unsigned iterations = 0;
-  unsigned rows = nt;
   if (!keep) {
-    g_have_train = false;
-    unsigned norm = 0, b = 0, row = 0;
-  load_train:
-    for (unsigned w = 0; w < nt * beats; ++w) {
-#pragma HLS PIPELINE II = 1
-#pragma HLS LOOP_TRIPCOUNT min = 4 max = 16384
-      const MatchBeat beat = src.read();
-      if (beat.last) err |= kMatchStatusFraming;  // TLAST belongs to the last query beat
-      g_train[w % 4][w / 4] = beat.data;
-      norm = (b == 0 ? 0u : norm) + SquaredBytes8(beat.data);
-      if (b + 1 == beats) {
-        g_norm[row] = norm;
-        ++row;
-        b = 0;
-      } else {
-        ++b;
-      }
-    }
+    err |= LoadTrain(src, nt, beats, l2, d);
     iterations += nt * beats;
-    g_have_train = true;
-    g_train_l2 = l2;
-    g_train_dims = d;
-    g_train_rows = nt;
-  } else {
-    rows = g_train_rows;
   }
+  const unsigned rows = g_train_rows;
 
-  // Lane state. Hamming lanes: the 256-bit query in four words. L2 lanes: the query store (bank b of word a holds
-  // beat 4a+b) and |q|^2. Lanes l < kMatchL2Lanes share their k-best list between the two metrics.
+  // Lane state of one batch. Hamming lanes: the 256-bit query in four words. L2 lanes: the query store (bank b of
+  // word a holds beat 4a+b) and |q|^2. Lanes l < kMatchL2Lanes share their k-best list between the two metrics.
   ap_uint<64> hq[kMatchLanes][4];
 #pragma HLS ARRAY_PARTITION variable = hq complete dim = 0
   ap_uint<64> qmem[kMatchL2Lanes][4][kMatchQueryDepth];
@@ -168,9 +314,7 @@ void match_accel(hls::stream<MatchBeat>& src, hls::stream<MatchBeat>& knn, ap_ui
 #pragma HLS ARRAY_PARTITION variable = qmem dim = 2 complete
 #pragma HLS BIND_STORAGE variable = qmem type = ram_2p impl = bram
   MatchNorm qn[kMatchL2Lanes];
-  unsigned acc[kMatchL2Lanes];
 #pragma HLS ARRAY_PARTITION variable = qn complete
-#pragma HLS ARRAY_PARTITION variable = acc complete
   MatchDist best_d[kMatchLanes][kMatchMaxK];
   MatchIdx best_i[kMatchLanes][kMatchMaxK];
 #pragma HLS ARRAY_PARTITION variable = best_d complete dim = 0
@@ -182,106 +326,10 @@ batches:
 #pragma HLS LOOP_TRIPCOUNT min = 1 max = 1024
     const unsigned nb = nq - q0 < lanes ? nq - q0 : lanes;
     const bool final_batch = q0 + nb == nq;
-
-    unsigned lane = 0, c = 0, norm = 0;
-  load_queries:
-    for (unsigned w = 0; w < nb * beats; ++w) {
-#pragma HLS PIPELINE II = 1
-#pragma HLS LOOP_TRIPCOUNT min = 4 max = 528
-      const MatchBeat beat = src.read();
-      const bool expect_last = final_batch && w + 1 == nb * beats;
-      if (static_cast<bool>(beat.last) != expect_last) err |= kMatchStatusFraming;
-      if (l2) {
-        qmem[lane][c % 4][c / 4] = beat.data;
-        norm = (c == 0 ? 0u : norm) + SquaredBytes8(beat.data);
-        if (c + 1 == beats) qn[lane] = norm;
-      } else {
-        hq[lane][c] = beat.data;
-      }
-      if (c + 1 == beats) {
-        c = 0;
-        ++lane;
-      } else {
-        ++c;
-      }
-    }
-
-  init:
-    for (int l = 0; l < kMatchLanes; ++l) {
-#pragma HLS UNROLL
-      for (int j = 0; j < kMatchMaxK; ++j) {
-#pragma HLS UNROLL
-        best_d[l][j] = MatchDist(MatchDist::kMask);
-        best_i[l][j] = 0;
-      }
-    }
-
-    unsigned t = 0, step = 0;
-  scan:
-    for (unsigned s = 0; s < rows * rw; ++s) {
-#pragma HLS PIPELINE II = 1
-#pragma HLS LOOP_TRIPCOUNT min = 1 max = 4096
-      ap_uint<64> tw[4];
-#pragma HLS ARRAY_PARTITION variable = tw complete
-      for (int b = 0; b < 4; ++b) {
-#pragma HLS UNROLL
-        tw[b] = g_train[b][s];  // rows are contiguous: word s is word `step` of row t
-      }
-      const bool first = step == 0;
-      const bool last = step + 1 == rw;
-      if (l2) {
-      l2_lanes:
-        for (int l = 0; l < kMatchL2Lanes; ++l) {
-#pragma HLS UNROLL
-          const unsigned part = Dot8(qmem[l][0][step], tw[0]) + Dot8(qmem[l][1][step], tw[1]) +
-                                Dot8(qmem[l][2][step], tw[2]) + Dot8(qmem[l][3][step], tw[3]);
-          acc[l] = (first ? 0u : acc[l]) + part;
-          if (last) {
-            const unsigned dist = static_cast<unsigned>(qn[l]) + static_cast<unsigned>(g_norm[t]) - 2u * acc[l];
-            Insert(best_d[l], best_i[l], MatchDist(dist), MatchIdx(t));
-          }
-        }
-      } else {
-      ham_lanes:
-        for (int l = 0; l < kMatchLanes; ++l) {
-#pragma HLS UNROLL
-          const unsigned dist = Popcount64(hq[l][0] ^ tw[0]) + Popcount64(hq[l][1] ^ tw[1]) +
-                                Popcount64(hq[l][2] ^ tw[2]) + Popcount64(hq[l][3] ^ tw[3]);
-          Insert(best_d[l], best_i[l], MatchDist(dist), MatchIdx(t));
-        }
-      }
-      if (last) {
-        step = 0;
-        ++t;
-      } else {
-        ++step;
-      }
-    }
-
-    unsigned out_lane = 0, rank = 0;
-  emit:
-    for (unsigned o = 0; o < nb * kk; ++o) {
-#pragma HLS PIPELINE II = 1
-#pragma HLS LOOP_TRIPCOUNT min = 1 max = 104
-      MatchBeat beat;
-      const MatchDist dist = best_d[out_lane][rank];
-      if (static_cast<uint64_t>(dist) == MatchDist::kMask) {
-        beat.data = ap_uint<64>(~uint64_t{0});
-      } else {
-        const uint64_t index = static_cast<uint32_t>(static_cast<unsigned>(train_base) +
-                                                     static_cast<unsigned>(best_i[out_lane][rank]));
-        beat.data = ap_uint<64>((static_cast<uint64_t>(dist) << 32) | index);
-      }
-      beat.user = rank == 0 ? 1 : 0;
-      beat.last = final_batch && o + 1 == nb * kk ? 1 : 0;
-      knn.write(beat);
-      if (rank + 1 == kk) {
-        rank = 0;
-        ++out_lane;
-      } else {
-        ++rank;
-      }
-    }
+    err |= LoadQueries(src, nb, beats, final_batch, l2, hq, qmem, qn);
+    ClearLists(best_d, best_i);
+    Scan(rows, rw, l2, hq, qmem, qn, best_d, best_i);
+    Emit(knn, nb, kk, final_batch, static_cast<unsigned>(train_base), best_d, best_i);
     iterations += nb * beats + rows * rw + nb * kk;
   }
 

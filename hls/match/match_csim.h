@@ -13,15 +13,18 @@
 #include <cstdint>
 #include <vector>
 
+#include "regs/match_consts.h"
 #include "sw/match/knn_types.h"
 
 namespace covis::match::hw {
 
-inline constexpr uint32_t kMetricHamming = 0;
-inline constexpr uint32_t kMetricSquaredL2 = 1;
-inline constexpr int kHammingMaxBytes = 32;
+inline constexpr uint32_t kMetricHamming = ::covis::regs::match::kMetricHamming;
+inline constexpr uint32_t kMetricSquaredL2 = ::covis::regs::match::kMetricSquaredL2;
+inline constexpr int kHammingMaxBytes = ::covis::regs::match::kMaxHammingBytes;
 inline constexpr int kHammingWords = 4;
-inline constexpr uint64_t kNoNeighbourBeat = ~uint64_t{0};
+// Both words of the beat carry the register description's no-neighbour word.
+inline constexpr uint64_t kNoNeighbourBeat =
+    (uint64_t{::covis::regs::match::kNoNeighbourBeat} << 32) | ::covis::regs::match::kNoNeighbourBeat;
 
 // 256-bit words per row in the train memory (and per query in an L2 lane's store): the L2 lanes take 32 bytes per
 // clock, so rows are padded to whole words.

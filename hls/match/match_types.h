@@ -3,41 +3,44 @@
 // The stream format is described in match_csim.h and docs/kernels/match.md.
 
 #include "hls/common/hls_compat.h"
+#include "regs/match_consts.h"  // generated from hw/ip/match/data/match.regs.json
 
 // One 64-bit AXI4-Stream beat of `src` (descriptor bytes) and `knn` ({distance, train index}); TUSER on knn marks
 // rank 0 of a query.
 typedef ap_axiu<64, 1, 0, 0> MatchBeat;
 
-// Build parameters (the RTL's LANES / TRAIN_WORDS; keep them equal for cosimulation).
+// Build parameters (the RTL's LANES / L2_LANES / TRAIN_WORDS; keep them equal for cosimulation).
 #ifndef MATCH_LANES
-#define MATCH_LANES 26
+#define MATCH_LANES covis::regs::match::kLanesDefault
 #endif
 #ifndef MATCH_L2_LANES
-#define MATCH_L2_LANES 12
+#define MATCH_L2_LANES covis::regs::match::kL2LanesDefault
 #endif
 #ifndef MATCH_TRAIN_WORDS
-#define MATCH_TRAIN_WORDS 4096
+#define MATCH_TRAIN_WORDS covis::regs::match::kTrainWordsDefault
 #endif
 
 constexpr int kMatchLanes = MATCH_LANES;        // Hamming lanes = Hamming batch size
 constexpr int kMatchL2Lanes = MATCH_L2_LANES;   // squared-L2 lanes = L2 batch size (32 bytes per step each)
 constexpr int kMatchTrainWords = MATCH_TRAIN_WORDS;      // 256-bit words
-constexpr int kMatchMaxK = 4;
-constexpr int kMatchHammingBytes = 32;
-constexpr int kMatchMaxL2Dims = 352;
-constexpr int kMatchQueryDepth = 11;    // 256-bit words of a 352-byte row
+constexpr int kMatchMaxK = covis::regs::match::kMaxK;
+constexpr int kMatchHammingBytes = covis::regs::match::kMaxHammingBytes;
+constexpr int kMatchMaxL2Dims = covis::regs::match::kMaxL2Dims;
+constexpr int kMatchQueryDepth = (kMatchMaxL2Dims + 31) / 32;  // 256-bit words of the longest L2 row
+constexpr unsigned kMatchMetricHamming = covis::regs::match::kMetricHamming;
+constexpr unsigned kMatchMetricSquaredL2 = covis::regs::match::kMetricSquaredL2;
 static_assert(kMatchL2Lanes <= kMatchLanes, "L2 lanes share the k-best lists of the first Hamming lanes");
 
-// STATUS bits, as in hw/ip/match/data/match.regs.json.
-constexpr unsigned kMatchStatusBadNTrain = 1u << 0;
-constexpr unsigned kMatchStatusBadNQuery = 1u << 1;
-constexpr unsigned kMatchStatusBadK = 1u << 2;
-constexpr unsigned kMatchStatusBadMetric = 1u << 3;
-constexpr unsigned kMatchStatusBadDims = 1u << 4;
-constexpr unsigned kMatchStatusTrainTooLarge = 1u << 5;
-constexpr unsigned kMatchStatusNoTrain = 1u << 6;
-constexpr unsigned kMatchStatusFraming = 1u << 7;
-constexpr unsigned kMatchFlagKeepTrain = 1u << 0;
+// STATUS and FLAGS bits.
+constexpr unsigned kMatchStatusBadNTrain = covis::regs::match::kStatusBadNTrain;
+constexpr unsigned kMatchStatusBadNQuery = covis::regs::match::kStatusBadNQuery;
+constexpr unsigned kMatchStatusBadK = covis::regs::match::kStatusBadK;
+constexpr unsigned kMatchStatusBadMetric = covis::regs::match::kStatusBadMetric;
+constexpr unsigned kMatchStatusBadDims = covis::regs::match::kStatusBadDims;
+constexpr unsigned kMatchStatusTrainTooLarge = covis::regs::match::kStatusTrainTooLarge;
+constexpr unsigned kMatchStatusNoTrain = covis::regs::match::kStatusNoTrain;
+constexpr unsigned kMatchStatusFraming = covis::regs::match::kStatusFraming;
+constexpr unsigned kMatchFlagKeepTrain = covis::regs::match::kFlagsKeepTrain;
 
 // Distance register width: < 2^25 for 352 bytes of squared differences; all ones marks "no neighbour".
 constexpr int kMatchDistBits = 26;

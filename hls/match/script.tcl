@@ -12,6 +12,9 @@
 # IP's ports follow the project convention (ap_clk, ap_rst_n, s_axi_control_*, interrupt, src_T*, knn_T*), and its
 # register offsets are those of hw/ip/match/data/match.regs.json for the arguments (n_train ... cycles); the ID,
 # VERSION, LANES, TRAIN_WORDS and L2_LANES registers exist only in the RTL, so a driver for the HLS export must skip that check.
+#
+# The kernel includes regs/match_consts.h, generated from hw/ip/match/data/match.regs.json by the CMake configure step:
+# COVIS_GENERATED names the build's generated dir (default build/generated).
 
 set lanes 26
 set l2_lanes 12
@@ -21,7 +24,8 @@ if {[llength $argv] > 1} { set l2_lanes [lindex $argv 1] }
 if {[llength $argv] > 2} { set train_words [lindex $argv 2] }
 
 set root [file normalize [file join [file dirname [info script]] .. ..]]
-set cflags "-std=c++14 -I$root -DCOVIS_USE_VENDOR_HLS_HEADERS -DMATCH_LANES=$lanes -DMATCH_L2_LANES=$l2_lanes -DMATCH_TRAIN_WORDS=$train_words"
+if {[info exists ::env(COVIS_GENERATED)]} { set generated $::env(COVIS_GENERATED) } else { set generated build/generated }
+set cflags "-std=c++14 -I$root -I$generated -DCOVIS_USE_VENDOR_HLS_HEADERS -DMATCH_LANES=$lanes -DMATCH_L2_LANES=$l2_lanes -DMATCH_TRAIN_WORDS=$train_words"
 
 open_project -reset match_accel_l${lanes}_${l2_lanes}_w${train_words}
 set_top match_accel

@@ -16,7 +16,7 @@ add_custom_command(
 add_custom_target(covis_orb_brief_rom DEPENDS ${COVIS_ORB_BRIEF_ROM_DIR}/orb_brief_rom.h)
 
 add_library(covis_hls_orb_kernel STATIC orb_level_accel.cc orb_patch_accel.cc ${COVIS_ORB_BRIEF_ROM_DIR}/orb_brief_rom.h)
-target_link_libraries(covis_hls_orb_kernel PUBLIC covis_hls_common)
+target_link_libraries(covis_hls_orb_kernel PUBLIC covis_hls_common covis_orb_level_regs covis_orb_patch_regs)
 target_include_directories(covis_hls_orb_kernel PRIVATE ${COVIS_ORB_BRIEF_ROM_DIR})
 add_dependencies(covis_hls_orb_kernel covis_orb_brief_rom)
 covis_target_defaults(covis_hls_orb_kernel)

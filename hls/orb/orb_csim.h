@@ -10,6 +10,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "regs/orb_level_consts.h"
 #include "sw/fast/fast9.h"
 #include "sw/orb/orb_golden.h"
 #include "sw/orb/orb_records.h"
@@ -25,7 +26,8 @@ struct OrbBusMemory {
 
 // orb_level's argument registers (hw/ip/orb/data/orb_level.regs.json), in register order.
 struct OrbLevelRegs {
-  uint32_t src_addr = 0, src_stride = 0, width = 0, height = 0, threshold = 20, edge = 31;
+  uint32_t src_addr = 0, src_stride = 0, width = 0, height = 0;
+  uint32_t threshold = regs::orb_level::kDefaultThreshold, edge = regs::orb_level::kDefaultEdge;
   uint32_t corner_addr = 0, corner_capacity = 0, blur_addr = 0, blur_stride = 0;
   uint32_t next_addr = 0, next_stride = 0, next_width = 0, next_height = 0, coef_addr = 0;
 };

@@ -5,7 +5,7 @@
 #   orb_hls_project <top> <project name> <max_width>
 #
 # Environment: OPENCV_PREFIX (default /usr), COVIS_GENERATED (the CMake build's generated dir, for the rotated-test
-# ROM header; default build/generated).
+# ROM header and the constants regs/orb_{level,patch}_consts.h; default build/generated).
 
 set orb_hls_root [file normalize [file join [file dirname [info script]] .. ..]]
 
@@ -14,8 +14,8 @@ proc orb_hls_project {top project max_width} {
   set root $orb_hls_root
   if {[info exists ::env(OPENCV_PREFIX)]} { set opencv $::env(OPENCV_PREFIX) } else { set opencv /usr }
   if {[info exists ::env(COVIS_GENERATED)]} { set generated $::env(COVIS_GENERATED) } else { set generated build/generated }
-  set cflags "-std=c++14 -I$root -I$generated/hls/orb -DCOVIS_USE_VENDOR_HLS_HEADERS -DCOVIS_ORB_MAX_WIDTH=$max_width"
-  set tbflags "-std=c++20 -I$root -I$generated/hls/orb -DCOVIS_USE_VENDOR_HLS_HEADERS -DCOVIS_ORB_MAX_WIDTH=$max_width -I$opencv/include/opencv4"
+  set cflags "-std=c++14 -I$root -I$generated -I$generated/hls/orb -DCOVIS_USE_VENDOR_HLS_HEADERS -DCOVIS_ORB_MAX_WIDTH=$max_width"
+  set tbflags "-std=c++20 -I$root -I$generated -I$generated/hls/orb -DCOVIS_USE_VENDOR_HLS_HEADERS -DCOVIS_ORB_MAX_WIDTH=$max_width -I$opencv/include/opencv4"
 
   open_project -reset $project
   set_top $top

@@ -16,12 +16,16 @@ namespace {
 
 using Pixel = ap_uint<8>;
 
-constexpr int kHarrisWords = 2;  // (x - 4) .. (x + 4) spans at most 2 words
-constexpr int kDiscWords = 5;    // 31 bytes: at most 5 words
-constexpr int kBriefWords = 6;   // 37 bytes: at most 6 words
-constexpr int kHarrisSide = 9;
-constexpr int kDiscSide = 31;
-constexpr int kBriefSide = 37;
+constexpr int kHarrisR = static_cast<int>(kOrbHarrisRadius);
+constexpr int kMomentR = static_cast<int>(kOrbMomentRadius);
+constexpr int kBriefR = static_cast<int>(kOrbBriefRadius);
+constexpr int kHarrisSide = 2 * kHarrisR + 1;  // 9
+constexpr int kDiscSide = 2 * kMomentR + 1;    // 31
+constexpr int kBriefSide = 2 * kBriefR + 1;    // 37
+// 64-bit words a row of `side` bytes spans at the worst byte offset (7): Harris 2, disc 5, BRIEF 6.
+constexpr int kHarrisWords = (kHarrisSide + 6) / 8 + 1;
+constexpr int kDiscWords = (kDiscSide + 6) / 8 + 1;
+constexpr int kBriefWords = (kBriefSide + 6) / 8 + 1;
 
 // cv::ORB's disc: half-width of row |v| of the 31x31 patch.
 constexpr int kUmax[16] = {15, 15, 15, 15, 14, 14, 14, 13, 13, 12, 11, 10, 9, 8, 6, 3};
@@ -111,13 +115,13 @@ harris_load:
       }
     }
   }
-  const int o = static_cast<int>((x - kOrbHarrisRadius) & 7u) + 4;  // byte of column x in a patch row
+  const int o = static_cast<int>((x - kOrbHarrisRadius) & 7u) + kHarrisR;  // byte of column x in a patch row
   int a = 0, b = 0, c = 0;  // 49 * 1020^2 < 2^26
 harris_window:
   for (int dy = -3; dy <= 3; ++dy) {
     for (int dx = -3; dx <= 3; ++dx) {
 #pragma HLS PIPELINE II = 1
-      const int r = dy + 4;
+      const int r = dy + kHarrisR;
       const int q = o + dx;
       const int ix = (p[r][q + 1].to_int() - p[r][q - 1].to_int()) * 2 + (p[r - 1][q + 1].to_int() - p[r - 1][q - 1].to_int()) +
                      (p[r + 1][q + 1].to_int() - p[r + 1][q - 1].to_int());
@@ -158,12 +162,12 @@ brief_load:
 moments:
   for (int r = 0; r < kDiscSide; ++r) {
 #pragma HLS PIPELINE II = 1
-    const int v = r - 15;
+    const int v = r - kMomentR;
     const int reach = kUmax[v < 0 ? -v : v];
     int row_sum = 0, row_moment = 0;
-    for (int u = -15; u <= 15; ++u) {
+    for (int u = -kMomentR; u <= kMomentR; ++u) {
 #pragma HLS UNROLL
-      const unsigned byte = od + 15 + u;
+      const unsigned byte = od + kMomentR + u;
       const int value = WordByte(disc[r][byte >> 3], byte & 7u).to_int();
       if (u >= -reach && u <= reach) {
         row_sum += value;
@@ -184,9 +188,9 @@ tests:
     const unsigned e = kOrbBriefRom[bin * kOrbKernelTests + i];
     const int dx1 = SignExtend6(e & 63u), dy1 = SignExtend6((e >> 6) & 63u);
     const int dx2 = SignExtend6((e >> 12) & 63u), dy2 = SignExtend6((e >> 18) & 63u);
-    const unsigned b1 = ob + 18 + dx1, b2 = ob + 18 + dx2;
-    const Pixel p1 = WordByte(patch[18 + dy1][b1 >> 3], b1 & 7u);
-    const Pixel p2 = WordByte(patch[18 + dy2][b2 >> 3], b2 & 7u);
+    const unsigned b1 = ob + kBriefR + dx1, b2 = ob + kBriefR + dx2;
+    const Pixel p1 = WordByte(patch[kBriefR + dy1][b1 >> 3], b1 & 7u);
+    const Pixel p2 = WordByte(patch[kBriefR + dy2][b2 >> 3], b2 & 7u);
     desc[i >> 6].set_bit(i & 63u, p1 < p2);  // bit j of byte k = test 8k + j: little-endian bit i of the 256
   }
   record[0] = ap_uint<64>(static_cast<unsigned long long>(static_cast<unsigned>(m10)) |

@@ -5,46 +5,50 @@
 // C++14 (Vitis HLS): no inline variables.
 
 #include "hls/common/hls_compat.h"
+#include "regs/orb_level_consts.h"  // generated from hw/ip/orb/data/orb_level.regs.json
+#include "regs/orb_patch_consts.h"  // generated from hw/ip/orb/data/orb_patch.regs.json
 
 #ifndef COVIS_ORB_MAX_WIDTH
-#define COVIS_ORB_MAX_WIDTH 2048
+#define COVIS_ORB_MAX_WIDTH covis::regs::orb_level::kMaxWidthDefault
 #endif
 #ifndef COVIS_ORB_MAX_HEIGHT
-#define COVIS_ORB_MAX_HEIGHT 2048
+#define COVIS_ORB_MAX_HEIGHT covis::regs::orb_level::kMaxHeightDefault
 #endif
 
 // orb_level_accel: the line buffers and the column table hold MAX_WIDTH, the row table MAX_HEIGHT (regs.json params).
 constexpr unsigned kOrbLevelMaxWidth = COVIS_ORB_MAX_WIDTH;
 constexpr unsigned kOrbLevelMaxHeight = COVIS_ORB_MAX_HEIGHT;
-constexpr unsigned kOrbLevelMinSize = 7;  // the FAST ring and the blur's reflect-101
-constexpr unsigned kOrbMaxEdge = 4095;
-static_assert(kOrbLevelMaxWidth >= 7 && kOrbLevelMaxWidth <= 4095, "12-bit x field");
-static_assert(kOrbLevelMaxHeight >= 7 && kOrbLevelMaxHeight <= 4095, "12-bit y field");
+constexpr unsigned kOrbLevelMinSize = covis::regs::orb_level::kMinSize;  // the FAST ring and the blur's reflect-101
+constexpr unsigned kOrbLevelMaxThreshold = covis::regs::orb_level::kMaxThreshold;
+constexpr unsigned kOrbMaxEdge = covis::regs::orb_level::kMaxEdge;
+static_assert(kOrbLevelMaxWidth >= kOrbLevelMinSize && kOrbLevelMaxWidth <= 4095, "12-bit x field");
+static_assert(kOrbLevelMaxHeight >= kOrbLevelMinSize && kOrbLevelMaxHeight <= 4095, "12-bit y field");
 constexpr unsigned kOrbLevelMaxWordsPerRow = (kOrbLevelMaxWidth + 7) / 8;
 
 // orb_patch_accel.
-constexpr unsigned kOrbPatchMaxSize = 4095;
-constexpr unsigned kOrbHarrisRadius = 4;   // 9x9 raw patch
-constexpr unsigned kOrbMomentRadius = 15;  // 31x31 raw disc
-constexpr unsigned kOrbBriefRadius = 18;   // 37x37 blurred patch
-constexpr unsigned kOrbPatchModeHarris = 0;
-constexpr unsigned kOrbPatchModeDescribe = 1;
-constexpr unsigned kOrbHarrisRecordWords = 1;    // int64 H
-constexpr unsigned kOrbDescribeRecordWords = 6;  // m10 | m01, bin + 7 zero bytes, 32 descriptor bytes
+constexpr unsigned kOrbPatchMaxSize = covis::regs::orb_patch::kMaxSize;
+constexpr unsigned kOrbHarrisRadius = covis::regs::orb_patch::kHarrisRadius;  // 9x9 raw patch
+constexpr unsigned kOrbMomentRadius = covis::regs::orb_patch::kMomentRadius;  // 31x31 raw disc
+constexpr unsigned kOrbBriefRadius = covis::regs::orb_patch::kBriefRadius;  // 37x37 blurred patch
+constexpr unsigned kOrbPatchModeHarris = covis::regs::orb_patch::kModeHarris;
+constexpr unsigned kOrbPatchModeDescribe = covis::regs::orb_patch::kModeDescribe;
+// Records in 64-bit words: int64 H; m10 | m01, bin + 7 zero bytes, 32 descriptor bytes.
+constexpr unsigned kOrbHarrisRecordWords = covis::regs::orb_patch::kHarrisRecordBytes / 8;
+constexpr unsigned kOrbDescribeRecordWords = covis::regs::orb_patch::kDescribeRecordBytes / 8;
 constexpr unsigned kOrbKernelAngleBins = 64;
 constexpr unsigned kOrbKernelTests = 256;
 
 // Status bits (orb_level).
-constexpr unsigned kOrbLevelStatusBadSize = 1u << 0;
-constexpr unsigned kOrbLevelStatusOverflow = 1u << 1;
-constexpr unsigned kOrbLevelStatusAxiError = 1u << 2;
-constexpr unsigned kOrbLevelStatusBadAlign = 1u << 3;
+constexpr unsigned kOrbLevelStatusBadSize = covis::regs::orb_level::kStatusBadSize;
+constexpr unsigned kOrbLevelStatusOverflow = covis::regs::orb_level::kStatusOverflow;
+constexpr unsigned kOrbLevelStatusAxiError = covis::regs::orb_level::kStatusAxiError;
+constexpr unsigned kOrbLevelStatusBadAlign = covis::regs::orb_level::kStatusBadAlign;
 // Status bits (orb_patch).
-constexpr unsigned kOrbPatchStatusBadSize = 1u << 0;
-constexpr unsigned kOrbPatchStatusBadKeypoint = 1u << 1;
-constexpr unsigned kOrbPatchStatusAxiError = 1u << 2;
-constexpr unsigned kOrbPatchStatusBadAlign = 1u << 3;
-constexpr unsigned kOrbPatchStatusBadMode = 1u << 4;
+constexpr unsigned kOrbPatchStatusBadSize = covis::regs::orb_patch::kStatusBadSize;
+constexpr unsigned kOrbPatchStatusBadKeypoint = covis::regs::orb_patch::kStatusBadKeypoint;
+constexpr unsigned kOrbPatchStatusAxiError = covis::regs::orb_patch::kStatusAxiError;
+constexpr unsigned kOrbPatchStatusBadAlign = covis::regs::orb_patch::kStatusBadAlign;
+constexpr unsigned kOrbPatchStatusBadMode = covis::regs::orb_patch::kStatusBadMode;
 
 // Corner / keypoint record {score[31:24], y[23:12], x[11:0]}; two per 64-bit word, the earlier one in bits 31:0.
 inline unsigned OrbPackCorner(unsigned x, unsigned y, unsigned score) {
@@ -65,7 +69,7 @@ inline unsigned OrbLevelParamStatus(unsigned src_stride, unsigned width, unsigne
   unsigned status = 0;
   if (width < kOrbLevelMinSize || width > kOrbLevelMaxWidth) status |= kOrbLevelStatusBadSize;
   if (height < kOrbLevelMinSize || height > kOrbLevelMaxHeight) status |= kOrbLevelStatusBadSize;
-  if (threshold > 255 || edge > kOrbMaxEdge) status |= kOrbLevelStatusBadSize;
+  if (threshold > kOrbLevelMaxThreshold || edge > kOrbMaxEdge) status |= kOrbLevelStatusBadSize;
   if (src_stride < width || blur_stride < width) status |= kOrbLevelStatusBadSize;
   if (next_width != 0 && (next_width > width || next_height < 1 || next_height > height || next_stride < next_width)) {
     status |= kOrbLevelStatusBadSize;

@@ -1,8 +1,9 @@
 # Register tooling. covis_regtool(<kernel> <json>) runs hw/util/regtool.py on the IP's register description at
 # configure time (and again whenever the description or the tool changes) and provides:
-#   - INTERFACE target covis_<kernel>_regs: include dir with ${COVIS_GENERATED_DIR}/regs/<kernel>_regs.h
-#     (#include "regs/<kernel>_regs.h")
-#   - COVIS_<KERNEL>_REG_TOP_SV (cache, internal): path of the generated <kernel>_reg_top.sv for verilate()
+#   - INTERFACE target covis_<kernel>_regs: include dir with ${COVIS_GENERATED_DIR}/regs/<kernel>_regs.h (drivers:
+#     #include "regs/<kernel>_regs.h") and regs/<kernel>_consts.h (the C++14 constants the HLS kernels include)
+#   - COVIS_<KERNEL>_REG_TOP_SV (cache, internal): path of the generated <kernel>_reg_top.sv (package
+#     <kernel>_reg_pkg, then the register block) for verilate(); it comes first in every RTL source list
 #   - test regtool_<kernel>_doc (label unit): fails when docs/kernels/<kernel>.md has a stale register table
 set(COVIS_REGTOOL ${CMAKE_CURRENT_SOURCE_DIR}/regtool.py CACHE INTERNAL "register generator")
 

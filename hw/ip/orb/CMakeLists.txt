@@ -46,7 +46,7 @@ set(COVIS_ORB_PATCH_LINT_WAIVERS ${CMAKE_CURRENT_SOURCE_DIR}/lint/orb_patch_acce
     CACHE INTERNAL "orb_patch Verilator waivers")
 
 add_executable(orb_brief_rom_gen util/orb_brief_rom_gen.cc)
-target_link_libraries(orb_brief_rom_gen PRIVATE covis_orb)
+target_link_libraries(orb_brief_rom_gen PRIVATE covis_orb covis_orb_patch_regs)
 covis_target_defaults(orb_brief_rom_gen)
 add_custom_target(orb_brief_rom_update
   COMMAND orb_brief_rom_gen ${CMAKE_CURRENT_SOURCE_DIR}/rtl

@@ -7,7 +7,7 @@
 `include "pl_shell_defs.svh"
 
 module pl_fast_top #(
-  parameter int unsigned MaxWidth = 2048
+  parameter int unsigned MaxWidth = fast_reg_pkg::MaxWidthDefault
 ) (
 `include "pl_shell_ports.svh"
 );

@@ -7,9 +7,9 @@
 `include "pl_shell_defs.svh"
 
 module pl_match_top #(
-  parameter int unsigned LANES       = 26,    // match_accel's defaults; the twin build passes its own values
-  parameter int unsigned TRAIN_WORDS = 4096,
-  parameter int unsigned L2_LANES    = 12
+  parameter int unsigned LANES       = match_reg_pkg::LanesDefault,  // the twin build passes its own values
+  parameter int unsigned TRAIN_WORDS = match_reg_pkg::TrainWordsDefault,
+  parameter int unsigned L2_LANES    = match_reg_pkg::L2LanesDefault
 ) (
 `include "pl_shell_ports.svh"
 );

@@ -8,8 +8,8 @@
 `include "pl_shell_defs.svh"
 
 module pl_orb_top #(
-  parameter int unsigned MAX_WIDTH  = 2048,
-  parameter int unsigned MAX_HEIGHT = 2048
+  parameter int unsigned MAX_WIDTH  = orb_level_reg_pkg::MaxWidthDefault,
+  parameter int unsigned MAX_HEIGHT = orb_level_reg_pkg::MaxHeightDefault
 ) (
 `include "pl_shell_ports.svh"
 );

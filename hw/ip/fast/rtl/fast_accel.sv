@@ -5,8 +5,8 @@
 `include "prim_axi_ports.svh"
 
 module fast_accel #(
-  parameter int unsigned MAX_WIDTH = 2048,
-  parameter int unsigned C_S_AXI_CONTROL_ADDR_WIDTH = 7,
+  parameter int unsigned MAX_WIDTH = fast_reg_pkg::MaxWidthDefault,
+  parameter int unsigned C_S_AXI_CONTROL_ADDR_WIDTH = fast_reg_pkg::AddressBits,
   parameter int unsigned C_S_AXI_CONTROL_DATA_WIDTH = 32
 ) (
   `PRIM_HLS_CTRL_PORTS,

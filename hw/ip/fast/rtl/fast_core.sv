@@ -18,7 +18,7 @@
 `include "prim_axi_ports.svh"
 
 module fast_core #(
-  parameter int unsigned MAX_WIDTH  = 2048,
+  parameter int unsigned MAX_WIDTH  = fast_reg_pkg::MaxWidthDefault,
   parameter int unsigned FIFO_DEPTH = 16,
   localparam int unsigned AW = $clog2(MAX_WIDTH)
 ) (
@@ -42,12 +42,12 @@ module fast_core #(
   output logic        corners_tlast_o
 );
 
-  localparam int unsigned MaxHeight = 4095;
-  localparam logic [31:0] StatusBadWidth     = 32'h1;
-  localparam logic [31:0] StatusBadHeight    = 32'h2;
-  localparam logic [31:0] StatusBadThreshold = 32'h4;
-  localparam logic [31:0] StatusFraming      = 32'h8;
-  localparam logic [31:0] TerminatorRecord   = 32'h00FF_FFFF;
+  localparam int unsigned MaxHeight = fast_reg_pkg::MaxHeight;
+  localparam logic [31:0] StatusBadWidth     = fast_reg_pkg::StatusBadWidth;
+  localparam logic [31:0] StatusBadHeight    = fast_reg_pkg::StatusBadHeight;
+  localparam logic [31:0] StatusBadThreshold = fast_reg_pkg::StatusBadThreshold;
+  localparam logic [31:0] StatusFraming      = fast_reg_pkg::StatusFraming;
+  localparam logic [31:0] TerminatorRecord   = fast_reg_pkg::TerminatorRecord;
   localparam int unsigned FlushExtra         = 9;  // pipeline depth from pixel to record
 
   typedef enum logic [1:0] {StIdle, StRun, StTerm, StDrain} state_e;
@@ -68,7 +68,7 @@ module fast_core #(
     arg_err = '0;
     if (width_i == 32'd0 || width_i > 32'(MAX_WIDTH)) arg_err |= StatusBadWidth;
     if (height_i == 32'd0 || height_i > 32'(MaxHeight)) arg_err |= StatusBadHeight;
-    if (threshold_i > 32'd255) arg_err |= StatusBadThreshold;
+    if (threshold_i > 32'(fast_reg_pkg::MaxThreshold)) arg_err |= StatusBadThreshold;
   end
 
   // ---------------------------------------------------------------- step control

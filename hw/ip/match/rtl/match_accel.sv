@@ -6,16 +6,16 @@
 // beat). ap_done rises only after the last result beat has been accepted. Port names follow a Vitis HLS export
 // of hls/match/match_accel.cc so that one driver serves both.
 module match_accel #(
-  parameter int unsigned LANES       = 26,    // Hamming lanes
-  parameter int unsigned TRAIN_WORDS = 4096,
-  parameter int unsigned L2_LANES    = 12     // squared-L2 lanes (even, <= LANES)
+  parameter int unsigned LANES       = match_reg_pkg::LanesDefault,       // Hamming lanes
+  parameter int unsigned TRAIN_WORDS = match_reg_pkg::TrainWordsDefault,
+  parameter int unsigned L2_LANES    = match_reg_pkg::L2LanesDefault      // squared-L2 lanes (even, <= LANES)
 ) (
   input  logic        ap_clk,
   input  logic        ap_rst_n,
 
   input  logic        s_axi_control_AWVALID,
   output logic        s_axi_control_AWREADY,
-  input  logic [6:0]  s_axi_control_AWADDR,
+  input  logic [match_reg_pkg::AddressBits-1:0] s_axi_control_AWADDR,
   input  logic        s_axi_control_WVALID,
   output logic        s_axi_control_WREADY,
   input  logic [31:0] s_axi_control_WDATA,
@@ -25,7 +25,7 @@ module match_accel #(
   output logic [1:0]  s_axi_control_BRESP,
   input  logic        s_axi_control_ARVALID,
   output logic        s_axi_control_ARREADY,
-  input  logic [6:0]  s_axi_control_ARADDR,
+  input  logic [match_reg_pkg::AddressBits-1:0] s_axi_control_ARADDR,
   output logic        s_axi_control_RVALID,
   input  logic        s_axi_control_RREADY,
   output logic [31:0] s_axi_control_RDATA,

@@ -8,9 +8,9 @@
 //   emitter  streams the previous batch's results while the scanner works on the next one.
 // See docs/kernels/match.md for the stream format and the cycle model.
 module match_core #(
-  parameter int unsigned HamLanes   = 26,
-  parameter int unsigned L2Lanes    = 12,    // even, <= HamLanes (lanes l < L2Lanes share the k-best list)
-  parameter int unsigned TrainWords = 4096   // 256-bit words of train memory (= Hamming descriptors)
+  parameter int unsigned HamLanes   = match_reg_pkg::LanesDefault,
+  parameter int unsigned L2Lanes    = match_reg_pkg::L2LanesDefault,    // even, <= HamLanes (lanes l < L2Lanes share the k-best list)
+  parameter int unsigned TrainWords = match_reg_pkg::TrainWordsDefault  // 256-bit words of train memory (= Hamming descriptors)
 ) (
   input  logic        clk_i,
   input  logic        rst_i,         // synchronous, active high (as the register block's)
@@ -51,18 +51,23 @@ module match_core #(
   localparam int unsigned LaneW   = $clog2(HamLanes + 1);  // counts up to HamLanes
   localparam int unsigned LaneSelW = (HamLanes > 1) ? $clog2(HamLanes) : 1;
   localparam int unsigned L2SelW   = (L2Lanes > 1) ? $clog2(L2Lanes) : 1;
-  localparam int unsigned MaxL2Dims = 352;
+  localparam int unsigned MaxL2Dims = match_reg_pkg::MaxL2Dims;  // dims_q (9 bits) and rw_q (1..11 words) hold it
+  localparam int unsigned MaxK     = match_reg_pkg::MaxK;          // slots of every k-best list
+  localparam int unsigned KW       = $clog2(MaxK + 1);             // k and the rank counter, 0..MaxK
+  localparam int unsigned RankSelW = (MaxK > 1) ? $clog2(MaxK) : 1;  // a slot of a list
   localparam int unsigned Pipe    = 6;   // clocks from the last read issue to a settled k-best list (L2: 5 + 1)
 
   // Status bits (match.regs.json STATUS).
-  localparam int unsigned ErrNTrain   = 0;
-  localparam int unsigned ErrNQuery   = 1;
-  localparam int unsigned ErrK        = 2;
-  localparam int unsigned ErrMetric   = 3;
-  localparam int unsigned ErrDims     = 4;
-  localparam int unsigned ErrTooLarge = 5;
-  localparam int unsigned ErrNoTrain  = 6;
-  localparam int unsigned ErrFraming  = 7;
+  localparam int unsigned ErrNTrain   = match_reg_pkg::StatusBadNTrainLsb;
+  localparam int unsigned ErrNQuery   = match_reg_pkg::StatusBadNQueryLsb;
+  localparam int unsigned ErrK        = match_reg_pkg::StatusBadKLsb;
+  localparam int unsigned ErrMetric   = match_reg_pkg::StatusBadMetricLsb;
+  localparam int unsigned ErrDims     = match_reg_pkg::StatusBadDimsLsb;
+  localparam int unsigned ErrTooLarge = match_reg_pkg::StatusTrainTooLargeLsb;
+  localparam int unsigned ErrNoTrain  = match_reg_pkg::StatusNoTrainLsb;
+  localparam int unsigned ErrFraming  = match_reg_pkg::StatusFramingLsb;
+  localparam logic [31:0] MetricL2    = 32'(match_reg_pkg::MetricSquaredL2);
+  localparam logic [31:0] MetricHam   = 32'(match_reg_pkg::MetricHamming);
 
   typedef enum logic [1:0] {StIdle, StCheck, StRun, StDone} state_e;
   typedef enum logic [1:0] {LdIdle, LdTrain, LdQuery, LdFull} ld_state_e;
@@ -74,7 +79,7 @@ module match_core #(
 
   // Run parameters, captured at start.
   logic [31:0] n_train_q, n_query_q, base_q;
-  logic [2:0]  k_q;
+  logic [KW-1:0] k_q;
   logic        l2_q;
   logic [3:0]  rw_q;          // 256-bit words per row: Hamming 1, L2 ceil(dims / 32) (1..11)
   logic        keep_q;
@@ -94,15 +99,15 @@ module match_core #(
   logic [31:0] err_d;
   logic [35:0] train_words_needed;
   always_comb begin
-    rw_d = (metric_i == 32'd1) ? 4'((dims_i[8:0] + 9'd31) >> 5) : 4'd1;
+    rw_d = (metric_i == MetricL2) ? 4'((dims_i[8:0] + 9'd31) >> 5) : 4'd1;
     err_d = '0;
     if (n_query_i == 32'd0) err_d[ErrNQuery] = 1'b1;
-    if (k_i == 32'd0 || k_i > 32'd4) err_d[ErrK] = 1'b1;
-    if (metric_i > 32'd1) err_d[ErrMetric] = 1'b1;
-    if (dims_i == 32'd0 || (metric_i == 32'd0 && dims_i > 32'd32) ||
-        (metric_i != 32'd0 && dims_i > 32'(MaxL2Dims))) err_d[ErrDims] = 1'b1;
+    if (k_i == 32'd0 || k_i > 32'(MaxK)) err_d[ErrK] = 1'b1;
+    if (metric_i > MetricL2) err_d[ErrMetric] = 1'b1;  // the metrics are 0 and 1
+    if (dims_i == 32'd0 || (metric_i == MetricHam && dims_i > 32'(match_reg_pkg::MaxHammingBytes)) ||
+        (metric_i != MetricHam && dims_i > 32'(MaxL2Dims))) err_d[ErrDims] = 1'b1;
     if (flags_i[0]) begin
-      if (!have_train_q || train_l2_q != (metric_i == 32'd1) || 32'(train_dims_q) != dims_i) begin
+      if (!have_train_q || train_l2_q != (metric_i == MetricL2) || 32'(train_dims_q) != dims_i) begin
         err_d[ErrNoTrain] = 1'b1;
       end
     end else if (n_train_i == 32'd0) begin
@@ -303,9 +308,9 @@ module match_core #(
   logic [255:0]          l2_qword [L2Lanes];
   logic [16*18-1:0]      l2_psum  [L2Lanes];
   logic [24:0]           l2_cdist [L2Lanes];
-  logic [4*L2DistW-1:0]  res_wide [L2Lanes];     // L2 distances of the shared lists
-  logic [4*HamDistW-1:0] res_dist [HamLanes];     // low 9 bits: the Hamming distance (all ones = none)
-  logic [4*IdxW-1:0]     res_idx  [HamLanes];
+  logic [MaxK*L2DistW-1:0]  res_wide [L2Lanes];   // L2 distances of the shared lists
+  logic [MaxK*HamDistW-1:0] res_dist [HamLanes];  // low 9 bits: the Hamming distance (all ones = none)
+  logic [MaxK*IdxW-1:0]     res_idx  [HamLanes];
   logic [255:0]          t_word;
   assign t_word = mem_rdata;
 
@@ -385,7 +390,7 @@ module match_core #(
 
   for (genvar l = 0; l < HamLanes; l++) begin : g_kb
     if (l < L2Lanes) begin : g_wide
-      logic [4*L2DistW-1:0] wide;
+      logic [MaxK*L2DistW-1:0] wide;
       match_kbest #(.DistW(L2DistW), .IdxW(IdxW)) u_kbest (
         .clk_i,
         .init_i     (kb_init),
@@ -398,7 +403,7 @@ module match_core #(
       );
       assign res_wide[l] = wide;
       // In a Hamming run the distance is <= 256 and the sentinel is all ones: the low 9 bits say both.
-      for (genvar j = 0; j < 4; j++) begin : g_low
+      for (genvar j = 0; j < MaxK; j++) begin : g_low
         assign res_dist[l][HamDistW*j +: HamDistW] = wide[L2DistW*j +: HamDistW];
       end
     end else begin : g_narrow
@@ -419,15 +424,15 @@ module match_core #(
   // Emitter: the result registers of the batch captured last, k beats per query, while the next batch scans.
   logic             em_busy_q, em_final_q;
   logic [LaneW-1:0] em_nb_q, em_lane_q;
-  logic [2:0]       em_rank_q;
+  logic [KW-1:0]    em_rank_q;
   logic             out_valid_q, out_last_q, out_first_q;
   logic [63:0]      out_data_q;
   logic             emit_fire, emit_batch_last;
   // Two multiplexers: index and 9-bit distance over all lanes (Hamming), the full distance over the shared lists
   // only (L2), instead of one 26-bit one over all lanes.
-  logic [4*HamDistW-1:0] emit_lane_ham;
-  logic [4*L2DistW-1:0]  emit_lane_wide;
-  logic [4*IdxW-1:0]     emit_lane_idx;
+  logic [MaxK*HamDistW-1:0] emit_lane_ham;
+  logic [MaxK*L2DistW-1:0]  emit_lane_wide;
+  logic [MaxK*IdxW-1:0]     emit_lane_idx;
   logic [HamDistW-1:0]   emit_ham;
   logic [L2DistW-1:0]    emit_wide;
   logic [IdxW-1:0]       emit_idx;
@@ -437,13 +442,13 @@ module match_core #(
   assign emit_lane_ham  = res_dist[em_lane_q[LaneSelW-1:0]];
   assign emit_lane_idx  = res_idx[em_lane_q[LaneSelW-1:0]];
   assign emit_lane_wide = res_wide[em_lane_q[L2SelW-1:0]];
-  assign emit_ham       = emit_lane_ham[HamDistW*em_rank_q[1:0] +: HamDistW];
-  assign emit_wide      = emit_lane_wide[L2DistW*em_rank_q[1:0] +: L2DistW];
-  assign emit_idx       = emit_lane_idx[IdxW*em_rank_q[1:0] +: IdxW];
+  assign emit_ham       = emit_lane_ham[HamDistW*em_rank_q[RankSelW-1:0] +: HamDistW];
+  assign emit_wide      = emit_lane_wide[L2DistW*em_rank_q[RankSelW-1:0] +: L2DistW];
+  assign emit_idx       = emit_lane_idx[IdxW*em_rank_q[RankSelW-1:0] +: IdxW];
   assign emit_dist      = l2_q ? emit_wide : L2DistW'(emit_ham);
   assign emit_none      = l2_q ? (emit_wide == '1) : (emit_ham == '1);
   assign emit_fire       = em_busy_q && (!out_valid_q || out_tready_i);
-  assign emit_batch_last = (em_rank_q == k_q - 3'd1) && (em_lane_q == em_nb_q - LaneW'(1));
+  assign emit_batch_last = (em_rank_q == k_q - KW'(1)) && (em_lane_q == em_nb_q - LaneW'(1));
   assign cap             = (sc_state_q == ScCapture) && !em_busy_q;
 
   always_ff @(posedge clk_i) begin
@@ -455,8 +460,8 @@ module match_core #(
     end else if (emit_fire) begin
       out_valid_q <= 1'b1;
       out_last_q  <= emit_batch_last && em_final_q;
-      out_first_q <= em_rank_q == 3'd0;
-      if (emit_none) out_data_q <= '1;  // no neighbour: {kNoDistance, -1}
+      out_first_q <= em_rank_q == '0;
+      if (emit_none) out_data_q <= {2{32'(match_reg_pkg::NoNeighbourBeat)}};
       else out_data_q <= {32'(emit_dist), base_q + 32'(emit_idx)};
     end else if (out_tready_i) begin
       out_valid_q <= 1'b0;
@@ -493,7 +498,7 @@ module match_core #(
       n_train_q     <= '0;
       n_query_q     <= '0;
       base_q        <= '0;
-      k_q           <= 3'd1;
+      k_q           <= KW'(1);
       l2_q          <= 1'b0;
       rw_q          <= 4'd1;
       dims_q        <= '0;
@@ -537,12 +542,12 @@ module match_core #(
             n_train_q   <= n_train_i;
             n_query_q   <= n_query_i;
             base_q      <= train_base_i;
-            k_q         <= 3'(k_i[2:0]);
-            l2_q        <= metric_i == 32'd1;
+            k_q         <= k_i[KW-1:0];
+            l2_q        <= metric_i == MetricL2;
             rw_q        <= rw_d;
             dims_q      <= dims_i[8:0];
             keep_q      <= flags_i[0];
-            bsize_q     <= (metric_i == 32'd1) ? LaneW'(L2Lanes) : LaneW'(HamLanes);
+            bsize_q     <= (metric_i == MetricL2) ? LaneW'(L2Lanes) : LaneW'(HamLanes);
             status_q    <= err_d;
             cycle_cnt_q <= 32'd1;
           end
@@ -676,12 +681,12 @@ module match_core #(
         em_lane_q  <= '0;
         em_rank_q  <= '0;
       end else if (emit_fire) begin
-        if (em_rank_q == k_q - 3'd1) begin
+        if (em_rank_q == k_q - KW'(1)) begin
           em_rank_q <= '0;
           em_lane_q <= em_lane_q + LaneW'(1);
           if (em_lane_q == em_nb_q - LaneW'(1)) em_busy_q <= 1'b0;
         end else begin
-          em_rank_q <= em_rank_q + 3'd1;
+          em_rank_q <= em_rank_q + KW'(1);
         end
       end
     end
@@ -693,7 +698,7 @@ module match_core #(
   assign cycles_o = cycles_q;
 
   logic unused;
-  assign unused = ^{dims_i[31:9], k_i[31:3], flags_i[31:1], ld_beat_q[CntW+3:MemAw+2],  
+  assign unused = ^{dims_i[31:9], k_i[31:KW], flags_i[31:1], ld_beat_q[CntW+3:MemAw+2],  
                     sc_row_q[CntW-1]};
 
 endmodule

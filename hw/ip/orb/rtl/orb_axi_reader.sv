@@ -45,7 +45,7 @@ module orb_axi_reader #(
   logic [12:0] len;
   assign to_page = 10'd512 - {1'b0, addr_q[11:3]};
   always_comb begin
-    len = 13'd16;
+    len = 13'(orb_level_reg_pkg::MaxBurstBeats);
     if (row_left_q < len) len = row_left_q;
     if ({3'b0, to_page} < len) len = {3'b0, to_page};
   end

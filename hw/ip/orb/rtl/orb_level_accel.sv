@@ -6,9 +6,9 @@
 `include "prim_axi_ports.svh"
 
 module orb_level_accel #(
-  parameter int unsigned MAX_WIDTH  = 2048,
-  parameter int unsigned MAX_HEIGHT = 2048,
-  parameter int unsigned C_S_AXI_CONTROL_ADDR_WIDTH = 8,
+  parameter int unsigned MAX_WIDTH  = orb_level_reg_pkg::MaxWidthDefault,
+  parameter int unsigned MAX_HEIGHT = orb_level_reg_pkg::MaxHeightDefault,
+  parameter int unsigned C_S_AXI_CONTROL_ADDR_WIDTH = orb_level_reg_pkg::AddressBits,
   parameter int unsigned C_S_AXI_CONTROL_DATA_WIDTH = 32
 ) (
   `PRIM_HLS_CTRL_PORTS,

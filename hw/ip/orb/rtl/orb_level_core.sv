@@ -17,8 +17,8 @@
 `include "prim_axi_ports.svh"
 
 module orb_level_core #(
-  parameter int unsigned MAX_WIDTH  = 2048,
-  parameter int unsigned MAX_HEIGHT = 2048,
+  parameter int unsigned MAX_WIDTH  = orb_level_reg_pkg::MaxWidthDefault,
+  parameter int unsigned MAX_HEIGHT = orb_level_reg_pkg::MaxHeightDefault,
   localparam int unsigned AW = $clog2(MAX_WIDTH)
 ) (
   `PRIM_AP_CTRL_PORTS,  // clock, synchronous reset, ap_ctrl_hs handshake
@@ -46,11 +46,11 @@ module orb_level_core #(
   `PRIM_AXI_M_PORTS
 );
 
-  localparam logic [31:0] StatusBadSize  = 32'h1;
-  localparam logic [31:0] StatusOverflow = 32'h2;
-  localparam logic [31:0] StatusAxiError = 32'h4;
-  localparam logic [31:0] StatusBadAlign = 32'h8;
-  localparam int unsigned MinSize  = 7;
+  localparam logic [31:0] StatusBadSize  = orb_level_reg_pkg::StatusBadSize;
+  localparam logic [31:0] StatusOverflow = orb_level_reg_pkg::StatusOverflow;
+  localparam logic [31:0] StatusAxiError = orb_level_reg_pkg::StatusAxiError;
+  localparam logic [31:0] StatusBadAlign = orb_level_reg_pkg::StatusBadAlign;
+  localparam int unsigned MinSize  = orb_level_reg_pkg::MinSize;
   localparam int unsigned TagDepth = 9;   // FAST: pipeline depth from pixel to NMS decision (as fast_core)
   localparam int unsigned Drain    = 8;   // steps after the last blur input: blur depth 4 + packer push + margin
 
@@ -64,7 +64,7 @@ module orb_level_core #(
   always_comb begin
     arg_err = '0;
     if (width_i < 32'(MinSize) || width_i > 32'(MAX_WIDTH) || height_i < 32'(MinSize) ||
-        height_i > 32'(MAX_HEIGHT) || threshold_i > 32'd255 || edge_i > 32'd4095 ||
+        height_i > 32'(MAX_HEIGHT) || threshold_i > 32'(orb_level_reg_pkg::MaxThreshold) || edge_i > 32'(orb_level_reg_pkg::MaxEdge) ||
         src_stride_i < width_i || blur_stride_i < width_i) begin
       arg_err |= StatusBadSize;
     end

@@ -6,7 +6,7 @@
 `include "prim_axi_ports.svh"
 
 module orb_patch_accel #(
-  parameter int unsigned C_S_AXI_CONTROL_ADDR_WIDTH = 7,
+  parameter int unsigned C_S_AXI_CONTROL_ADDR_WIDTH = orb_patch_reg_pkg::AddressBits,
   parameter int unsigned C_S_AXI_CONTROL_DATA_WIDTH = 32
 ) (
   `PRIM_HLS_CTRL_PORTS,

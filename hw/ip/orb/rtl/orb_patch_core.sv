@@ -26,12 +26,12 @@ module orb_patch_core (
   `PRIM_AXI_M_PORTS
 );
 
-  localparam logic [31:0] StatusBadSize     = 32'h01;
-  localparam logic [31:0] StatusBadKeypoint = 32'h02;
-  localparam logic [31:0] StatusAxiError    = 32'h04;
-  localparam logic [31:0] StatusBadAlign    = 32'h08;
-  localparam logic [31:0] StatusBadMode     = 32'h10;
-  localparam logic [31:0] MaxSize           = 32'd4095;
+  localparam logic [31:0] StatusBadSize     = orb_patch_reg_pkg::StatusBadSize;
+  localparam logic [31:0] StatusBadKeypoint = orb_patch_reg_pkg::StatusBadKeypoint;
+  localparam logic [31:0] StatusAxiError    = orb_patch_reg_pkg::StatusAxiError;
+  localparam logic [31:0] StatusBadAlign    = orb_patch_reg_pkg::StatusBadAlign;
+  localparam logic [31:0] StatusBadMode     = orb_patch_reg_pkg::StatusBadMode;
+  localparam logic [31:0] MaxSize           = 32'(orb_patch_reg_pkg::MaxSize);
 
   typedef enum logic [2:0] {CIdle, CCheck, CRun, CDrain, CDone} state_e;
   typedef enum logic [1:0] {KWait, KEngine, KHold} kstate_e;
@@ -47,10 +47,10 @@ module orb_patch_core (
   // ---------------------------------------------------------------- argument check
   logic        describe;
   logic [31:0] arg_err;
-  assign describe = mode_q == 32'd1;
+  assign describe = mode_q == 32'(orb_patch_reg_pkg::ModeDescribe);
   always_comb begin
     arg_err = '0;
-    if (mode_q > 32'd1) begin
+    if (mode_q > 32'(orb_patch_reg_pkg::ModeDescribe)) begin  // the modes are 0 and 1
       arg_err |= StatusBadMode;
     end else begin
       if (width_q == 32'd0 || width_q > MaxSize || height_q == 32'd0 || height_q > MaxSize ||
@@ -197,7 +197,7 @@ module orb_patch_core (
     .base_i      (out_addr_q),
     .rec_valid_i (rec_valid),
     .rec_ready_o (rec_ready),
-    .rec_beats_i (describe ? 3'd6 : 3'd1),
+    .rec_beats_i (describe ? 3'(orb_patch_reg_pkg::DescribeRecordBytes / 8) : 3'(orb_patch_reg_pkg::HarrisRecordBytes / 8)),
     .rec_data_i  (rec_data),
     .m_awaddr_o  (m_awaddr_o),
     .m_awlen_o   (m_awlen_o),

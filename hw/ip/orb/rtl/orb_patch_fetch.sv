@@ -301,7 +301,7 @@ module orb_patch_fetch (
   assign kp_rec = kp_sel_q ? kpf_rdata[47:24] : kpf_rdata[23:0];
   assign kp_x = kp_rec[11:0];
   assign kp_y = kp_rec[23:12];
-  assign radius = mode_q ? 13'd18 : 13'd4;
+  assign radius = mode_q ? 13'(orb_patch_reg_pkg::BriefRadius) : 13'(orb_patch_reg_pkg::HarrisRadius);
   assign kp_bad = {1'b0, kp_x} < radius || {1'b0, kp_y} < radius ||
                   {1'b0, kp_x} + radius >= {1'b0, width_i} || {1'b0, kp_y} + radius >= {1'b0, height_i};
   assign pop_kp = state_q == FPop && !kpf_empty && !busy_q[fill_slot_q] && kp_popped_q != kp_count_i;
@@ -310,14 +310,14 @@ module orb_patch_fetch (
 
   logic [11:0] rl;           // radius of the level rows: 4 (Harris) or 15 (disc)
   logic [11:0] x_lvl, x_blur;
-  assign rl = mode_q ? 12'd15 : 12'd4;
+  assign rl = mode_q ? 12'(orb_patch_reg_pkg::MomentRadius) : 12'(orb_patch_reg_pkg::HarrisRadius);
   assign x_lvl = x_q - rl;
-  assign x_blur = x_q - 12'd18;
+  assign x_blur = x_q - 12'(orb_patch_reg_pkg::BriefRadius);
 
   // One 12x32 multiplier for the two row-0 addresses of a keypoint.
   logic [11:0] mul_a;
   logic [31:0] mul_b;
-  assign mul_a = (state_q == FMul1) ? y_q - rl : y_q - 12'd18;
+  assign mul_a = (state_q == FMul1) ? y_q - rl : y_q - 12'(orb_patch_reg_pkg::BriefRadius);
   assign mul_b = (state_q == FMul1) ? level_stride_i : blur_stride_i;
 
   always_ff @(posedge clk_i) begin

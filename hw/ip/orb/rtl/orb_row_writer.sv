@@ -37,7 +37,7 @@ module orb_row_writer #(
   logic [12:0] len;
   assign to_page = 10'd512 - {1'b0, addr_q[11:3]};
   always_comb begin
-    len = 13'd16;
+    len = 13'(orb_level_reg_pkg::MaxBurstBeats);
     if (row_words_q != '0 && row_left_q < len) len = row_left_q;
     if ({3'b0, to_page} < len) len = {3'b0, to_page};
     if (final_i && 13'(count) < len) len = 13'(count);

@@ -7,8 +7,9 @@
     sim/      the Verilator twin, one implementation of the device interface: sim/, drivers/, hls/, regs/, the
               Verilated models, and sw/core/ (images and data paths for the cosimulation tools)
     sw/       the vision library: sw/; drivers/ only through the seam sw/accel/ (and sw/core/error.h, which
-              re-exports the error types of the device layer); sim/ only in the seam and in the tools that exist to
-              drive the twin (sw/cosim/, sw/cli/)
+              re-exports the error types of the device layer) and in each kernel's accelerated engine
+              sw/<k>/<k>_accel_engine.*, which may include its own driver drivers/<k>/; sim/ only in the seam and in
+              the tools that exist to drive the twin (sw/cosim/, sw/cli/)
 No layer below sw/ includes sw/ (but for sim's use of sw/core), and nothing but sim/, the seam, the twin tools and
 tests includes sim/. Exit status 1 with one line per forbidden include; 0 when the tree is clean.
 
@@ -52,7 +53,13 @@ def any_angle(name):
     return True
 
 
-# (files, allowed quoted-include prefixes, angle-include predicate). The first rule whose glob matches a file wins.
+def engine_includes(path):
+    """A kernel's accelerated engine sw/<k>/<k>_accel_engine.*: the vision library, the seam, its own driver."""
+    return ("sw/", f"drivers/{path.split('/')[1]}/")
+
+
+# (files, allowed quoted-include prefixes or a function of the path giving them, angle-include predicate). The first
+# rule whose glob matches a file wins.
 RULES = [
     # Vitis testbenches compare a kernel with OpenCV, as the vendor's own testbenches do.
     ("hls/*_tb.cc", ("hls/", "regs/", "orb_brief_rom.h"), lambda n: std_only(n) or n.startswith("opencv2/")),
@@ -64,6 +71,7 @@ RULES = [
     ("sw/core/error.h", ("drivers/device/errors.h",), any_angle),
     ("sw/cosim/*", ("sw/", "sim/", "hls/", "regs/"), any_angle),
     ("sw/cli/*", ("sw/", "sim/", "hls/", "regs/"), any_angle),
+    ("sw/*/*_accel_engine.*", engine_includes, any_angle),
     ("sw/*", ("sw/",), any_angle),
 ]
 
@@ -71,7 +79,7 @@ RULES = [
 def rule_for(path):
     for pattern, quoted, angle in RULES:
         if fnmatch.fnmatch(path, pattern):
-            return quoted, angle
+            return (quoted(path) if callable(quoted) else quoted), angle
     return None, None
 
 

@@ -1,17 +1,11 @@
 #include "drivers/orb/orb_driver.h"
 
-#include <time.h>
-
+#include <algorithm>
 #include <cstring>
 
+#include "drivers/device/errors.h"
 #include "regs/orb_level_regs.h"
 #include "regs/orb_patch_regs.h"
-#include "drivers/device/errors.h"
-#include "sw/core/image_io.h"
-#include "sw/orb/orb_pyramid.h"
-#include "sw/orb/orb_records.h"
-#include "sw/orb/orb_select.h"
-#include "sw/orb/orientation.h"
 
 namespace covis::drivers {
 
@@ -22,26 +16,10 @@ namespace {
 
 constexpr uint64_t kAlign = 8;  // every address and stride the IPs take is a multiple of one 64-bit beat
 
-uint32_t RoundUp8(int v) { return static_cast<uint32_t>((v + 7) / 8 * 8); }
+uint32_t RoundUp8(uint32_t v) { return (v + 7) / 8 * 8; }
+size_t RoundUp8(size_t v) { return (v + 7) / 8 * 8; }
 
-std::string SizeText(cv::Size s) { return std::to_string(s.width) + "x" + std::to_string(s.height); }
-
-double ThreadCpuSeconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
-}
-
-// ARM-side work between register accesses: its host CPU time is reported apart from the fabric cycles.
-class ArmTimer {
- public:
-  explicit ArmTimer(double* total) : total_(total), start_(ThreadCpuSeconds()) {}
-  ~ArmTimer() { *total_ += ThreadCpuSeconds() - start_; }
-
- private:
-  double* total_;
-  double start_;
-};
+std::string SizeText(uint32_t width, uint32_t height) { return std::to_string(width) + "x" + std::to_string(height); }
 
 OrbIpMap LevelMap() {
   return OrbIpMap{"orb_level",
@@ -78,6 +56,13 @@ std::string Range(const DmaBuffer& b) {
   return "[" + OrbHex(b.bus_address()) + ", " + OrbHex(b.bus_address() + b.size()) + ")";
 }
 
+// FAST's 3x3 suppression is strict, so no two corners touch: at most one in four of the edge-filtered pixels.
+uint32_t CornerCapacity(const OrbLevelShape& level, uint32_t edge) {
+  const uint32_t inner_w = level.width > 2 * edge ? level.width - 2 * edge : 0;
+  const uint32_t inner_h = level.height > 2 * edge ? level.height - 2 * edge : 0;
+  return (inner_w + 1) / 2 * ((inner_h + 1) / 2);
+}
+
 }  // namespace
 
 void OrbDriverOptions::Check() const {
@@ -85,24 +70,21 @@ void OrbDriverOptions::Check() const {
   if (timeout.count() <= 0) throw InputError("ORB driver: timeout must be positive");
 }
 
-// Everything one frame size needs, allocated once and reused while the size (and level count / edge) stays.
+// Everything one frame shape needs, allocated once and reused while the shape stays.
 struct OrbDriver::Buffers {
-  cv::Size image;
-  int nlevels = 0, edge = 0;
+  OrbFrameShape shape;
   struct Level {
-    cv::Size size, next_size;
     uint32_t stride = 0, next_stride = 0;
     uint32_t corner_capacity = 0;
     std::unique_ptr<DmaBuffer> blur, corners, coefs;
   };
-  std::vector<Level> levels;                       // the active levels
+  std::vector<Level> levels;
   std::vector<std::unique_ptr<DmaBuffer>> images;  // level k's pixels; k >= 1 is written by orb_level k-1
   std::unique_ptr<DmaBuffer> keypoints, records;   // orb_patch's list and its output, grown on demand
   size_t patch_capacity = 0;
 };
 
-OrbDriver::OrbDriver(Platform& platform, const OrbDriverOptions& options)
-    : platform_(platform), options_(options), platform_name_(platform.name()) {
+OrbDriver::OrbDriver(Platform& platform, const OrbDriverOptions& options) : platform_(platform), options_(options) {
   options_.Check();
   level_ = std::make_unique<OrbIp>(platform_, options_.level_device, LevelMap());
   patch_ = std::make_unique<OrbIp>(platform_, options_.patch_device, PatchMap());
@@ -115,6 +97,14 @@ OrbDriver::~OrbDriver() = default;
 void OrbDriver::SoftReset() {
   level_->Acknowledge();
   patch_->Acknowledge();
+}
+
+void OrbDriver::CheckImageSize(uint32_t width, uint32_t height) const {
+  if (width > kOrbMaxLevelSide || height > kOrbMaxLevelSide || width > max_width_ || height > max_height_) {
+    throw DeviceError(level_->where() + ": image " + SizeText(width, height) + " exceeds the IP's limits (MAX_WIDTH " +
+                      std::to_string(max_width_) + ", MAX_HEIGHT " + std::to_string(max_height_) +
+                      ", 12-bit record fields)");
+  }
 }
 
 void OrbDriver::CheckBuffer(const DmaBuffer& buffer, size_t bytes, const std::string& what) const {
@@ -137,53 +127,55 @@ void OrbDriver::CheckBuffer(const DmaBuffer& buffer, size_t bytes, const std::st
   }
 }
 
-void OrbDriver::Prepare(const OrbFramePlan& plan) {
-  if (buffers_ && buffers_->image == plan.image && buffers_->nlevels == plan.options.nlevels &&
-      buffers_->edge == plan.options.edge_threshold) {
-    return;
-  }
+void OrbDriver::Prepare(const OrbFrameShape& shape) {
+  if (buffers_ && buffers_->shape == shape) return;
   buffers_.reset();
   auto b = std::make_unique<Buffers>();
-  b->image = plan.image;
-  b->nlevels = plan.options.nlevels;
-  b->edge = plan.options.edge_threshold;
-  const int edge = plan.options.edge_threshold;
-  for (int k = 0; k < plan.active_levels; ++k) {
-    const OrbLevelPlan& lp = plan.levels[k];
+  b->shape = shape;
+  for (size_t k = 0; k < shape.levels.size(); ++k) {
+    const OrbLevelShape& ls = shape.levels[k];
+    const std::string name = "level " + std::to_string(k);
     Buffers::Level level;
-    level.size = lp.size;
-    level.stride = RoundUp8(lp.size.width);
-    const bool resize = k + 1 < plan.active_levels;
-    level.next_size = resize ? lp.next_size : cv::Size();
-    level.next_stride = resize ? RoundUp8(lp.next_size.width) : 0;
-    // FAST's 3x3 suppression is strict, so no two corners touch: at most one in four of the edge-filtered pixels.
-    const auto inner_w = static_cast<uint32_t>(lp.size.width - 2 * edge);
-    const auto inner_h = static_cast<uint32_t>(lp.size.height - 2 * edge);
-    level.corner_capacity = (inner_w + 1) / 2 * ((inner_h + 1) / 2);
-    const size_t plane = static_cast<size_t>(level.stride) * lp.size.height;
+    level.stride = RoundUp8(ls.width);
+    const bool resize = ls.next_width != 0;
+    level.next_stride = resize ? RoundUp8(ls.next_width) : 0;
+    level.corner_capacity = CornerCapacity(ls, shape.edge);
+    const size_t plane = static_cast<size_t>(level.stride) * ls.height;
     if (k == 0) {
       b->images.push_back(platform_.Allocate(plane, 64));
       CheckBuffer(*b->images[0], plane, "level 0");
     }
     level.blur = platform_.Allocate(plane, 64);
-    CheckBuffer(*level.blur, plane, "level " + std::to_string(k) + " blur");
-    const size_t corner_bytes = (static_cast<size_t>(level.corner_capacity) * 4 + 7) / 8 * 8;
+    CheckBuffer(*level.blur, plane, name + " blur");
+    const size_t corner_bytes = std::max<size_t>(RoundUp8(level.corner_capacity * kOrbCornerRecordBytes), 8);
     level.corners = platform_.Allocate(corner_bytes, 64);
-    CheckBuffer(*level.corners, corner_bytes, "level " + std::to_string(k) + " corner");
+    CheckBuffer(*level.corners, corner_bytes, name + " corner");
     if (resize) {
-      const size_t next_plane = static_cast<size_t>(level.next_stride) * lp.next_size.height;
+      const size_t next_plane = static_cast<size_t>(level.next_stride) * ls.next_height;
       b->images.push_back(platform_.Allocate(next_plane, 64));
       CheckBuffer(*b->images.back(), next_plane, "level " + std::to_string(k + 1));
-      const size_t coef_bytes = (lp.resize_coefs.size() * 4 + 7) / 8 * 8;
+      const size_t coef_bytes = RoundUp8(ls.coef_words.size() * kOrbCoefWordBytes);
       level.coefs = platform_.Allocate(coef_bytes, 64);
-      CheckBuffer(*level.coefs, coef_bytes, "level " + std::to_string(k) + " resize table");
+      CheckBuffer(*level.coefs, coef_bytes, name + " resize table");
       std::memset(level.coefs->data(), 0, coef_bytes);
-      std::memcpy(level.coefs->data(), lp.resize_coefs.data(), lp.resize_coefs.size() * 4);
+      std::memcpy(level.coefs->data(), ls.coef_words.data(), ls.coef_words.size() * kOrbCoefWordBytes);
       level.coefs->SyncForDevice();
     }
     b->levels.push_back(std::move(level));
   }
   buffers_ = std::move(b);
+}
+
+void OrbDriver::LoadImage(const uint8_t* pixels, size_t step) {
+  const OrbLevelShape& ls = buffers_->shape.levels.at(0);
+  DmaBuffer& level0 = *buffers_->images[0];
+  const uint32_t stride = buffers_->levels[0].stride;
+  for (uint32_t y = 0; y < ls.height; ++y) {
+    uint8_t* row = level0.data() + static_cast<size_t>(y) * stride;
+    std::memcpy(row, pixels + y * step, ls.width);
+    std::memset(row + ls.width, 0, stride - ls.width);
+  }
+  level0.SyncForDevice();
 }
 
 void OrbDriver::EnsurePatchCapacity(size_t keypoints) {
@@ -193,22 +185,23 @@ void OrbDriver::EnsurePatchCapacity(size_t keypoints) {
   capacity = std::max<size_t>(capacity, 1024);
   b.keypoints.reset();
   b.records.reset();
-  const size_t list_bytes = (capacity * 4 + 7) / 8 * 8;
+  const size_t list_bytes = RoundUp8(capacity * kOrbCornerRecordBytes);
   b.keypoints = platform_.Allocate(list_bytes, 64);
   CheckBuffer(*b.keypoints, list_bytes, "keypoint list");
-  b.records = platform_.Allocate(capacity * pregs::kDescribeRecordBytes, 64);
-  CheckBuffer(*b.records, capacity * pregs::kDescribeRecordBytes, "patch record");
+  b.records = platform_.Allocate(capacity * kOrbDescribeRecordBytes, 64);
+  CheckBuffer(*b.records, capacity * kOrbDescribeRecordBytes, "patch record");
   b.patch_capacity = capacity;
 }
 
-void OrbDriver::StartLevel(int k) {
+void OrbDriver::StartLevel(int k, uint32_t threshold) {
+  const OrbLevelShape& ls = buffers_->shape.levels.at(k);
   const Buffers::Level& l = buffers_->levels[k];
   level_->Write(lregs::kSrcAddr, Bus32(*buffers_->images[k]));
   level_->Write(lregs::kSrcStride, l.stride);
-  level_->Write(lregs::kWidth, static_cast<uint32_t>(l.size.width));
-  level_->Write(lregs::kHeight, static_cast<uint32_t>(l.size.height));
-  level_->Write(lregs::kThreshold, static_cast<uint32_t>(fast_threshold_));
-  level_->Write(lregs::kEdge, static_cast<uint32_t>(buffers_->edge));
+  level_->Write(lregs::kWidth, ls.width);
+  level_->Write(lregs::kHeight, ls.height);
+  level_->Write(lregs::kThreshold, threshold);
+  level_->Write(lregs::kEdge, buffers_->shape.edge);
   level_->Write(lregs::kCornerAddr, Bus32(*l.corners));
   level_->Write(lregs::kCornerCapacity, l.corner_capacity);
   level_->Write(lregs::kBlurAddr, Bus32(*l.blur));
@@ -216,8 +209,8 @@ void OrbDriver::StartLevel(int k) {
   if (l.coefs) {
     level_->Write(lregs::kNextAddr, Bus32(*buffers_->images[k + 1]));
     level_->Write(lregs::kNextStride, l.next_stride);
-    level_->Write(lregs::kNextWidth, static_cast<uint32_t>(l.next_size.width));
-    level_->Write(lregs::kNextHeight, static_cast<uint32_t>(l.next_size.height));
+    level_->Write(lregs::kNextWidth, ls.next_width);
+    level_->Write(lregs::kNextHeight, ls.next_height);
     level_->Write(lregs::kCoefAddr, Bus32(*l.coefs));
   } else {
     level_->Write(lregs::kNextWidth, 0);
@@ -225,10 +218,12 @@ void OrbDriver::StartLevel(int k) {
   level_->Start();
 }
 
-void OrbDriver::WaitLevel(int k, std::vector<FastCorner>* corners) {
+OrbLevelPass OrbDriver::WaitLevel(int k) {
+  const OrbLevelShape& ls = buffers_->shape.levels.at(k);
   const Buffers::Level& l = buffers_->levels[k];
-  const std::string what = "level " + std::to_string(k) + " pass (" + SizeText(l.size) + ")";
-  last_run_.levels[k].stream_cycles = level_->Wait(options_.timeout, what);
+  const std::string what = "level " + std::to_string(k) + " pass (" + SizeText(ls.width, ls.height) + ")";
+  OrbLevelPass pass;
+  pass.cycles = level_->Wait(options_.timeout, what);
   try {
     level_->CheckStatus(0, what);
   } catch (const DeviceError& e) {
@@ -244,198 +239,88 @@ void OrbDriver::WaitLevel(int k, std::vector<FastCorner>* corners) {
                       " corners, more than a strict 3x3 suppression can leave (" +
                       std::to_string(l.corner_capacity) + ")");
   }
-  ArmTimer arm(&last_run_.arm_seconds);
   l.corners->SyncForCpu();
-  corners->resize(count);
-  const uint8_t* p = l.corners->data();
-  const int edge = buffers_->edge;
-  for (uint32_t i = 0; i < count; ++i) {
-    uint32_t record;
-    std::memcpy(&record, p + 4 * static_cast<size_t>(i), 4);
-    const FastCorner c = UnpackOrbCorner(record);
-    const bool raster = i == 0 || c.y > (*corners)[i - 1].y || (c.y == (*corners)[i - 1].y && c.x > (*corners)[i - 1].x);
-    if (c.x < edge || c.y < edge || c.x >= l.size.width - edge || c.y >= l.size.height - edge || !raster) {
-      throw DeviceError(level_->where() + ": " + what + ": corner record " + std::to_string(i) + " at " +
-                        OrbHex(l.corners->bus_address() + 4 * static_cast<uint64_t>(i)) + " (" + OrbHex(record) +
-                        ": x " + std::to_string(c.x) + ", y " + std::to_string(c.y) +
-                        ") is not inside the edge of the level in raster order");
-    }
-    (*corners)[i] = c;
+  std::vector<uint32_t> words(count);
+  if (count > 0) std::memcpy(words.data(), l.corners->data(), count * kOrbCornerRecordBytes);
+  pass.corners = UnpackOrbCorners(words.data(), words.size());
+  const size_t bad = FirstMisplacedOrbCorner(pass.corners, ls.width, ls.height, buffers_->shape.edge);
+  if (bad < pass.corners.size()) {
+    const OrbCornerRecord& c = pass.corners[bad];
+    throw DeviceError(level_->where() + ": " + what + ": corner record " + std::to_string(bad) + " at " +
+                      OrbHex(l.corners->bus_address() + kOrbCornerRecordBytes * bad) + " (" + OrbHex(words[bad]) +
+                      ": x " + std::to_string(c.x) + ", y " + std::to_string(c.y) +
+                      ") is not inside the edge of the level in raster order");
   }
-  last_run_.levels[k].corners = count;
+  return pass;
 }
 
-void OrbDriver::RunPatch(int k, uint32_t mode, const std::vector<uint32_t>& records, size_t record_bytes,
-                         std::vector<uint8_t>* out) {
-  out->clear();
-  if (records.empty()) return;  // kp_count 0 would finish at once: skip the round trip
+const std::vector<uint8_t>& OrbDriver::RunPatch(int k, uint32_t mode, const std::vector<OrbCornerRecord>& keypoints,
+                                                uint32_t* cycles) {
+  patch_out_.clear();
+  *cycles = 0;
+  if (keypoints.empty()) return patch_out_;  // kp_count 0 would finish at once: skip the round trip
+  const OrbLevelShape& ls = buffers_->shape.levels.at(k);
   const Buffers::Level& l = buffers_->levels[k];
   Buffers& b = *buffers_;
-  {
-    ArmTimer arm(&last_run_.arm_seconds);
-    EnsurePatchCapacity(records.size());
-    std::memcpy(b.keypoints->data(), records.data(), records.size() * 4);
-    b.keypoints->SyncForDevice();
-  }
+  EnsurePatchCapacity(keypoints.size());
+  const std::vector<uint32_t> list = PackOrbCorners(keypoints);
+  std::memcpy(b.keypoints->data(), list.data(), list.size() * kOrbCornerRecordBytes);
+  b.keypoints->SyncForDevice();
   patch_->Write(pregs::kMode, mode);
   patch_->Write(pregs::kLevelAddr, Bus32(*b.images[k]));
   patch_->Write(pregs::kLevelStride, l.stride);
   patch_->Write(pregs::kBlurAddr, Bus32(*l.blur));
   patch_->Write(pregs::kBlurStride, l.stride);
-  patch_->Write(pregs::kWidth, static_cast<uint32_t>(l.size.width));
-  patch_->Write(pregs::kHeight, static_cast<uint32_t>(l.size.height));
+  patch_->Write(pregs::kWidth, ls.width);
+  patch_->Write(pregs::kHeight, ls.height);
   patch_->Write(pregs::kKpAddr, Bus32(*b.keypoints));
-  patch_->Write(pregs::kKpCount, static_cast<uint32_t>(records.size()));
+  patch_->Write(pregs::kKpCount, static_cast<uint32_t>(keypoints.size()));
   patch_->Write(pregs::kOutAddr, Bus32(*b.records));
   patch_->Start();
   const std::string what = std::string(mode == 0 ? "Harris" : "describe") + " pass of level " + std::to_string(k) +
-                           " (" + std::to_string(records.size()) + " keypoints)";
-  const uint32_t cycles = patch_->Wait(options_.timeout, what);
-  (mode == 0 ? last_run_.levels[k].harris_cycles : last_run_.levels[k].describe_cycles) = cycles;
+                           " (" + std::to_string(keypoints.size()) + " keypoints)";
+  *cycles = patch_->Wait(options_.timeout, what);
   try {
     patch_->CheckStatus(0, what);
   } catch (const DeviceError& e) {
     throw DeviceError(e.what() + std::string("; the pass read ") + Range(*b.keypoints) + ", " + Range(*b.images[k]) +
                       (mode == 1 ? ", " + Range(*l.blur) : "") + ", wrote " + Range(*b.records));
   }
-  ArmTimer arm(&last_run_.arm_seconds);
   b.records->SyncForCpu();
-  out->assign(b.records->data(), b.records->data() + records.size() * record_bytes);
+  const size_t record_bytes = mode == 0 ? kOrbHarrisRecordBytes : kOrbDescribeRecordBytes;
+  patch_out_.assign(b.records->data(), b.records->data() + keypoints.size() * record_bytes);
+  return patch_out_;
 }
 
-OrbFeatures OrbDriver::Extract(const cv::Mat& gray, const cv::Mat& mask, const OrbOptions& options) {
-  // Input errors first, exactly where the golden model has them.
-  options.Check();
-  CheckGray8(gray, "ORB input");
-  if (!mask.empty()) {
-    CheckGray8(mask, "ORB mask");
-    if (mask.size() != gray.size()) {
-      throw InputError("ORB mask is " + SizeText(mask.size()) + " but the image is " + SizeText(gray.size()));
-    }
+OrbHarrisPass OrbDriver::RunHarris(int k, const std::vector<OrbCornerRecord>& keypoints) {
+  OrbHarrisPass pass;
+  const std::vector<uint8_t>& bytes = RunPatch(k, 0, keypoints, &pass.cycles);
+  pass.scores.resize(keypoints.size());
+  for (size_t i = 0; i < keypoints.size(); ++i) {
+    pass.scores[i] = UnpackOrbHarrisRecord(bytes.data() + i * kOrbHarrisRecordBytes);
   }
-  if (gray.cols > kOrbMaxLevelSide || gray.rows > kOrbMaxLevelSide ||
-      static_cast<uint32_t>(gray.cols) > max_width_ || static_cast<uint32_t>(gray.rows) > max_height_) {
-    // The golden model takes any size; the IPs' record fields and line buffers do not: software runs it.
-    throw DeviceError(level_->where() + ": image " + SizeText(gray.size()) + " exceeds the IP's limits (MAX_WIDTH " +
-                      std::to_string(max_width_) + ", MAX_HEIGHT " + std::to_string(max_height_) +
-                      ", 12-bit record fields)");
-  }
-  last_run_ = OrbRunStats{};
-  const auto wall_start = std::chrono::steady_clock::now();
-  OrbFramePlan plan;
-  std::vector<cv::Mat> masks;
-  {
-    ArmTimer arm(&last_run_.arm_seconds);
-    plan = MakeOrbFramePlan(gray.size(), options);  // InputError for too many levels, as BuildOrbPyramid
-    masks = BuildOrbMaskPyramid(mask, options);
-    Prepare(plan);
-  }
-  fast_threshold_ = options.fast_threshold;
-  const int active = plan.active_levels;
-  last_run_.levels.resize(active);
-  for (int k = 0; k < active; ++k) last_run_.levels[k].size = plan.levels[k].size;
-
-  const auto counters_before = platform_.Counters();
-  std::vector<OrbLevelOutput> outputs(active);
-  if (active > 0) {
-    {
-      ArmTimer arm(&last_run_.arm_seconds);
-      DmaBuffer& level0 = *buffers_->images[0];
-      const uint32_t stride = buffers_->levels[0].stride;
-      for (int y = 0; y < gray.rows; ++y) {
-        std::memcpy(level0.data() + static_cast<size_t>(y) * stride, gray.ptr<uint8_t>(y), gray.cols);
-        std::memset(level0.data() + static_cast<size_t>(y) * stride + gray.cols, 0, stride - gray.cols);
-      }
-      level0.SyncForDevice();
-    }
-    StartLevel(0);
-    std::vector<FastCorner> corners;
-    std::vector<uint8_t> bytes;
-    std::vector<uint32_t> list;
-    for (int k = 0; k < active; ++k) {
-      WaitLevel(k, &corners);
-      // Level k+1's pass overlaps everything below (ARM selection, both patch passes of level k).
-      if (k + 1 < active) StartLevel(k + 1);
-      const OrbLevelPlan& lp = plan.levels[k];
-      OrbLevelRun& run = last_run_.levels[k];
-      std::vector<FastCorner> candidates;
-      {
-        ArmTimer arm(&last_run_.arm_seconds);
-        candidates = SelectOrbCandidates(corners, masks.empty() ? cv::Mat() : masks[k], lp.budget);
-        list.resize(candidates.size());
-        for (size_t i = 0; i < candidates.size(); ++i) {
-          list[i] = PackOrbCorner(static_cast<uint32_t>(candidates[i].x), static_cast<uint32_t>(candidates[i].y),
-                                  candidates[i].score);
-        }
-      }
-      run.candidates = candidates.size();
-      RunPatch(k, 0, list, pregs::kHarrisRecordBytes, &bytes);
-      OrbLevelOutput& out = outputs[k];
-      {
-        ArmTimer arm(&last_run_.arm_seconds);
-        std::vector<int64_t> harris(candidates.size());
-        for (size_t i = 0; i < candidates.size(); ++i) {
-          harris[i] = UnpackOrbHarrisRecord(bytes.data() + i * pregs::kHarrisRecordBytes);
-        }
-        out.keypoints = SelectOrbByHarris(k, candidates, harris, lp.budget);
-        list.resize(out.keypoints.size());
-        for (size_t i = 0; i < out.keypoints.size(); ++i) {
-          list[i] = PackOrbCorner(static_cast<uint32_t>(out.keypoints[i].x), static_cast<uint32_t>(out.keypoints[i].y),
-                                  out.keypoints[i].fast_score);
-        }
-      }
-      run.keypoints = out.keypoints.size();
-      RunPatch(k, 1, list, pregs::kDescribeRecordBytes, &bytes);
-      ArmTimer arm(&last_run_.arm_seconds);
-      out.described.resize(out.keypoints.size());
-      for (size_t i = 0; i < out.keypoints.size(); ++i) {
-        const uint64_t address = buffers_->records->bus_address() + i * pregs::kDescribeRecordBytes;
-        OrbDescribeRecord r;
-        try {
-          r = UnpackOrbDescribeRecord(bytes.data() + i * pregs::kDescribeRecordBytes);
-        } catch (const DeviceError& e) {
-          throw DeviceError(patch_->where() + ": describe record " + std::to_string(i) + " of level " +
-                            std::to_string(k) + " at " + OrbHex(address) + ": " + e.what());
-        }
-        // The bin is a pure function of the moments: a record where they disagree was not written correctly.
-        if (std::abs(r.m10) > kOrbMomentBound || std::abs(r.m01) > kOrbMomentBound ||
-            QuantizeOrbAngle(r.m10, r.m01) != r.angle_bin) {
-          throw DeviceError(patch_->where() + ": describe record " + std::to_string(i) + " of level " +
-                            std::to_string(k) + " at " + OrbHex(address) + " (m10 " + std::to_string(r.m10) +
-                            ", m01 " + std::to_string(r.m01) + ", bin " + std::to_string(r.angle_bin) +
-                            ") is not self-consistent");
-        }
-        out.described[i] = r;
-      }
-    }
-  }
-  OrbFeatures features;
-  {
-    ArmTimer arm(&last_run_.arm_seconds);
-    features = AssembleOrbFeatures(outputs);
-  }
-  last_run_.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  if (const auto after = platform_.Counters(); after && counters_before) {
-    last_run_.cycles = after->cycles - counters_before->cycles;
-    last_run_.clock_hz = after->clock_hz;
-    last_run_.wall_seconds = after->wall_seconds - counters_before->wall_seconds;
-  }
-  return features;
+  return pass;
 }
 
-AccelRunStats OrbDriver::last_accel_run() const {
-  AccelRunStats s;
-  s.backend = platform_name_;
-  s.fabric_cycles = last_run_.cycles;
-  s.clock_hz = last_run_.clock_hz;
-  for (size_t k = 0; k < last_run_.levels.size(); ++k) {
-    const OrbLevelRun& l = last_run_.levels[k];
-    const std::string name = "level" + std::to_string(k);
-    s.phases.emplace_back(name + ".stream", l.stream_cycles);
-    s.phases.emplace_back(name + ".harris", l.harris_cycles);
-    s.phases.emplace_back(name + ".describe", l.describe_cycles);
+OrbDescribePass OrbDriver::RunDescribe(int k, const std::vector<OrbCornerRecord>& keypoints) {
+  OrbDescribePass pass;
+  const std::vector<uint8_t>& bytes = RunPatch(k, 1, keypoints, &pass.cycles);
+  pass.records.resize(keypoints.size());
+  for (size_t i = 0; i < keypoints.size(); ++i) {
+    try {
+      pass.records[i] = UnpackOrbDescribeRecord(bytes.data() + i * kOrbDescribeRecordBytes);
+    } catch (const DeviceError& e) {
+      throw DeviceError(DescribeRecordPlace(k, i) + ": " + e.what());
+    }
   }
-  return s;
+  return pass;
+}
+
+std::string OrbDriver::DescribeRecordPlace(int k, size_t i) const {
+  const uint64_t base = buffers_ && buffers_->records ? buffers_->records->bus_address() : 0;
+  const uint64_t address = base + i * kOrbDescribeRecordBytes;
+  return patch_->where() + ": describe record " + std::to_string(i) + " of level " + std::to_string(k) + " at " +
+         OrbHex(address);
 }
 
 }  // namespace covis::drivers

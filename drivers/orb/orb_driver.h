@@ -1,9 +1,11 @@
 #pragma once
-// Driver of the two ORB IPs (hw/ip/orb: orb_level_accel, orb_patch_accel; hls/orb) written only against the device
-// interface and the constants generated from their register descriptions, so the same code runs on the board and in
-// the twin. It runs the frame schedule of docs/kernels/orb.md ("Hardware: two IPs and the frame schedule"): the
-// streaming pass of level k+1 runs on orb_level while the ARM selects level k's keypoints and orb_patch scores and
-// describes them. The result is bit-identical to ExtractOrbGolden.
+// Driver of the two ORB IPs (hw/ip/orb: orb_level_accel, orb_patch_accel; hls/orb) in raw terms, written only
+// against the device interface and the constants generated from their register descriptions, so the same code runs
+// on the board and in the twin: one level pass (source, blur and next-level buffers, resize coefficient words,
+// corner records out), one patch pass (Harris or describe records for a keypoint list), and the buffers of a frame
+// size. The frame schedule that uses them — level k+1 streams on orb_level while the ARM selects level k's
+// keypoints and orb_patch scores and describes them — is sw/orb/orb_accel_engine.h; the C-simulation of the HLS
+// kernels (sim/orb/orb_csim.h) offers the same calls, so one schedule runs on both.
 
 #include <chrono>
 #include <cstdint>
@@ -11,14 +13,9 @@
 #include <string>
 #include <vector>
 
-#include <opencv2/core.hpp>
-
 #include "drivers/device/device.h"
 #include "drivers/orb/orb_ip.h"
-#include "sw/core/accel_stats.h"
-#include "sw/orb/orb_frame_plan.h"
-#include "sw/orb/orb_golden.h"
-#include "sw/orb/orb_options.h"
+#include "drivers/orb/orb_records.h"
 
 namespace covis::drivers {
 
@@ -31,24 +28,34 @@ struct OrbDriverOptions {
   void Check() const;  // InputError naming the field
 };
 
-// What one frame cost. Fabric cycles come from the twin's clock (zero on the board); the per-phase cycles are the
-// IPs' own CYCLES registers (start to done), so they exist on the board too.
-struct OrbLevelRun {
-  cv::Size size;
-  uint64_t stream_cycles = 0;    // orb_level on this level (corners, blur, next level)
-  uint64_t harris_cycles = 0;    // orb_patch mode 0
-  uint64_t describe_cycles = 0;  // orb_patch mode 1
-  size_t corners = 0, candidates = 0, keypoints = 0;
+// One level pass as orb_level sees it.
+struct OrbLevelShape {
+  uint32_t width = 0, height = 0;
+  // The resize of this level into the next one; 0 x 0 for the last level a frame runs (no resize).
+  uint32_t next_width = 0, next_height = 0;
+  std::vector<uint32_t> coef_words;  // next_width column words, then next_height row words (PackOrbResizeCoef)
+  friend bool operator==(const OrbLevelShape&, const OrbLevelShape&) = default;
 };
 
-struct OrbRunStats {
-  uint64_t cycles = 0;  // twin: first register access of the frame to the last, transfers included
-  double clock_hz = 0.0;
-  double wall_seconds = 0.0;  // host wall time of the frame (twin: the simulation's own time)
-  double arm_seconds = 0.0;   // host CPU time of the ARM steps (selection, assembly, copies), not in `cycles`
-  std::vector<OrbLevelRun> levels;  // the levels that ran (OrbFramePlan::active_levels)
+// The level passes of one frame size, in order: level k+1's image is what level k's pass writes.
+struct OrbFrameShape {
+  uint32_t edge = 31;  // corners are kept edge <= x < width - edge, edge <= y < height - edge
+  std::vector<OrbLevelShape> levels;
+  friend bool operator==(const OrbFrameShape&, const OrbFrameShape&) = default;
+};
 
-  double fabric_seconds() const { return clock_hz > 0 ? static_cast<double>(cycles) / clock_hz : 0.0; }
+// What one IP run gave back, with the IP's CYCLES register (start to done; on the board too).
+struct OrbLevelPass {
+  std::vector<OrbCornerRecord> corners;  // raster order, inside the edge
+  uint32_t cycles = 0;
+};
+struct OrbHarrisPass {
+  std::vector<int64_t> scores;  // one per keypoint of the list
+  uint32_t cycles = 0;
+};
+struct OrbDescribePass {
+  std::vector<OrbDescribeRecord> records;  // one per keypoint of the list
+  uint32_t cycles = 0;
 };
 
 class OrbDriver {
@@ -57,17 +64,35 @@ class OrbDriver {
   OrbDriver(Platform& platform, const OrbDriverOptions& options);
   ~OrbDriver();
 
-  // ExtractOrbGolden on the accelerator. InputError for bad input exactly as the golden model (checked first);
-  // DeviceError when the IPs cannot take the frame (size limits, DMA region, 32-bit bus addresses: all checked
-  // before a register is written) or fail (timeout, status bits, records that cannot be right).
-  OrbFeatures Extract(const cv::Mat& gray, const cv::Mat& mask, const OrbOptions& options);
+  // DeviceError when a width x height image is beyond what the IPs take (MAX_WIDTH, MAX_HEIGHT, the 12-bit
+  // record fields); the caller runs such a frame elsewhere.
+  void CheckImageSize(uint32_t width, uint32_t height) const;
+
+  // The buffers of frames of `shape` (kept, and reused, while the shape stays). DeviceError when they do not fit the
+  // DMA region or the IPs' 32-bit addresses: checked before a register is written.
+  void Prepare(const OrbFrameShape& shape);
+  // Level 0's pixels: levels[0].height rows of levels[0].width bytes, `step` bytes apart.
+  void LoadImage(const uint8_t* pixels, size_t step);
+
+  // Starts the pass of level k (FAST threshold `threshold`); WaitLevel(k) waits for it and reads its corners.
+  // Level k+1's pass may start as soon as level k's is done: it reads what level k wrote. DeviceError on a timeout,
+  // a status bit, or corner records that cannot be right (outside the edge, out of raster order, more than a
+  // strict 3x3 suppression can leave).
+  void StartLevel(int k, uint32_t threshold);
+  OrbLevelPass WaitLevel(int k);
+
+  // orb_patch on level k's image (mode 0) or its image and blur (mode 1) for `keypoints` (an empty list makes no
+  // run). DeviceError on a timeout, a status bit or a describe record with non-zero padding or a bin above 63.
+  OrbHarrisPass RunHarris(int k, const std::vector<OrbCornerRecord>& keypoints);
+  OrbDescribePass RunDescribe(int k, const std::vector<OrbCornerRecord>& keypoints);
+
+  // Where describe record i of level k's last describe pass was: "orb_patch_accel at 0x...: describe record i of
+  // level k at 0x..." (for messages about a record whose content is wrong).
+  std::string DescribeRecordPlace(int k, size_t i) const;
 
   // Acknowledges pending interrupts of both IPs (after the PL was reset).
   void SoftReset();
 
-  const OrbRunStats& last_run() const { return last_run_; }
-  // The same as the record every accelerated kernel shares; backend is the platform's name.
-  AccelRunStats last_accel_run() const;
   uint32_t max_width() const { return max_width_; }
   uint32_t max_height() const { return max_height_; }
   uint32_t level_version() const { return level_->version(); }
@@ -75,22 +100,17 @@ class OrbDriver {
 
  private:
   struct Buffers;
-  void Prepare(const OrbFramePlan& plan);
   void CheckBuffer(const DmaBuffer& buffer, size_t bytes, const std::string& what) const;
   void EnsurePatchCapacity(size_t keypoints);
-  void StartLevel(int k);
-  void WaitLevel(int k, std::vector<FastCorner>* corners);
-  void RunPatch(int k, uint32_t mode, const std::vector<uint32_t>& records, size_t record_bytes,
-                std::vector<uint8_t>* out);
+  const std::vector<uint8_t>& RunPatch(int k, uint32_t mode, const std::vector<OrbCornerRecord>& keypoints,
+                                       uint32_t* cycles);
 
   Platform& platform_;
   OrbDriverOptions options_;
   std::unique_ptr<OrbIp> level_, patch_;
   uint32_t max_width_ = 0, max_height_ = 0;
   std::unique_ptr<Buffers> buffers_;
-  OrbRunStats last_run_;
-  std::string platform_name_;
-  int fast_threshold_ = 20;
+  std::vector<uint8_t> patch_out_;
 };
 
 }  // namespace covis::drivers

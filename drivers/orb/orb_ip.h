@@ -2,7 +2,7 @@
 // One ORB IP (orb_level_accel or orb_patch_accel) seen through the device interface: the identity check, the
 // ap_ctrl_hs start / done handshake with its interrupt, and a STATUS word decoded into words. Both IPs follow the
 // same accelerator convention (control block at 0x00..0x0C, ID / VERSION read-only), so the handshake is written
-// once here; the schedule that uses them is in orb_driver.cc.
+// once here; the passes that use them are in orb_driver.cc.
 
 #include <chrono>
 #include <cstdint>

@@ -1,7 +1,7 @@
 #pragma once
 // Limits, status bits, memory word layouts and the parameter checks of the two ORB kernels (orb_level_accel,
 // orb_patch_accel). The register descriptions hw/ip/orb/data/orb_{level,patch}.regs.json and docs/kernels/orb.md
-// ("Hardware") are the contract; the C-sim wrappers (orb_csim.cc) and the kernels share this one copy of it.
+// ("Hardware") are the contract; the C-sim wrappers (sim/orb/orb_csim.cc) and the kernels share this one copy of it.
 // C++14 (Vitis HLS): no inline variables.
 
 #include "hls/common/hls_compat.h"

@@ -7,11 +7,13 @@
 #     vitis_hls -f hls/orb/script_level.tcl                   # 2048-pixel line buffers and tables
 #     vitis_hls -f hls/orb/script_level.tcl -tclargs 1280     # a 1280-wide build
 #
-# The testbench links the golden model (sw/orb, sw/fast) and OpenCV; point OPENCV_PREFIX at an OpenCV install if it is
-# not under /usr. The generated rotated-test ROM header (only the patch kernel needs it, but the testbench's whole-frame
-# case runs both) comes from the CMake build: `cmake --build <dir> --target covis_orb_brief_rom`, then point
-# COVIS_GENERATED at <dir>/generated. The exported IP's register offsets are Vitis's own (pointer arguments take two
-# words); drivers/orb reads offsets from hw/ip/orb/data/orb_level.regs.json, which describes the RTL IP.
+# The testbench (tests/unit/hls_orb/orb_accel_tb.cc) links the golden model (sw/orb, sw/fast), the kernels' host
+# wrappers (sim/orb, sw/cosim) and OpenCV; point OPENCV_PREFIX at an OpenCV install if it is not under /usr. The
+# generated headers come from the CMake build: the register headers are written when it is configured, the
+# rotated-test ROM header by `cmake --build <dir> --target covis_orb_brief_rom` (only the patch kernel needs it, but
+# the testbench's whole-frame case runs both); then point COVIS_GENERATED at <dir>/generated. The exported IP's
+# register offsets are Vitis's own (pointer arguments take two words); drivers/orb reads offsets from
+# hw/ip/orb/data/orb_level.regs.json, which describes the RTL IP.
 
 set max_width 2048
 if {[llength $argv] > 0} { set max_width [lindex $argv 0] }

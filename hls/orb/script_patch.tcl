@@ -6,10 +6,13 @@
 #
 #     vitis_hls -f hls/orb/script_patch.tcl
 #
-# The testbench links the golden model (sw/orb, sw/fast) and OpenCV; point OPENCV_PREFIX at an OpenCV install if it is
-# not under /usr. The generated rotated-test ROM header comes from the CMake build: `cmake --build <dir> --target covis_orb_brief_rom`, then point
-# COVIS_GENERATED at <dir>/generated. The exported IP's register offsets are Vitis's own (pointer arguments take two
-# words); drivers/orb reads offsets from hw/ip/orb/data/orb_patch.regs.json, which describes the RTL IP.
+# The testbench (tests/unit/hls_orb/orb_accel_tb.cc) links the golden model (sw/orb, sw/fast), the kernels' host
+# wrappers (sim/orb, sw/cosim) and OpenCV; point OPENCV_PREFIX at an OpenCV install if it is not under /usr. The
+# generated headers come from the CMake build: the register headers are written when it is configured, the
+# rotated-test ROM header by `cmake --build <dir> --target covis_orb_brief_rom` (only the patch kernel needs it, but
+# the testbench's whole-frame case runs both); then point COVIS_GENERATED at <dir>/generated. The exported IP's
+# register offsets are Vitis's own (pointer arguments take two words); drivers/orb reads offsets from
+# hw/ip/orb/data/orb_patch.regs.json, which describes the RTL IP.
 
 set max_width 2048
 source [file join [file dirname [info script]] orb_hls_project.tcl]

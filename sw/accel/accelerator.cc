@@ -63,6 +63,17 @@ std::shared_ptr<Accelerator> Accelerator::Create(const AccelOptions& options) {
   return std::shared_ptr<Accelerator>(new Accelerator(options));
 }
 
+std::shared_ptr<Accelerator> Accelerator::OnPlatform(std::unique_ptr<drivers::Platform> platform,
+                                                     const AccelOptions& options) {
+  if (!platform) throw InputError("accelerator: no platform given");
+  AccelOptions checked = options;
+  checked.backend = Backend::kOff;  // the platform is given: nothing of the board's or the twin's is opened
+  checked.Check();
+  std::shared_ptr<Accelerator> accelerator(new Accelerator(options));
+  accelerator->given_ = std::move(platform);
+  return accelerator;
+}
+
 Accelerator::Accelerator(const AccelOptions& options) : options_(options) {}
 
 Accelerator::~Accelerator() = default;
@@ -74,6 +85,10 @@ drivers::Platform* Accelerator::PlatformFor(const KernelSite& site, std::string*
   if (faults_.count(site.kernel) && faults_.at(site.kernel) > 0) {
     *why = "accelerator failed";
     return nullptr;
+  }
+  if (given_) {
+    *why = given_->name();
+    return given_.get();
   }
   switch (options_.backend) {
     case Backend::kOff:
@@ -103,6 +118,7 @@ drivers::Platform* Accelerator::PlatformFor(const KernelSite& site, std::string*
 
 drivers::Platform* Accelerator::OpenedPlatform(const KernelSite& site) const {
   std::lock_guard<std::mutex> lock(mutex_);
+  if (given_) return given_.get();
   if (options_.backend == Backend::kSim) {
     auto it = twins_.find(TwinTop(site));
     return it == twins_.end() ? nullptr : it->second.get();

@@ -29,6 +29,10 @@ class Accelerator {
  public:
   // InputError for invalid options. Nothing is opened yet: a platform is opened when a kernel first asks for it.
   static std::shared_ptr<Accelerator> Create(const AccelOptions& options);
+  // An accelerator whose every kernel runs on `platform`, one the caller made (a test double, a platform wrapped to
+  // inject faults); options.backend is not used, the rest (timeout, reset line, log) is.
+  static std::shared_ptr<Accelerator> OnPlatform(std::unique_ptr<drivers::Platform> platform,
+                                                 const AccelOptions& options);
   ~Accelerator();
   Accelerator(const Accelerator&) = delete;
   Accelerator& operator=(const Accelerator&) = delete;
@@ -65,6 +69,7 @@ class Accelerator {
   mutable std::mutex mutex_;
   std::recursive_mutex fabric_mutex_;
   std::unique_ptr<drivers::Platform> board_;
+  std::unique_ptr<drivers::Platform> given_;  // OnPlatform's
   std::map<std::string, std::unique_ptr<drivers::Platform>> twins_;  // by PL top
   std::map<std::string, int> faults_;                                // by kernel
 };

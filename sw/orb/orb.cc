@@ -1,5 +1,7 @@
 #include "sw/orb/orb.h"
 
+#include <utility>
+
 #include <opencv2/imgproc.hpp>
 
 #include "sw/core/error.h"
@@ -29,7 +31,8 @@ cv::Mat ToGray(cv::InputArray input) {
 
 }  // namespace
 
-Orb::Orb(const OrbOptions& options) : options_(options), backend_(OrbBackend::Create(options)) {}
+Orb::Orb(const OrbOptions& options, std::shared_ptr<accel::Accelerator> accelerator)
+    : options_(options), backend_(OrbBackend::Create(options, std::move(accelerator))) {}
 
 cv::Ptr<Orb> Orb::create(int nfeatures, float scaleFactor, int nlevels, int edgeThreshold, int firstLevel, int WTA_K,
                          cv::ORB::ScoreType scoreType, int patchSize, int fastThreshold, const std::string& backend) {
@@ -43,11 +46,13 @@ cv::Ptr<Orb> Orb::create(int nfeatures, float scaleFactor, int nlevels, int edge
   options.wta_k = WTA_K;
   options.patch_size = patchSize;
   options.fast_threshold = fastThreshold;
-  options.backend = ParseOrbBackend(backend);
+  options.accel.backend = backend == "sw" ? accel::Backend::kOff : accel::ParseBackend(backend);
   return create(options);
 }
 
-cv::Ptr<Orb> Orb::create(const OrbOptions& options) { return cv::makePtr<Orb>(options); }
+cv::Ptr<Orb> Orb::create(const OrbOptions& options, std::shared_ptr<accel::Accelerator> accelerator) {
+  return cv::makePtr<Orb>(options, std::move(accelerator));
+}
 
 cv::KeyPoint ToCvKeyPoint(const OrbKeypoint& kp, const OrbOptions& options) {
   const float scale = OrbLevelScale(options, kp.level);

@@ -23,14 +23,17 @@ namespace covis {
 // patch leaves their level are removed, like cv::ORB does.
 class Orb : public cv::Feature2D {
  public:
-  explicit Orb(const OrbOptions& options);
+  // Where it runs: options.accel, or `accelerator` (shared with a pipeline's other kernels) when one is given;
+  // OrbBackend::Create says how.
+  explicit Orb(const OrbOptions& options, std::shared_ptr<accel::Accelerator> accelerator = {});
 
-  // cv::ORB::create's signature; scoreType must be cv::ORB::HARRIS_SCORE. `backend` is auto | board | sim | sw.
-  // Throws InputError (unsupported parameter) or DeviceError (board/sim without an accelerator).
+  // cv::ORB::create's signature; scoreType must be cv::ORB::HARRIS_SCORE. `backend` is auto | board | sim | off
+  // (sw is off too). Throws InputError for an unsupported parameter; an absent accelerator is a warning and the
+  // golden model.
   static cv::Ptr<Orb> create(int nfeatures = 500, float scaleFactor = 1.2f, int nlevels = 8, int edgeThreshold = 31,
                              int firstLevel = 0, int WTA_K = 2, cv::ORB::ScoreType scoreType = cv::ORB::HARRIS_SCORE,
                              int patchSize = 31, int fastThreshold = 20, const std::string& backend = "auto");
-  static cv::Ptr<Orb> create(const OrbOptions& options);
+  static cv::Ptr<Orb> create(const OrbOptions& options, std::shared_ptr<accel::Accelerator> accelerator = {});
 
   void detectAndCompute(cv::InputArray image, cv::InputArray mask, std::vector<cv::KeyPoint>& keypoints,
                         cv::OutputArray descriptors, bool useProvidedKeypoints = false) override;

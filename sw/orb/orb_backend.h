@@ -1,12 +1,12 @@
 #pragma once
 
-#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include <opencv2/core.hpp>
 
+#include "sw/accel/accelerator.h"
 #include "sw/core/accel_stats.h"
 #include "sw/orb/orb_golden.h"
 #include "sw/orb/orb_options.h"
@@ -26,18 +26,13 @@ class OrbBackend {
   // What the last Extract / Describe cost: backend "software" and no cycles unless it ran on the fabric.
   virtual AccelRunStats LastRun() const { return AccelRunStats{}; }
 
-  // sw: the golden model. board / sim / auto: the factory drivers/orb registers (RegisterOrbAccelerator), which
-  // runs the ORB IPs on a Zynq or in their Verilator twin with software fallback; a program that does not link it
-  // gets DeviceError "ORB accelerator not available" for board / sim and the software backend for auto (logged
-  // once). Throws InputError for invalid options.
-  static std::unique_ptr<OrbBackend> Create(const OrbOptions& options);
+  // The one factory. Off (options.accel, or the options of `accelerator` when one is given): the golden model.
+  // Otherwise the accelerated engine (sw/orb/orb_accel_engine.h), which runs both ORB IPs on the board or in their
+  // twin and falls back to the golden model (one warning) when they are absent or fail. `accelerator` is the one a
+  // pipeline shares between its kernels; without it the engine makes its own from options.accel. Throws
+  // InputError for invalid options.
+  static std::unique_ptr<OrbBackend> Create(const OrbOptions& options,
+                                            std::shared_ptr<accel::Accelerator> accelerator = {});
 };
-
-// The accelerated backends live in drivers/orb, which sw/ does not link: drivers/orb registers one factory for
-// board, sim and auto (OrbOptions::backend says which) from a source file compiled into the executable
-// (CMake target covis_orb_accel), so a static library cannot drop the registration.
-using OrbAcceleratorFactory = std::function<std::unique_ptr<OrbBackend>(const OrbOptions&)>;
-void RegisterOrbAccelerator(OrbAcceleratorFactory factory);
-bool OrbAcceleratorRegistered();
 
 }  // namespace covis

@@ -55,8 +55,7 @@ int RunOrbCommand(const std::vector<std::string>& argv) {
   options.nfeatures = args.GetInt("--nfeatures", options.nfeatures);
   options.fast_threshold = args.GetInt("--fast-threshold", options.fast_threshold);
   options.nlevels = args.GetInt("--nlevels", options.nlevels);
-  const drivers::AccelOptions accel = cli::AccelOptionsFrom(args);  // also the default of the accelerated backends
-  options.backend = ParseOrbBackend(cli::KernelBackendName(accel, "sw"));
+  options.accel = cli::AccelFrom(args);
   options.Check();
   const bool force = args.Flag("--force");
   const std::string out_path = args.Get("--out", "");
@@ -65,12 +64,7 @@ int RunOrbCommand(const std::vector<std::string>& argv) {
   if (!save_path.empty()) RefuseOverwrite(save_path, force);
 
   const cv::Mat gray = LoadGray8(image_path);
-  cv::Ptr<Orb> orb;
-  try {
-    orb = Orb::create(options);
-  } catch (const DeviceError& e) {
-    throw InputError(e.what());
-  }
+  const cv::Ptr<Orb> orb = Orb::create(options);
   std::vector<cv::KeyPoint> keypoints;
   cv::Mat descriptors;
   const auto start = std::chrono::steady_clock::now();

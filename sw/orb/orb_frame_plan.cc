@@ -4,20 +4,19 @@
 
 #include "sw/core/error.h"
 #include "sw/orb/linear_exact_resize.h"
-#include "sw/orb/orb_records.h"
 
 namespace covis {
 namespace {
 
-void AppendAxis(int src_size, int dst_size, std::vector<uint32_t>* words) {
+void AppendAxis(int src_size, int dst_size, std::vector<OrbResizeTap>* taps) {
   const LinearExactAxis axis = MakeLinearExactAxis(src_size, dst_size);
   for (int d = 0; d < dst_size; ++d) {
-    // The word drops index1: it is index0 + 1 whenever its weight is non-zero (MakeLinearExactAxis copies the
-    // edge sample with weight 0 otherwise). Asserted here so a change there cannot silently break the format.
+    // A tap drops index1: it is index0 + 1 whenever its weight is non-zero (MakeLinearExactAxis copies the edge
+    // sample with weight 0 otherwise). Asserted here so a change there cannot silently break the format.
     if (axis.weight1[d] != 0 && axis.index1[d] != axis.index0[d] + 1) {
       throw std::logic_error("resize axis: index1 != index0 + 1 with a non-zero weight");
     }
-    words->push_back(PackOrbResizeCoef(static_cast<uint32_t>(axis.index0[d]), axis.weight1[d]));
+    taps->push_back(OrbResizeTap{static_cast<uint32_t>(axis.index0[d]), axis.weight1[d]});
   }
 }
 
@@ -49,9 +48,9 @@ OrbFramePlan MakeOrbFramePlan(cv::Size image, const OrbOptions& options) {
     level.detects = sizes[k].width > 2 * options.edge_threshold && sizes[k].height > 2 * options.edge_threshold;
     if (k + 1 < options.nlevels) {
       level.next_size = sizes[k + 1];
-      level.resize_coefs.reserve(sizes[k + 1].width + sizes[k + 1].height);
-      AppendAxis(sizes[k].width, sizes[k + 1].width, &level.resize_coefs);
-      AppendAxis(sizes[k].height, sizes[k + 1].height, &level.resize_coefs);
+      level.resize_taps.reserve(sizes[k + 1].width + sizes[k + 1].height);
+      AppendAxis(sizes[k].width, sizes[k + 1].width, &level.resize_taps);
+      AppendAxis(sizes[k].height, sizes[k + 1].height, &level.resize_taps);
     }
     plan.total_budget += level.budget;
     if (level.detects && plan.active_levels == k) plan.active_levels = k + 1;
@@ -60,20 +59,21 @@ OrbFramePlan MakeOrbFramePlan(cv::Size image, const OrbOptions& options) {
   return plan;
 }
 
-cv::Mat ResizeWithOrbCoefs(const cv::Mat& src, cv::Size next_size, const std::vector<uint32_t>& coefs) {
-  if (src.empty() || src.type() != CV_8UC1) throw InputError("ORB coefficient resize: input must be CV_8UC1");
+cv::Mat ResizeWithOrbTaps(const cv::Mat& src, cv::Size next_size, const std::vector<OrbResizeTap>& resize_taps) {
+  if (src.empty() || src.type() != CV_8UC1) throw InputError("ORB tap resize: input must be CV_8UC1");
   if (next_size.width < 1 || next_size.height < 1 ||
-      coefs.size() != static_cast<size_t>(next_size.width) + next_size.height) {
-    throw InputError("ORB coefficient resize: " + std::to_string(coefs.size()) + " words do not describe a " +
+      resize_taps.size() != static_cast<size_t>(next_size.width) + next_size.height) {
+    throw InputError("ORB tap resize: " + std::to_string(resize_taps.size()) + " taps do not describe a " +
                      SizeText(next_size) + " output");
   }
   auto taps = [&](size_t i, int src_size, int* i0, int* i1, uint32_t* w1) {
-    *i0 = static_cast<int>(OrbResizeCoefIndex0(coefs[i]));
-    *w1 = OrbResizeCoefWeight1(coefs[i]);
-    *i1 = *w1 != 0 ? *i0 + 1 : *i0;
-    if (*i1 >= src_size || *w1 > 256) {
-      throw InputError("ORB coefficient resize: word " + std::to_string(i) + " reads outside the source");
+    if (resize_taps[i].index0 >= static_cast<uint32_t>(src_size) || resize_taps[i].weight1 > 256) {
+      throw InputError("ORB tap resize: tap " + std::to_string(i) + " reads outside the source");
     }
+    *i0 = static_cast<int>(resize_taps[i].index0);
+    *w1 = resize_taps[i].weight1;
+    *i1 = *w1 != 0 ? *i0 + 1 : *i0;
+    if (*i1 >= src_size) throw InputError("ORB tap resize: tap " + std::to_string(i) + " reads outside the source");
   };
   cv::Mat dst(next_size, CV_8UC1);
   std::vector<uint16_t> r0(next_size.width), r1(next_size.width);

@@ -6,24 +6,6 @@
 
 namespace covis {
 
-OrbBackendKind ParseOrbBackend(const std::string& name) {
-  if (name == "auto") return OrbBackendKind::kAuto;
-  if (name == "board") return OrbBackendKind::kBoard;
-  if (name == "sim") return OrbBackendKind::kSim;
-  if (name == "sw") return OrbBackendKind::kSw;
-  throw InputError("unknown ORB backend '" + name + "' (expected auto, board, sim or sw)");
-}
-
-const char* OrbBackendName(OrbBackendKind kind) {
-  switch (kind) {
-    case OrbBackendKind::kAuto: return "auto";
-    case OrbBackendKind::kBoard: return "board";
-    case OrbBackendKind::kSim: return "sim";
-    case OrbBackendKind::kSw: return "sw";
-  }
-  return "?";
-}
-
 void OrbOptions::Check() const {
   if (nfeatures < 1 || nfeatures > 1000000) {
     throw InputError("ORB nfeatures must be in 1..1000000, got " + std::to_string(nfeatures));
@@ -45,6 +27,7 @@ void OrbOptions::Check() const {
   if (fast_threshold < 0 || fast_threshold > 255) {
     throw InputError("ORB fastThreshold must be in 0..255, got " + std::to_string(fast_threshold));
   }
+  accel.Check();
 }
 
 std::vector<int> OrbLevelBudgets(const OrbOptions& options) {

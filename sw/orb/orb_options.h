@@ -5,13 +5,9 @@
 
 #include <opencv2/core.hpp>
 
+#include "sw/accel/accel_options.h"
+
 namespace covis {
-
-// Where the ORB work runs. kAuto picks the accelerator when one is present and the software golden model otherwise.
-enum class OrbBackendKind { kAuto, kBoard, kSim, kSw };
-
-OrbBackendKind ParseOrbBackend(const std::string& name);  // "auto" | "board" | "sim" | "sw"; InputError otherwise
-const char* OrbBackendName(OrbBackendKind kind);
 
 // The parameters of cv::ORB that the integer model supports exactly. The fixed ones (scale factor 1.2f, first level
 // 0, WTA_K 2, Harris score, patch size 31) are fields so that a caller porting cv::ORB code gets a clear error
@@ -25,9 +21,11 @@ struct OrbOptions {
   int wta_k = 2;              // only 2
   int patch_size = 31;        // only 31 (the learned pattern and the orientation disc are for 31x31)
   int fast_threshold = 20;    // 0..255
-  OrbBackendKind backend = OrbBackendKind::kAuto;
+  // Where the extraction runs (sw/accel/accel_options.h): auto = the ORB IPs of the board when present, sim = their
+  // twin, off = the integer golden model. The result is the same on every backend.
+  accel::AccelOptions accel;
 
-  // Throws InputError naming the first field that is out of range or unsupported.
+  // Throws InputError naming the first field that is out of range or unsupported (the accelerator's too).
   void Check() const;
 };
 

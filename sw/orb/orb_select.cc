@@ -79,9 +79,8 @@ OrbFeatures AssembleOrbFeatures(const std::vector<OrbLevelOutput>& levels) {
   for (const OrbLevelOutput& level : levels) {
     for (size_t i = 0; i < level.keypoints.size(); ++i) {
       OrbKeypoint kp = level.keypoints[i];
-      const OrbDescribeRecord& r = level.described[i];
-      kp.moments.m10 = r.m10;
-      kp.moments.m01 = r.m01;
+      const OrbDescribed& r = level.described[i];
+      kp.moments = r.moments;
       kp.angle_bin = r.angle_bin;
       std::memcpy(out.descriptors.ptr<uint8_t>(static_cast<int>(out.keypoints.size())), r.descriptor,
                   kOrbDescriptorBytes);

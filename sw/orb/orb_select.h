@@ -11,7 +11,7 @@
 
 #include "sw/fast/fast9.h"
 #include "sw/orb/orb_golden.h"
-#include "sw/orb/orb_records.h"
+#include "sw/orb/steered_brief.h"
 
 namespace covis {
 
@@ -28,14 +28,21 @@ std::vector<FastCorner> SelectOrbCandidates(const std::vector<FastCorner>& corne
 std::vector<OrbKeypoint> SelectOrbByHarris(int level, const std::vector<FastCorner>& candidates,
                                            const std::vector<int64_t>& harris, int budget);
 
-// One level's result: the keypoints of step 5b and, per keypoint, its orb_patch mode-1 record.
+// What the describe pass (orb_patch mode 1) measured for one keypoint.
+struct OrbDescribed {
+  OrbMoments moments;
+  int32_t angle_bin = 0;
+  uint8_t descriptor[kOrbDescriptorBytes] = {};
+};
+
+// One level's result: the keypoints of step 5b and, per keypoint, what its describe pass measured.
 struct OrbLevelOutput {
   std::vector<OrbKeypoint> keypoints;
-  std::vector<OrbDescribeRecord> described;
+  std::vector<OrbDescribed> described;
 };
 
 // Levels in ascending order (entry k is level k): keypoints concatenated, moments and angle bin taken from the
-// records, descriptor row i from record i. Throws InputError when a level's record count differs from its keypoint
+// described entries, descriptor row i from entry i. Throws InputError when a level's record count differs from its keypoint
 // count or a keypoint's level is not its entry's index.
 OrbFeatures AssembleOrbFeatures(const std::vector<OrbLevelOutput>& levels);
 

@@ -17,15 +17,16 @@
 namespace covis::pipeline {
 namespace {
 
-// covis::Orb gains last_run() with its accelerated backend; until then this build cannot read the ORB IP's
-// cycles and the run is refused below rather than reported without them.
-template <typename T>
-AccelRunStats OrbLastRun(const T& orb) {
-  if constexpr (requires { orb.last_run(); }) {
-    return orb.last_run();
-  } else {
-    return AccelRunStats{};
-  }
+// The FAST IP's driver takes the driver layer's options.
+drivers::AccelOptions FastAccelOptions(const accel::AccelOptions& a) {
+  drivers::AccelOptions o;
+  o.backend = drivers::ParseAccelBackend(accel::BackendName(a.backend));
+  o.board = a.board;
+  o.sim = a.sim;
+  o.reset_line = a.reset_line;
+  o.timeout = a.timeout;
+  o.log = a.log;
+  return o;
 }
 
 std::string Describe(const OrbKeypoint& k) {
@@ -65,21 +66,22 @@ DetectorHardware ParseDetectorHardware(const std::string& name) {
   throw InputError("detector hardware '" + name + "': expected auto, orb or fast");
 }
 
-CosimOrb::CosimOrb(const OrbOptions& options, const drivers::AccelOptions& accel, DetectorHardware which)
+CosimOrb::CosimOrb(const OrbOptions& options, std::shared_ptr<accel::Accelerator> accelerator, DetectorHardware which)
     : options_(options) {
-  if (accel.backend != drivers::AccelBackend::kSim && accel.backend != drivers::AccelBackend::kBoard) {
-    throw InputError(std::string("cosim ORB: --accel ") + drivers::AccelBackendName(accel.backend) +
+  const accel::Backend backend = accelerator ? accelerator->options().backend : accel::Backend::kOff;
+  if (backend != accel::Backend::kSim && backend != accel::Backend::kBoard) {
+    throw InputError(std::string("cosim ORB: --accel ") + accel::BackendName(backend) +
                      " has no hardware to check; use sim (the twin) or board");
   }
-  options_.backend = OrbBackendKind::kSw;
+  options_.accel.backend = accel::Backend::kOff;
   options_.Check();
-  backend_name_ = drivers::AccelBackendName(accel.backend);
+  backend_name_ = accel::BackendName(backend);
   OrbOptions hw = options_;
-  hw.backend = accel.backend == drivers::AccelBackend::kSim ? OrbBackendKind::kSim : OrbBackendKind::kBoard;
+  hw.accel = accelerator->options();
   std::string why = "not asked for";
   if (which != DetectorHardware::kFastIp) {
     try {
-      orb_hw_ = Orb::create(hw);
+      orb_hw_ = Orb::create(hw, accelerator);
       if (which == DetectorHardware::kAuto) {
         // An accelerator that is linked but cannot run here (no twin top, no bitstream) shows up only at the first
         // extraction; probe on a small generated image. A probe that runs but differs is a mismatch, not a reason
@@ -91,7 +93,7 @@ CosimOrb::CosimOrb(const OrbOptions& options, const drivers::AccelOptions& accel
         cv::Mat d;
         orb_hw_->detectAndCompute(probe, cv::noArray(), k, d, false);
         // A driver that fell back to software (no twin top, a device fault) answers with the golden result.
-        const AccelRunStats probe_run = OrbLastRun(*orb_hw_);
+        const AccelRunStats probe_run = orb_hw_->last_run();
         if (probe_run.backend != backend_name_) {
           throw DeviceError("the probe extraction ran on '" + probe_run.backend + "', not " + backend_name_);
         }
@@ -109,8 +111,7 @@ CosimOrb::CosimOrb(const OrbOptions& options, const drivers::AccelOptions& accel
   if (orb_hw_) {
     hardware_ = "ORB accelerator (" + backend_name_ + "): pyramid, FAST, Harris, orientation and rBRIEF on the fabric";
   } else {
-    drivers::AccelOptions fast = accel;
-    fast_hw_ = std::make_unique<drivers::AcceleratedFast>(fast);
+    fast_hw_ = std::make_unique<drivers::AcceleratedFast>(FastAccelOptions(accelerator->options()));
     hardware_ = "FAST-9 + NMS of every pyramid level on the FAST IP (" + backend_name_ +
                 "); pyramid, selection, orientation and rBRIEF in software (no ORB accelerator: " + why + ")";
   }
@@ -188,7 +189,7 @@ void CosimOrb::detectAndCompute(cv::InputArray image, cv::InputArray mask, std::
     std::vector<cv::KeyPoint> kps;
     cv::Mat desc;
     orb_hw_->detectAndCompute(gray, m, kps, desc, false);
-    last_run_ = OrbLastRun(*orb_hw_);
+    last_run_ = orb_hw_->last_run();
     if (last_run_.backend != backend_name_) {
       throw CosimMismatch("cosim ORB: the ORB accelerator call ran on '" + last_run_.backend + "', not " + backend_name_);
     }

@@ -14,7 +14,7 @@
 
 #include <opencv2/features2d.hpp>
 
-#include "drivers/accel/accel.h"
+#include "sw/accel/accelerator.h"
 #include "sw/core/accel_stats.h"
 #include "sw/orb/orb.h"
 #include "sw/orb/orb_options.h"
@@ -22,6 +22,7 @@
 
 namespace covis::drivers {
 class AcceleratedFast;
+class Platform;
 }
 
 namespace covis::pipeline {
@@ -33,9 +34,10 @@ DetectorHardware ParseDetectorHardware(const std::string& name);  // "auto" | "o
 
 class CosimOrb : public cv::Feature2D {
  public:
-  // `accel.backend` must be sim or board (InputError otherwise). options.backend is ignored: the hardware and the
-  // golden side choose their own. kOrbIp without a working ORB accelerator: DeviceError.
-  CosimOrb(const OrbOptions& options, const drivers::AccelOptions& accel,
+  // The hardware is `accelerator`'s (shared with the pipeline's other kernels); its backend must be sim or board
+  // (InputError otherwise). options.accel is ignored: the hardware and the golden side choose their own. kOrbIp
+  // without a working ORB accelerator: DeviceError.
+  CosimOrb(const OrbOptions& options, std::shared_ptr<accel::Accelerator> accelerator,
            DetectorHardware which = DetectorHardware::kAuto);
   ~CosimOrb() override;
 

@@ -27,7 +27,7 @@ void DemoOptions::Check() const {
     throw InputError("demo: --size " + std::to_string(width) + "x" + std::to_string(height) +
                      ": expected 160x120 .. 2048x2048 (the FAST IP's MAX_WIDTH is 2048)");
   }
-  if (accel.backend == drivers::AccelBackend::kAuto) {
+  if (accel.backend == accel::Backend::kAuto) {
     throw InputError("demo: --accel auto would check nothing when no board is present; say sim, board or off");
   }
   accel.Check();
@@ -48,9 +48,9 @@ OrbOptions OrbFrom(const sfm::FrontEndOptions& fo) {
   return o;
 }
 
-match::MatcherOptions MatcherFrom(const drivers::AccelOptions& accel) {
+match::MatcherOptions MatcherFrom(const accel::AccelOptions& accel) {
   match::MatcherOptions o;
-  o.backend = accel.backend == drivers::AccelBackend::kBoard ? match::MatcherBackend::kBoard : match::MatcherBackend::kSim;
+  o.backend = accel.backend == accel::Backend::kBoard ? match::MatcherBackend::kBoard : match::MatcherBackend::kSim;
   o.norm = cv::NORM_HAMMING;
   return o;
 }
@@ -64,7 +64,7 @@ void Accumulate(CosimTotals* sum, const CosimTotals& part) {
 
 // Frame 0 against a later frame through the same checked hardware, ratio test, drawn side by side.
 void DrawMatchPicture(const fs::path& sequence, int frames, const DemoOptions& options, const sfm::FrontEndOptions& fo,
-                      DemoReport* report) {
+                      const std::shared_ptr<accel::Accelerator>& accelerator, DemoReport* report) {
   const int later = std::max(1, std::min(frames - 1, frames / 10));  // about the baseline a keyframe spans
   char a[32], b[32];
   std::snprintf(a, sizeof(a), "gray/%06d.png", 0);
@@ -77,7 +77,7 @@ void DrawMatchPicture(const fs::path& sequence, int frames, const DemoOptions& o
   std::vector<std::vector<cv::DMatch>> knn;
   CosimTotals orb_totals, match_totals;
   if (report->cosimulated) {
-    CosimOrb orb(OrbFrom(fo), options.accel, options.detector);
+    CosimOrb orb(OrbFrom(fo), accelerator, options.detector);
     orb.detectAndCompute(first, cv::noArray(), k1, d1);
     orb.detectAndCompute(second, cv::noArray(), k2, d2);
     CosimMatcher matcher(MatcherFrom(options.accel));
@@ -138,7 +138,10 @@ DemoReport RunDemo(const DemoOptions& options) {
   fs::create_directories(options.out);
   DemoReport report;
   report.out = options.out;
-  report.cosimulated = options.accel.backend != drivers::AccelBackend::kOff;
+  report.cosimulated = options.accel.backend != accel::Backend::kOff;
+  // One accelerator for every checked kernel of the run (one board DMA memory, one twin per PL top).
+  const std::shared_ptr<accel::Accelerator> accelerator =
+      report.cosimulated ? accel::Accelerator::Create(options.accel) : nullptr;
 
   // 1. The sequence.
   const fs::path sequence = options.out / "sequence";
@@ -172,13 +175,14 @@ DemoReport RunDemo(const DemoOptions& options) {
     // The accelerated path; RunSfm also runs the software path beside it (its column of the per-stage table and a
     // pose-by-pose comparison of the two).
     run.vo.front_end.backend =
-        options.accel.backend == drivers::AccelBackend::kBoard ? sfm::FrontEndBackend::kBoard : sfm::FrontEndBackend::kSim;
-    const drivers::AccelOptions accel = options.accel;
+        options.accel.backend == accel::Backend::kBoard ? sfm::FrontEndBackend::kBoard : sfm::FrontEndBackend::kSim;
+    const accel::AccelOptions accel = options.accel;
     const DetectorHardware detector = options.detector;
-    run.vo.front_end_factory = [&orbs, &matchers, accel, detector](const sfm::FrontEndOptions& fo) {
+    run.vo.front_end_factory = [&orbs, &matchers, accel, accelerator, detector](const sfm::FrontEndOptions& fo) {
       sfm::FrontEnd fe;
-      auto orb = orbs.emplace_back(cv::makePtr<CosimOrb>(OrbFrom(fo), accel, detector));
+      auto orb = orbs.emplace_back(cv::makePtr<CosimOrb>(OrbFrom(fo), accelerator, detector));
       auto matcher = matchers.emplace_back(cv::makePtr<CosimMatcher>(MatcherFrom(accel)));
+      fe.accelerator = accelerator;
       fe.detector = orb;
       fe.matcher = matcher;
       fe.detector_name = "covis::Orb, cosim [" + orb->hardware() + "]";
@@ -209,7 +213,7 @@ DemoReport RunDemo(const DemoOptions& options) {
 
   // 3. The match picture and the summary.
   if (options.progress) std::cerr << "[3/3] match picture and summary\n";
-  DrawMatchPicture(sequence, options.frames, options, run.vo.front_end, &report);
+  DrawMatchPicture(sequence, options.frames, options, run.vo.front_end, accelerator, &report);
   report.total_seconds = Since(t0);
   std::ofstream(options.out / "demo.md") << FormatDemoSummary(report);
   return report;

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <string>
 
-#include "drivers/accel/accel.h"
+#include "sw/accel/accel_options.h"
 #include "sw/pipeline/cosim_check.h"
 #include "sw/pipeline/cosim_orb.h"
 #include "sw/sfm/run.h"
@@ -20,9 +20,9 @@ struct DemoOptions {
   uint64_t seed = 3;
   int width = 640, height = 480;
   // sim (default) or board: the hardware to check; off: the software pipeline only, nothing to cosimulate.
-  drivers::AccelOptions accel = [] {
-    drivers::AccelOptions a;
-    a.backend = drivers::AccelBackend::kSim;
+  accel::AccelOptions accel = [] {
+    accel::AccelOptions a;
+    a.backend = accel::Backend::kSim;
     return a;
   }();
   DetectorHardware detector = DetectorHardware::kAuto;  // ORB accelerator, or FAST IP per level (cosim_orb.h)

@@ -68,8 +68,9 @@ int Run(const std::vector<std::string>& argv) {
   if (seed < 0) throw InputError("--seed must be >= 0");
   o.seed = static_cast<uint64_t>(seed);
   const bool accel_given = args.Has("--accel") || args.Has("--backend");
-  const drivers::AccelBackend fallback = o.accel.backend;
-  o.accel = cli::AccelOptionsFrom(args);
+  const accel::Backend fallback = o.accel.backend;
+  o.accel = cli::AccelFrom(args);
+  cli::AccelOptionsFrom(args);  // the matcher's engines still read their settings from the driver layer's defaults
   if (!accel_given) o.accel.backend = fallback;  // the demo's default is the twin, not auto
   o.progress = !args.Flag("--quiet");
   o.detector = ParseDetectorHardware(args.Get("--detector", "auto"));

@@ -41,14 +41,20 @@ const char* BackendName(FrontEndBackend backend) {
 
 namespace {
 
-OrbBackendKind OrbKind(FrontEndBackend b) {
+accel::Backend AccelBackendOf(FrontEndBackend b) {
   switch (b) {
-    case FrontEndBackend::kOff: return OrbBackendKind::kSw;
-    case FrontEndBackend::kAuto: return OrbBackendKind::kAuto;
-    case FrontEndBackend::kSim: return OrbBackendKind::kSim;
-    case FrontEndBackend::kBoard: return OrbBackendKind::kBoard;
+    case FrontEndBackend::kOff: return accel::Backend::kOff;
+    case FrontEndBackend::kAuto: return accel::Backend::kAuto;
+    case FrontEndBackend::kSim: return accel::Backend::kSim;
+    case FrontEndBackend::kBoard: return accel::Backend::kBoard;
   }
-  return OrbBackendKind::kSw;
+  return accel::Backend::kOff;
+}
+
+std::shared_ptr<accel::Accelerator> MakeAccelerator(const FrontEndOptions& o) {
+  accel::AccelOptions a = o.accel;
+  a.backend = AccelBackendOf(o.backend);
+  return a.backend == accel::Backend::kOff ? nullptr : accel::Accelerator::Create(a);
 }
 
 match::MatcherBackend MatcherKind(FrontEndBackend b) {
@@ -61,14 +67,18 @@ match::MatcherBackend MatcherKind(FrontEndBackend b) {
   return match::MatcherBackend::kBf;
 }
 
-cv::Ptr<Orb> MakeOrb(const FrontEndOptions& o, OrbBackendKind kind) {
+cv::Ptr<Orb> MakeOrb(const FrontEndOptions& o, const std::shared_ptr<accel::Accelerator>& accelerator) {
   OrbOptions orb;
   orb.nfeatures = o.num_features;
   orb.scale_factor = o.scale_factor;
   orb.nlevels = o.levels;
   orb.fast_threshold = o.fast_threshold;
-  orb.backend = kind;
-  return Orb::create(orb);
+  if (accelerator) {
+    orb.accel = accelerator->options();
+  } else {
+    orb.accel.backend = accel::Backend::kOff;
+  }
+  return Orb::create(orb, accelerator);
 }
 
 cv::Ptr<match::Matcher> MakeMatcher(match::MatcherBackend kind) {
@@ -97,14 +107,8 @@ FrontEnd CreateFrontEnd(const FrontEndOptions& options) {
   options.Check();
   FrontEnd fe;
   const bool wants_accel = options.backend == FrontEndBackend::kSim || options.backend == FrontEndBackend::kBoard;
-  cv::Ptr<Orb> orb;
-  try {
-    orb = MakeOrb(options, OrbKind(options.backend));
-  } catch (const DeviceError& e) {
-    if (!wants_accel) throw;
-    fe.detector_note = e.what();
-    orb = MakeOrb(options, OrbBackendKind::kSw);
-  }
+  fe.accelerator = MakeAccelerator(options);
+  const cv::Ptr<Orb> orb = MakeOrb(options, fe.accelerator);
   fe.detector = orb;
   fe.detector_name = "covis::Orb(" + orb->backendName() + ")";
   const std::string orb_backend = orb->backendName();

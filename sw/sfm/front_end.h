@@ -1,11 +1,13 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <opencv2/features2d.hpp>
 
+#include "sw/accel/accelerator.h"
 #include "sw/core/accel_stats.h"
 
 namespace covis::sfm {
@@ -23,6 +25,8 @@ const char* BackendName(FrontEndBackend backend);
 
 struct FrontEndOptions {
   FrontEndBackend backend = FrontEndBackend::kOff;
+  // The accelerators' settings (timeout, reset line, board paths, twin); where the kernels run is `backend`.
+  accel::AccelOptions accel;
   int num_features = 2000;      // the figure the anchors measured cv::ORB with on KITTI
   float scale_factor = 1.2f;    // cv::ORB defaults: 8 levels, 1.2, FAST threshold 20, 31 px patch (all covis::Orb takes)
   int levels = 8;
@@ -44,6 +48,8 @@ struct FrontEnd {
   std::function<AccelRunStats()> detector_run, matcher_run;
   // Why a requested accelerator is not in use (empty when it is, or when none was requested).
   std::string detector_note, matcher_note;
+  // The one accelerator the front end's kernels share (the board's DMA memory, the twin); null for off.
+  std::shared_ptr<accel::Accelerator> accelerator;
 };
 
 // covis::Orb + covis::match::Matcher on the backend `options` names. Accelerators that are not available are

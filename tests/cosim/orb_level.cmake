@@ -11,7 +11,7 @@ if(COVIS_ORB_LEVEL_RTL_SOURCES)
   add_library(covis_orb_level_harness STATIC orb_level/orb_level_harness.cc orb_level/orb_level_checks.cc
               ${PROJECT_SOURCE_DIR}/sim/pl/ddr_model.cc)
   target_link_libraries(covis_orb_level_harness
-    PUBLIC covis_core covis_orb covis_fast GTest::gtest
+    PUBLIC covis_core covis_orb covis_fast covis_twin_options GTest::gtest
     PRIVATE covis_orb_level_vmodel covis_orb_level_regs)
   covis_target_defaults(covis_orb_level_harness)
   # Verilator 5.006's runtime headers trip -Wunused-parameter in the one file that includes them.

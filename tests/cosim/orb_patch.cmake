@@ -12,7 +12,7 @@ if(COVIS_ORB_PATCH_RTL_SOURCES)
   add_library(covis_orb_patch_rtl_harness STATIC
     orb_patch/orb_patch_harness.cc orb_patch/orb_patch_flow.cc ${PROJECT_SOURCE_DIR}/sim/pl/ddr_model.cc)
   target_link_libraries(covis_orb_patch_rtl_harness
-    PUBLIC covis_orb covis_core covis_orb_patch_regs GTest::gtest PRIVATE covis_orb_patch_vmodel)
+    PUBLIC covis_orb covis_core covis_orb_patch_regs covis_twin_options GTest::gtest PRIVATE covis_orb_patch_vmodel)
   target_include_directories(covis_orb_patch_rtl_harness PRIVATE
     ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/covis_orb_patch_vmodel.dir/Vorb_patch_accel.dir)
   covis_target_defaults(covis_orb_patch_rtl_harness)

@@ -1,13 +1,13 @@
 # SfM with the front-end kernels in the PL twin (--accel sim) against the software path: covis::Matcher's "sim"
-# engine from drivers/match and covis::Orb's accelerated backend from drivers/orb (covis_orb_accel). Both twins are
+# engine from drivers/match and covis::Orb's accelerated engine (sw/orb/orb_accel_engine.*). Both twins are
 # needed: without one of them the accelerated path is not the one issue 6 measures.
-if(TARGET covis_match_driver AND TARGET covis_orb_accel AND
+if(TARGET covis_match_driver AND TARGET covis_orb_driver AND COVIS_WITH_TWIN AND
    EXISTS ${PROJECT_SOURCE_DIR}/drivers/match/match_engine_registration.cc)
   add_library(covis_sfm_accel_compare STATIC sfm/sfm_accel_compare.cc)
   target_link_libraries(covis_sfm_accel_compare PUBLIC covis_sfm GTest::gtest)
   covis_target_defaults(covis_sfm_accel_compare)
   set(_sfm_accel_sources ${PROJECT_SOURCE_DIR}/drivers/match/match_engine_registration.cc)
-  set(_sfm_accel_libs covis_sfm_accel_compare covis_sfm covis_match_driver covis_orb_accel)
+  set(_sfm_accel_libs covis_sfm_accel_compare covis_sfm covis_match_driver)
   # A generated 6-frame sequence and the first 10 KITTI frames: about a minute of host CPU (twin + both paths).
   covis_add_gtest(sfm_accel_test SOURCES sfm/sfm_accel_test.cc ${_sfm_accel_sources}
                   LIBS ${_sfm_accel_libs} covis_synth LABELS cosim TIMEOUT 900)

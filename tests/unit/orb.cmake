@@ -9,7 +9,6 @@ set(_orb_tests
   orientation_test
   steered_brief_test
   orb_golden_test
-  orb_records_test
   orb_frame_plan_test
   orb_select_test
   orb_test

@@ -48,6 +48,10 @@ set(COVIS_ORB_PATCH_LINT_WAIVERS ${CMAKE_CURRENT_SOURCE_DIR}/lint/orb_patch_acce
 add_executable(orb_brief_rom_gen util/orb_brief_rom_gen.cc)
 target_link_libraries(orb_brief_rom_gen PRIVATE covis_orb)
 covis_target_defaults(orb_brief_rom_gen)
+# The HLS kernel's copy of the same ROM, a C++ header generated at build time (hls/orb/CMakeLists.txt).
+add_executable(orb_hls_brief_rom_gen util/orb_hls_brief_rom_gen.cc)
+target_link_libraries(orb_hls_brief_rom_gen PRIVATE covis_orb)
+covis_target_defaults(orb_hls_brief_rom_gen)
 add_custom_target(orb_brief_rom_update
   COMMAND orb_brief_rom_gen ${CMAKE_CURRENT_SOURCE_DIR}/rtl
   COMMENT "regenerating hw/ip/orb/rtl/orb_brief_{rom,extent}.sv from covis::SteeredBriefTable()")

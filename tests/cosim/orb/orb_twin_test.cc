@@ -1,21 +1,23 @@
-// The ORB driver on the twin of the PL (orb_level_accel + orb_patch_accel + the HP arbiter + the DDR model):
-// bit-identical to the golden model on real images with and without random DDR stalls, every fault ends in a
-// timeout or a reported error, a reset and an identical software result, and covis::Orb's sim backend runs it.
+// The ORB driver and covis::Orb's accelerated engine on the twin of the PL (orb_level_accel + orb_patch_accel + the
+// HP arbiter + the DDR model): bit-identical to the golden model on real images with and without random DDR stalls,
+// every fault ends in a timeout or a reported error, a reset and an identical software result, and covis::Orb's
+// sim backend runs it.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <random>
 
-#include "sim/device/sim_platform.h"
-#include "drivers/orb/accelerated_orb.h"
 #include "drivers/orb/orb_driver.h"
 #include "regs/orb_level_regs.h"
 #include "regs/orb_patch_regs.h"
-#include "sim/orb/orb_cosim.h"
+#include "sim/device/sim_platform.h"
 #include "sim/pl/pl_twin.h"
+#include "sw/accel/accelerator.h"
 #include "sw/core/data_dir.h"
 #include "sw/core/error.h"
+#include "sw/cosim/orb_cosim.h"
 #include "sw/orb/orb.h"
+#include "sw/orb/orb_accel_engine.h"
 #include "tests/support/register_override.h"
 #include "tests/support/test_data.h"
 
@@ -26,7 +28,7 @@ using namespace std::chrono_literals;
 
 bool TwinHasOrb() {
   const auto tops = sim::AvailableTwinTops();
-  return std::find(tops.begin(), tops.end(), kOrbTwinTop) != tops.end();
+  return std::find(tops.begin(), tops.end(), OrbKernelSite().twin_top) != tops.end();
 }
 
 #define REQUIRE_ORB_TWIN() \
@@ -48,17 +50,22 @@ cv::Mat Texture(int w, int h, unsigned seed) {
 OrbOptions Options(int n) {
   OrbOptions o;
   o.nfeatures = n;
-  o.backend = OrbBackendKind::kSw;
+  o.accel.backend = accel::Backend::kOff;
   return o;
 }
 
-AccelOptions Sim(std::chrono::microseconds timeout = 100ms) {
-  AccelOptions a = sim::OrbCosimAccelOptions(0.0, 1);
+accel::AccelOptions Sim(std::chrono::microseconds timeout = 100ms) {
+  accel::AccelOptions a = cosim::OrbCosimAccelOptions(0.0, 1);
   a.timeout = timeout;
   return a;
 }
 
-SimPlatform& Twin(AcceleratedOrb& orb) { return dynamic_cast<SimPlatform&>(*orb.platform()); }
+// covis::Orb's accelerated engine on an accelerator of its own.
+std::unique_ptr<OrbAccelEngine> Engine(const OrbOptions& options, const accel::AccelOptions& accel) {
+  return std::make_unique<OrbAccelEngine>(options, accel::Accelerator::Create(accel));
+}
+
+sim::SimPlatform& Twin(OrbAccelEngine& orb) { return dynamic_cast<sim::SimPlatform&>(*orb.platform()); }
 
 TEST(OrbTwin, RealImagesAreBitIdenticalToTheGoldenModel) {
   REQUIRE_ORB_TWIN();
@@ -66,11 +73,11 @@ TEST(OrbTwin, RealImagesAreBitIdenticalToTheGoldenModel) {
   if (auto p = FindDataFile("rgbd-pair/1.png")) images.push_back({"rgbd/1", *p});
   for (const auto& k : test::KittiFrames(1)) images.push_back(k);
   COVIS_REQUIRE_DATA(images);
-  AcceleratedOrb orb(Sim());
+  const auto orb = Engine(Options(1000), Sim());
   for (const auto& named : images) {
     const cv::Mat gray = test::LoadGrayOrEmpty(named.path);
     ASSERT_FALSE(gray.empty()) << named.path;
-    const sim::OrbCheck c = sim::CheckOrbOnImage(gray, Options(1000), &orb);
+    const cosim::OrbCheck c = cosim::CheckOrbOnImage(gray, orb.get());
     EXPECT_TRUE(c.rtl_equal) << named.name << ": " << c.mismatch;
     EXPECT_TRUE(c.hls_equal) << named.name << ": " << c.mismatch;
     // Level 0 alone streams one pixel per clock at best.
@@ -96,37 +103,38 @@ TEST(OrbTwin, RandomDdrStallsChangeTimingNotResults) {
   REQUIRE_ORB_TWIN();
   const cv::Mat gray = Texture(320, 240, 4);
   const OrbFeatures golden = ExtractOrbGolden(gray, cv::Mat(), Options(500));
-  AcceleratedOrb clean(Sim());
-  ASSERT_EQ(sim::OrbFeaturesDiff(clean.Extract(gray, cv::Mat(), Options(500)), golden), "");
-  ASSERT_EQ(clean.last_backend(), "sim") << clean.last_fallback_reason();
-  const uint64_t clean_cycles = clean.last_driver_run().cycles;
+  const auto clean = Engine(Options(500), Sim());
+  ASSERT_EQ(cosim::OrbFeaturesDiff(clean->Extract(gray, cv::Mat()), golden), "");
+  ASSERT_EQ(clean->fallback().last_backend(), "sim") << clean->fallback().last_reason();
+  const uint64_t clean_cycles = clean->last_frame().cycles;
   for (uint64_t seed : {1u, 7u}) {
-    AcceleratedOrb stalled(sim::OrbCosimAccelOptions(0.3, seed));
-    EXPECT_EQ(sim::OrbFeaturesDiff(stalled.Extract(gray, cv::Mat(), Options(500)), golden), "") << "seed " << seed;
-    ASSERT_EQ(stalled.last_backend(), "sim") << stalled.last_fallback_reason();
+    const auto stalled = Engine(Options(500), cosim::OrbCosimAccelOptions(0.3, seed));
+    EXPECT_EQ(cosim::OrbFeaturesDiff(stalled->Extract(gray, cv::Mat()), golden), "") << "seed " << seed;
+    ASSERT_EQ(stalled->fallback().last_backend(), "sim") << stalled->fallback().last_reason();
     // The stalls happened, and moved the timing (which way depends on how the two IPs' bursts then interleave).
     uint64_t stalled_cycles = 0;
-    for (int channel = 0; channel < 5; ++channel) stalled_cycles += Twin(stalled).twin().ddr().stall_cycles(channel);
+    for (int channel = 0; channel < 5; ++channel) stalled_cycles += Twin(*stalled).twin().ddr().stall_cycles(channel);
     EXPECT_GT(stalled_cycles, 0u) << "seed " << seed;
-    EXPECT_NE(stalled.last_driver_run().cycles, clean_cycles) << "seed " << seed;
+    EXPECT_NE(stalled->last_frame().cycles, clean_cycles) << "seed " << seed;
     std::printf("320x240, seed %llu: %llu cycles with stalls (%llu stalled channel-cycles), %llu without\n",
-                static_cast<unsigned long long>(seed), static_cast<unsigned long long>(stalled.last_driver_run().cycles),
+                static_cast<unsigned long long>(seed), static_cast<unsigned long long>(stalled->last_frame().cycles),
                 static_cast<unsigned long long>(stalled_cycles), static_cast<unsigned long long>(clean_cycles));
   }
 }
 
 TEST(OrbTwin, PhasesAreReportedPerLevel) {
   REQUIRE_ORB_TWIN();
-  AcceleratedOrb orb(Sim());
+  const auto orb = Engine(Options(500), Sim());
   const cv::Mat gray = Texture(400, 300, 2);
-  ASSERT_EQ(sim::OrbFeaturesDiff(orb.Extract(gray, cv::Mat(), Options(500)), ExtractOrbGolden(gray, cv::Mat(), Options(500))), "");
-  const AccelRunStats s = orb.last_run();
+  ASSERT_EQ(cosim::OrbFeaturesDiff(orb->Extract(gray, cv::Mat()), ExtractOrbGolden(gray, cv::Mat(), Options(500))), "");
+  const AccelRunStats s = orb->LastRun();
   EXPECT_EQ(s.backend, "sim");
   EXPECT_DOUBLE_EQ(s.clock_hz, 150e6);
-  ASSERT_EQ(s.phases.size(), 3 * orb.last_driver_run().levels.size());
+  ASSERT_EQ(s.phases.size(), 3 * orb->last_frame().levels.size());
   EXPECT_EQ(s.phases[0].first, "level0.stream");
+  EXPECT_EQ(s.fabric_cycles, orb->fallback().last_cycles());  // the frame is the whole call on the fabric
   uint64_t stream_sum = 0;
-  for (const auto& l : orb.last_driver_run().levels) {
+  for (const auto& l : orb->last_frame().levels) {
     stream_sum += l.stream_cycles;
     EXPECT_GE(l.stream_cycles, static_cast<uint64_t>(l.size.area()));
   }
@@ -136,29 +144,29 @@ TEST(OrbTwin, PhasesAreReportedPerLevel) {
 
 // One fault after a clean frame: the next call must fall back with `reason_part` in the reason, give identical
 // features, and stay in software.
-void ExpectFallback(const std::function<void(SimPlatform&)>& inject, const std::string& reason_part) {
-  AcceleratedOrb orb(Sim(2ms));  // a 160x120 frame needs well under 0.5 ms of fabric time
+void ExpectFallback(const std::function<void(sim::SimPlatform&)>& inject, const std::string& reason_part) {
+  const auto orb = Engine(Options(200), Sim(2ms));  // a 160x120 frame needs well under 0.5 ms of fabric time
   const cv::Mat gray = Texture(160, 120, 5);
   const OrbFeatures golden = ExtractOrbGolden(gray, cv::Mat(), Options(200));
-  ASSERT_EQ(sim::OrbFeaturesDiff(orb.Extract(gray, cv::Mat(), Options(200)), golden), "");
-  ASSERT_EQ(orb.last_backend(), "sim") << orb.last_fallback_reason();
-  inject(Twin(orb));
-  EXPECT_EQ(sim::OrbFeaturesDiff(orb.Extract(gray, cv::Mat(), Options(200)), golden), "");
-  EXPECT_EQ(orb.last_backend(), "software");
-  EXPECT_NE(orb.last_fallback_reason().find(reason_part), std::string::npos) << orb.last_fallback_reason();
-  EXPECT_EQ(sim::OrbFeaturesDiff(orb.Extract(gray, cv::Mat(), Options(200)), golden), "");
-  EXPECT_EQ(orb.last_backend(), "software");
+  ASSERT_EQ(cosim::OrbFeaturesDiff(orb->Extract(gray, cv::Mat()), golden), "");
+  ASSERT_EQ(orb->fallback().last_backend(), "sim") << orb->fallback().last_reason();
+  inject(Twin(*orb));
+  EXPECT_EQ(cosim::OrbFeaturesDiff(orb->Extract(gray, cv::Mat()), golden), "");
+  EXPECT_EQ(orb->fallback().last_backend(), "software");
+  EXPECT_NE(orb->fallback().last_reason().find(reason_part), std::string::npos) << orb->fallback().last_reason();
+  EXPECT_EQ(cosim::OrbFeaturesDiff(orb->Extract(gray, cv::Mat()), golden), "");
+  EXPECT_EQ(orb->fallback().last_backend(), "software");
 }
 
 TEST(OrbTwin, DdrThatStopsAnsweringTimesOutAndFallsBack) {
   REQUIRE_ORB_TWIN();
-  ExpectFallback([](SimPlatform& p) { p.twin().ddr().faults().hang_reads = true; }, "did not complete within 2");
+  ExpectFallback([](sim::SimPlatform& p) { p.twin().ddr().faults().hang_reads = true; }, "did not complete within 2");
 }
 
 TEST(OrbTwin, SlaveErrorIsReportedWithTheAddressAndFallsBack) {
   REQUIRE_ORB_TWIN();
   ExpectFallback(
-      [](SimPlatform& p) {
+      [](sim::SimPlatform& p) {
         p.twin().ddr().faults().slverr_begin = p.dma_region().bus_base;
         p.twin().ddr().faults().slverr_end = p.dma_region().bus_base + p.dma_region().size;
       },
@@ -167,7 +175,7 @@ TEST(OrbTwin, SlaveErrorIsReportedWithTheAddressAndFallsBack) {
 
 TEST(OrbTwin, UnmappedRegisterIsADecodeErrorWithTheAddress) {
   REQUIRE_ORB_TWIN();
-  SimPlatform platform(Sim().sim);
+  sim::SimPlatform platform(Sim().sim);
   auto dev = platform.Open("orb_level_accel");
   try {
     // Past the register map but inside the 64 KiB window: the IP answers SLVERR.
@@ -179,23 +187,24 @@ TEST(OrbTwin, UnmappedRegisterIsADecodeErrorWithTheAddress) {
 }
 
 TEST(OrbTwin, TheTwinWithoutTheOrbIpsFallsBack) {
-  AccelOptions o = Sim();
+  accel::AccelOptions o = Sim();
   o.sim.twin.top = "loopback";
-  AcceleratedOrb orb(o);
-  EXPECT_FALSE(orb.accelerated());
+  const auto orb = Engine(Options(100), o);
+  EXPECT_FALSE(orb->accelerated());
   const cv::Mat gray = Texture(160, 120, 1);
-  EXPECT_EQ(sim::OrbFeaturesDiff(orb.Extract(gray, cv::Mat(), Options(100)), ExtractOrbGolden(gray, cv::Mat(), Options(100))), "");
-  EXPECT_EQ(orb.last_backend(), "software");
+  EXPECT_EQ(cosim::OrbFeaturesDiff(orb->Extract(gray, cv::Mat()), ExtractOrbGolden(gray, cv::Mat(), Options(100))), "");
+  EXPECT_EQ(orb->fallback().last_backend(), "software");
+  EXPECT_NE(orb->fallback().last_reason().find("orb_level_accel"), std::string::npos) << orb->fallback().last_reason();
 }
 
 // A twin whose orb_patch_accel answers another ID or version: the driver must refuse it (tests/support/register_override.h).
-test::RegisterOverridePlatform Overriding(const SimOptions& o, uint32_t offset, uint32_t value) {
+test::RegisterOverridePlatform Overriding(const sim::SimOptions& o, uint32_t offset, uint32_t value) {
   return test::RegisterOverridePlatform(o, "orb_patch_accel", offset, value);
 }
 
 TEST(OrbTwin, IdOrVersionMismatchIsRefused) {
   REQUIRE_ORB_TWIN();
-  const SimOptions o = Sim().sim;
+  const sim::SimOptions o = Sim().sim;
   {
     auto p = Overriding(o, regs::orb_patch::kId, regs::orb_level::kIdValue);
     try {
@@ -210,11 +219,19 @@ TEST(OrbTwin, IdOrVersionMismatchIsRefused) {
     EXPECT_THROW(OrbDriver(p, OrbDriverOptions{}), DeviceError);
   }
   {
-    // The fallback path: an AcceleratedOrb on a refusing platform runs in software from the start.
-    AcceleratedOrb orb(std::make_unique<test::RegisterOverridePlatform>(o, "orb_patch_accel", regs::orb_patch::kId, 0), Sim());
+    // The fallback path: the engine on a refusing platform runs in software from the start.
+    OrbAccelEngine orb(Options(100), accel::Accelerator::OnPlatform(
+                                         std::make_unique<test::RegisterOverridePlatform>(
+                                             o, "orb_patch_accel", regs::orb_patch::kId, 0),
+                                         Sim()));
     EXPECT_FALSE(orb.accelerated());
+    const cv::Mat gray = Texture(160, 120, 3);
+    EXPECT_EQ(cosim::OrbFeaturesDiff(orb.Extract(gray, cv::Mat()), ExtractOrbGolden(gray, cv::Mat(), Options(100))),
+              "");
+    EXPECT_NE(orb.fallback().last_reason().find("ID register reads 0x00000000"), std::string::npos)
+        << orb.fallback().last_reason();
   }
-  SimPlatform real(o);
+  sim::SimPlatform real(o);
   OrbDriver d(real, OrbDriverOptions{});
   EXPECT_EQ(d.level_version() >> 16, regs::orb_level::kVersionMajor);
   EXPECT_EQ(d.patch_version() >> 16, regs::orb_patch::kVersionMajor);
@@ -222,12 +239,11 @@ TEST(OrbTwin, IdOrVersionMismatchIsRefused) {
 
 TEST(OrbTwin, CovisOrbSimBackendRunsTheTwin) {
   REQUIRE_ORB_TWIN();
-  SetDefaultAccelOptions(Sim());
   const cv::Mat gray = Texture(320, 240, 8);
   OrbOptions o = Options(300);
-  o.backend = OrbBackendKind::kSim;
+  o.accel = Sim();
   cv::Ptr<Orb> sim = Orb::create(o);
-  o.backend = OrbBackendKind::kSw;
+  o.accel.backend = accel::Backend::kOff;
   cv::Ptr<Orb> sw = Orb::create(o);
   std::vector<cv::KeyPoint> k1, k2;
   cv::Mat d1, d2;
@@ -246,7 +262,30 @@ TEST(OrbTwin, CovisOrbSimBackendRunsTheTwin) {
   EXPECT_EQ(run.backend, "sim");
   EXPECT_GT(run.fabric_cycles, static_cast<uint64_t>(gray.total()));
   EXPECT_EQ(sw->last_run().backend, "software");
-  SetDefaultAccelOptions(AccelOptions{});
+}
+
+// Two engines made from one accelerator share its twin and its fault state: a fault of one sends both to
+// software, and the twin is the same platform for both.
+TEST(OrbTwin, EnginesOfOneAcceleratorShareTheTwinAndTheFaultState) {
+  REQUIRE_ORB_TWIN();
+  const auto accelerator = accel::Accelerator::Create(Sim(2ms));
+  OrbAccelEngine a(Options(200), accelerator), b(Options(100), accelerator);
+  ASSERT_NE(a.platform(), nullptr);
+  EXPECT_EQ(a.platform(), b.platform());
+  EXPECT_EQ(accelerator->OpenedPlatform(OrbKernelSite()), a.platform());
+  const cv::Mat gray = Texture(160, 120, 6);
+  EXPECT_EQ(cosim::OrbFeaturesDiff(a.Extract(gray, cv::Mat()), ExtractOrbGolden(gray, cv::Mat(), Options(200))), "");
+  EXPECT_EQ(cosim::OrbFeaturesDiff(b.Extract(gray, cv::Mat()), ExtractOrbGolden(gray, cv::Mat(), Options(100))), "");
+  ASSERT_EQ(a.fallback().last_backend(), "sim");
+  ASSERT_EQ(b.fallback().last_backend(), "sim");
+  Twin(a).twin().ddr().faults().hang_reads = true;
+  EXPECT_EQ(cosim::OrbFeaturesDiff(a.Extract(gray, cv::Mat()), ExtractOrbGolden(gray, cv::Mat(), Options(200))), "");
+  EXPECT_EQ(a.fallback().last_backend(), "software");
+  Twin(a).twin().ddr().faults().hang_reads = false;
+  EXPECT_EQ(cosim::OrbFeaturesDiff(b.Extract(gray, cv::Mat()), ExtractOrbGolden(gray, cv::Mat(), Options(100))), "");
+  EXPECT_EQ(b.fallback().last_backend(), "software");
+  EXPECT_EQ(b.fallback().software_reason(), "accelerator failed");
+  EXPECT_EQ(accelerator->FaultCount(OrbKernelSite().kernel), 1);
 }
 
 }  // namespace

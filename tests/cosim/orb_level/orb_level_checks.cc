@@ -4,6 +4,7 @@
 
 #include "sw/orb/gaussian_blur7.h"
 #include "sw/orb/linear_exact_resize.h"
+#include "sw/orb/orb_accel_engine.h"
 #include "sw/orb/orb_frame_plan.h"
 #include "sw/orb/orb_golden.h"
 
@@ -59,7 +60,7 @@ std::vector<LevelReport> RunAndCheckChain(OrbLevelHarness& harness, const cv::Ma
     run.threshold = threshold;
     run.edge = edge;
     run.next_size = lp.next_size;
-    run.coefs = lp.resize_coefs;
+    run.coefs = orb_frame::CoefWords(lp.resize_taps);
     const OrbLevelResult result = harness.RunLevel(run);
     const std::string where = label + " level " + std::to_string(lp.level);
     ExpectLevelMatchesGolden(run, result, where);

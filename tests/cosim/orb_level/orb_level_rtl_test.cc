@@ -9,9 +9,9 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
+#include "drivers/orb/orb_records.h"
 #include "regs/orb_level_regs.h"
 #include "sw/orb/linear_exact_resize.h"
-#include "sw/orb/orb_records.h"
 #include "tests/cosim/orb_level/orb_level_checks.h"
 #include "sw/core/data_dir.h"
 #include "tests/support/test_data.h"
@@ -48,8 +48,8 @@ std::vector<uint32_t> CoefWords(cv::Size src, cv::Size dst) {
   std::vector<uint32_t> words;
   const LinearExactAxis cols = MakeLinearExactAxis(src.width, dst.width);
   const LinearExactAxis rows = MakeLinearExactAxis(src.height, dst.height);
-  for (int d = 0; d < dst.width; ++d) words.push_back(PackOrbResizeCoef(cols.index0[d], cols.weight1[d]));
-  for (int d = 0; d < dst.height; ++d) words.push_back(PackOrbResizeCoef(rows.index0[d], rows.weight1[d]));
+  for (int d = 0; d < dst.width; ++d) words.push_back(drivers::PackOrbResizeCoef(cols.index0[d], cols.weight1[d]));
+  for (int d = 0; d < dst.height; ++d) words.push_back(drivers::PackOrbResizeCoef(rows.index0[d], rows.weight1[d]));
   return words;
 }
 
@@ -146,7 +146,7 @@ TEST(OrbLevelRtlTest, BadCoefficientTableStopsBeforeThePass) {
   run.level = Synthetic({40, 30}, 4);
   run.next_size = {33, 25};
   run.coefs = CoefWords(run.level.size(), run.next_size);
-  run.coefs[5] = PackOrbResizeCoef(39, 10);  // index0 + 1 outside the 40-wide source
+  run.coefs[5] = drivers::PackOrbResizeCoef(39, 10);  // index0 + 1 outside the 40-wide source
   OrbLevelResult result = harness.RunLevel(run);
   ASSERT_TRUE(result.irq);
   EXPECT_EQ(result.status, regs::kStatusBadSize);
@@ -184,7 +184,8 @@ TEST(OrbLevelRtlTest, CornerCapacityOverflow) {
   // The record after the last one written is untouched (still the 4th record of the first run).
   uint32_t fourth = 0;
   harness.ddr().Read(OrbLevelHarness::kCorners + 12, reinterpret_cast<uint8_t*>(&fourth), 4);
-  EXPECT_EQ(UnpackOrbCorner(fourth), all.corners[3]);
+  const drivers::OrbCornerRecord r = drivers::UnpackOrbCorner(fourth);
+  EXPECT_EQ((FastCorner{r.x, r.y, r.score}), all.corners[3]);
 }
 
 TEST(OrbLevelRtlTest, SlaveErrorIsReportedAndTheRunCompletes) {

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "sw/orb/gaussian_blur7.h"
+#include "sw/orb/orb_accel_engine.h"
 #include "sw/orb/orb_frame_plan.h"
 #include "sw/orb/orb_pyramid.h"
 #include "sw/orb/orb_select.h"
@@ -135,7 +136,9 @@ OrbFeatures ExtractWithRtl(OrbPatchRtl& rtl, const cv::Mat& gray, const OrbOptio
     cycles->harris_keypoints += candidates.size();
     cycles->bytes_read += run.bytes_read;
     out.keypoints = SelectOrbByHarris(static_cast<int>(k), candidates, harris, plan.levels[k].budget);
-    out.described = RunDescribe(rtl, s, Records(out.keypoints), &run);
+    out.described = orb_frame::ToDescribed(RunDescribe(rtl, s, Records(out.keypoints), &run), [k](size_t i) {
+      return "describe record " + std::to_string(i) + " of level " + std::to_string(k);
+    });
     EXPECT_EQ(run.status, 0u) << "level " << k;
     cycles->describe_cycles += run.cycles;
     cycles->describe_keypoints += out.keypoints.size();

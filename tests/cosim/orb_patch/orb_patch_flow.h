@@ -9,12 +9,20 @@
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 
+#include "drivers/orb/orb_records.h"
 #include "sw/orb/orb_golden.h"
 #include "sw/orb/orb_options.h"
-#include "sw/orb/orb_records.h"
 #include "tests/cosim/orb_patch/orb_patch_harness.h"
 
 namespace covis::test {
+
+// The IP's memory records, from the one codec.
+using drivers::kOrbDescribeRecordBytes;
+using drivers::kOrbHarrisRecordBytes;
+using drivers::OrbDescribeRecord;
+using drivers::PackOrbCorner;
+using drivers::UnpackOrbDescribeRecord;
+using drivers::UnpackOrbHarrisRecord;
 
 inline constexpr uint32_t kBase = 0x1000'0000;  // DdrOptions default base
 inline constexpr uint32_t kLevelAddr = kBase;

@@ -20,7 +20,6 @@
 #include "sw/orb/orb_frame_plan.h"
 #include "sw/orb/orb_golden.h"
 #include "sw/orb/orb_pyramid.h"
-#include "sw/orb/orb_records.h"
 #include "sw/orb/orb_select.h"
 #include "sw/orb/orientation.h"
 #include "sw/orb/steered_brief.h"

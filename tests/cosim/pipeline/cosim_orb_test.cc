@@ -1,5 +1,6 @@
 // CosimOrb on the PL twin: the FAST IP's corners of every pyramid level checked against the golden model, the
-// output equal to covis::Orb in software, and a silently corrupting DDR (the twin's fault injection) caught.
+// output equal to covis::Orb in software, a silently corrupting DDR (the twin's fault injection) caught, and the
+// ORB accelerator chosen by auto when the twin has it.
 #include "sw/pipeline/cosim_orb.h"
 
 #include <cstring>
@@ -16,17 +17,25 @@
 namespace covis::pipeline {
 namespace {
 
-drivers::AccelOptions Sim() {
-  drivers::AccelOptions o;
-  o.backend = drivers::AccelBackend::kSim;
+std::shared_ptr<accel::Accelerator> Sim() {
+  accel::AccelOptions o;
+  o.backend = accel::Backend::kSim;
   o.log = false;
-  return o;
+  return accel::Accelerator::Create(o);
 }
 
 OrbOptions Options() {
   OrbOptions o;
   o.nfeatures = 1000;
+  o.accel.backend = accel::Backend::kOff;
   return o;
+}
+
+cv::Mat Rectangles() {
+  cv::Mat img(240, 320, CV_8UC1, cv::Scalar(40));
+  for (int i = 0; i < 30; ++i)
+    cv::rectangle(img, {10 * i % 300, 7 * i % 220, 15, 12}, cv::Scalar(60 + 6 * i), cv::FILLED);
+  return img;
 }
 
 std::vector<cv::Mat> Images() {
@@ -46,7 +55,8 @@ std::vector<cv::Mat> Images() {
 TEST(CosimOrbTest, EqualsSoftwareOrbOnRealImages) {
   const std::vector<cv::Mat> images = Images();
   COVIS_REQUIRE_DATA(images);
-  CosimOrb cosim(Options(), Sim());
+  CosimOrb cosim(Options(), Sim(), DetectorHardware::kFastIp);
+  ASSERT_FALSE(cosim.whole_orb_on_fabric());
   cv::Ptr<Orb> golden = Orb::create(Options());
   for (size_t i = 0; i < images.size(); ++i) {
     std::vector<cv::KeyPoint> kh, kg;
@@ -74,14 +84,12 @@ TEST(CosimOrbTest, EqualsSoftwareOrbOnRealImages) {
 }
 
 TEST(CosimOrbTest, SyntheticImageWithMask) {
-  cv::Mat img(240, 320, CV_8UC1, cv::Scalar(40));
-  for (int i = 0; i < 30; ++i)
-    cv::rectangle(img, {10 * i % 300, 7 * i % 220, 15, 12}, cv::Scalar(60 + 6 * i), cv::FILLED);
+  const cv::Mat img = Rectangles();
   cv::Mat mask(img.size(), CV_8UC1, cv::Scalar(255));
   mask(cv::Rect(0, 0, 160, 240)).setTo(0);
   OrbOptions o = Options();
   o.nlevels = 3;
-  CosimOrb cosim(o, Sim());
+  CosimOrb cosim(o, Sim(), DetectorHardware::kFastIp);
   std::vector<cv::KeyPoint> kh, kg;
   cv::Mat dh, dg;
   cosim.detectAndCompute(img, mask, kh, dh);
@@ -93,13 +101,11 @@ TEST(CosimOrbTest, SyntheticImageWithMask) {
 }
 
 TEST(CosimOrbTest, CorruptingDdrIsCaught) {
-  cv::Mat img(240, 320, CV_8UC1, cv::Scalar(40));
-  for (int i = 0; i < 30; ++i)
-    cv::rectangle(img, {10 * i % 300, 7 * i % 220, 15, 12}, cv::Scalar(60 + 6 * i), cv::FILLED);
+  const cv::Mat img = Rectangles();
   OrbOptions o = Options();
   o.nlevels = 2;
-  CosimOrb cosim(o, Sim());
-  auto* sim = dynamic_cast<drivers::SimPlatform*>(cosim.fast_platform());
+  CosimOrb cosim(o, Sim(), DetectorHardware::kFastIp);
+  auto* sim = dynamic_cast<sim::SimPlatform*>(cosim.fast_platform());
   ASSERT_NE(sim, nullptr);
   // The corner records the IP writes come back with bits flipped: either the driver rejects them (a device
   // fault; the call ran in software) or they are valid but wrong. Both must stop the cosimulation.
@@ -110,9 +116,31 @@ TEST(CosimOrbTest, CorruptingDdrIsCaught) {
 }
 
 TEST(CosimOrbTest, SoftwareAccelIsRejected) {
-  drivers::AccelOptions off;
-  off.backend = drivers::AccelBackend::kOff;
-  EXPECT_THROW(CosimOrb(Options(), off), covis::InputError);
+  accel::AccelOptions off;
+  off.backend = accel::Backend::kOff;
+  EXPECT_THROW(CosimOrb(Options(), accel::Accelerator::Create(off)), covis::InputError);
+  EXPECT_THROW(CosimOrb(Options(), nullptr), covis::InputError);
+}
+
+// auto: the twin has the ORB IPs, so the whole of ORB runs on them (the probe extraction on a generated image
+// answered), every call checked against the golden model.
+TEST(CosimOrbTest, AutoPicksTheOrbAcceleratorOfTheTwin) {
+  const cv::Mat img = Rectangles();
+  OrbOptions o = Options();
+  o.nfeatures = 300;
+  CosimOrb cosim(o, Sim());
+  ASSERT_TRUE(cosim.whole_orb_on_fabric()) << cosim.hardware();
+  EXPECT_EQ(cosim.fast_platform(), nullptr);
+  std::vector<cv::KeyPoint> kh, kg;
+  cv::Mat dh, dg;
+  cosim.detectAndCompute(img, cv::noArray(), kh, dh);
+  Orb::create(o)->detectAndCompute(img, cv::noArray(), kg, dg);
+  ASSERT_EQ(kh.size(), kg.size());
+  ASSERT_GT(kh.size(), 0u);
+  EXPECT_EQ(std::memcmp(dh.data, dg.data, dh.total()), 0);
+  EXPECT_EQ(cosim.last_run().backend, "sim");
+  EXPECT_GT(cosim.last_run().fabric_cycles, static_cast<uint64_t>(img.total()));
+  EXPECT_EQ(cosim.totals().calls, 1);
 }
 
 }  // namespace

@@ -8,8 +8,9 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/device/sim_platform.h"
+#include "drivers/orb/orb_records.h"
 #include "regs/orb_level_regs.h"
+#include "sim/device/sim_platform.h"
 #include "sw/core/data_dir.h"
 #include "sw/core/error.h"
 #include "sw/orb/gaussian_blur7.h"
@@ -17,7 +18,7 @@
 #include "sw/orb/linear_exact_resize.h"
 #include "sw/orb/orb_frame_plan.h"
 #include "sw/orb/orb_golden.h"
-#include "sw/orb/orb_records.h"
+#include "sw/orb/orb_accel_engine.h"
 #include "tests/support/test_data.h"
 #ifdef COVIS_TWIN_ORB_HAS_PATCH
 #include "regs/orb_patch_regs.h"
@@ -29,8 +30,8 @@ namespace {
 namespace lr = covis::regs::orb_level;
 using std::chrono::microseconds;
 
-SimOptions OrbTop(double stalls = 0.0) {
-  SimOptions options;
+sim::SimOptions OrbTop(double stalls = 0.0) {
+  sim::SimOptions options;
   options.twin.top = "orb";
   if (stalls > 0) options.twin.ddr.SetAllStalls(stalls, 21);
   return options;
@@ -52,9 +53,10 @@ LevelBuffers StartLevel(Platform& platform, Device& dev, const cv::Mat& level, c
   b.blur = platform.Allocate(size_t(b.stride) * level.rows, 64);
   b.next = platform.Allocate(size_t(b.next_stride) * std::max(1, plan.next_size.height), 64);
   b.corners = platform.Allocate(4u << 14, 64);
-  b.coefs = platform.Allocate(4 * std::max<size_t>(2, plan.resize_coefs.size()), 64);
+  const std::vector<uint32_t> coefs = orb_frame::CoefWords(plan.resize_taps);
+  b.coefs = platform.Allocate(4 * std::max<size_t>(2, coefs.size()), 64);
   for (int y = 0; y < level.rows; ++y) std::memcpy(b.src->data() + size_t(y) * b.stride, level.ptr(y), level.cols);
-  if (!plan.resize_coefs.empty()) std::memcpy(b.coefs->data(), plan.resize_coefs.data(), 4 * plan.resize_coefs.size());
+  if (!coefs.empty()) std::memcpy(b.coefs->data(), coefs.data(), 4 * coefs.size());
   b.src->SyncForDevice();
   b.coefs->SyncForDevice();
   dev.Write32(lr::kSrcAddr, uint32_t(b.src->bus_address()));
@@ -91,7 +93,8 @@ void FinishAndCheckLevel(Device& dev, LevelBuffers& b, const cv::Mat& level, con
   b.corners->SyncForCpu();
   b.blur->SyncForCpu();
   b.next->SyncForCpu();
-  EXPECT_EQ(UnpackOrbCorners(reinterpret_cast<const uint32_t*>(b.corners->data()), count), golden);
+  EXPECT_EQ(orb_frame::ToFastCorners(UnpackOrbCorners(reinterpret_cast<const uint32_t*>(b.corners->data()), count)),
+            golden);
   const cv::Mat blur(level.size(), CV_8UC1, b.blur->data(), b.stride);
   EXPECT_EQ(cv::countNonZero(blur != GaussianBlur7(level)), 0);
   if (plan.next_size.width > 0) {
@@ -103,7 +106,7 @@ void FinishAndCheckLevel(Device& dev, LevelBuffers& b, const cv::Mat& level, con
 }
 
 TEST(PlOrbTwinTest, ListsTheOrbDevices) {
-  SimPlatform platform(OrbTop());
+  sim::SimPlatform platform(OrbTop());
   std::vector<std::string> names;
   for (const DeviceInfo& d : platform.List()) names.push_back(d.name);
   ASSERT_GE(names.size(), 1u);
@@ -131,7 +134,7 @@ TEST(PlOrbTwinTest, LevelPassOnKittiUnderStalls) {
   const cv::Mat gray = test::LoadGrayOrEmpty(frames[0].path);
   ASSERT_FALSE(gray.empty());
   const OrbFramePlan plan = MakeOrbFramePlan(gray.size(), OrbOptions{});
-  SimPlatform platform(OrbTop(0.2));
+  sim::SimPlatform platform(OrbTop(0.2));
   auto dev = platform.Open("orb_level_accel");
   LevelBuffers b = StartLevel(platform, *dev, gray, plan.levels[0]);
   FinishAndCheckLevel(*dev, b, gray, plan.levels[0]);
@@ -150,7 +153,7 @@ TEST(PlOrbTwinTest, BothIpsShareTheHpPort) {
   const std::vector<FastCorner> corners = DetectOrbLevelCorners(level0, cv::Mat(), OrbOptions{});
   ASSERT_GT(corners.size(), 100u);
 
-  SimPlatform platform(OrbTop(0.2));
+  sim::SimPlatform platform(OrbTop(0.2));
   auto level_dev = platform.Open("orb_level_accel");
   auto patch_dev = platform.Open("orb_patch_accel");
   const uint32_t stride0 = Stride(level0.cols);

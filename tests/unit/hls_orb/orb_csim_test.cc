@@ -1,8 +1,9 @@
-// The whole frame through the accelerated schedule with both HLS kernels as C-simulation (ExtractOrbHls) against the
-// golden model: bit-identical keypoints (level, x, y, FAST score, Harris, moments, angle bin) and descriptors.
+// The whole frame through the accelerated schedule with both HLS kernels as C-simulation (ExtractOrbHls: the
+// schedule of sw/orb/orb_accel_engine.h on sim::OrbCsimIps) against the golden model: bit-identical keypoints
+// (level, x, y, FAST score, Harris, moments, angle bin) and descriptors.
 // Default run: a subset at 500 and 1000 features; the full list of the issue (graf1-6, box, box_in_scene, 20 KITTI
 // frames, the RGB-D pair) is the `slow` test hls_orb_frame_full_test.
-#include "hls/orb/orb_csim.h"
+#include "sw/cosim/orb_hls.h"
 
 #include <cstdlib>
 #include <string>
@@ -54,8 +55,8 @@ TEST(OrbCsimTest, WholeFrameEqualsGoldenOnRealImages) {
       ExpectIdentical(frame.features, ExtractOrbGolden(gray, cv::Mat(), options),
                       image.name + " n=" + std::to_string(nfeatures));
       uint64_t level = 0, harris = 0, describe = 0;
-      for (const auto& s : frame.levels) {
-        level += s.level_cycles;
+      for (const auto& s : frame.run.levels) {
+        level += s.stream_cycles;
         harris += s.harris_cycles;
         describe += s.describe_cycles;
       }

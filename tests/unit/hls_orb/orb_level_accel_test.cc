@@ -8,16 +8,24 @@
 
 #include <gtest/gtest.h>
 
-#include "hls/orb/orb_csim.h"
+#include "sim/orb/orb_csim.h"
 #include "sw/core/data_dir.h"
 #include "sw/orb/gaussian_blur7.h"
 #include "sw/orb/linear_exact_resize.h"
+#include "sw/orb/orb_accel_engine.h"
 #include "sw/orb/orb_frame_plan.h"
 #include "sw/orb/orb_pyramid.h"
 #include "tests/support/test_data.h"
 
 namespace covis {
 namespace {
+
+using sim::OrbBusMemory;
+using sim::OrbLevelCsimOutput;
+using sim::OrbLevelOutRegs;
+using sim::OrbLevelRegs;
+using sim::RunOrbLevelCsim;
+using sim::RunOrbLevelOnImage;
 
 std::vector<test::NamedImage> Images(std::initializer_list<const char*> names) {
   std::vector<test::NamedImage> out;
@@ -54,19 +62,20 @@ void ExpectLevelEqualsGolden(const cv::Mat& level, int threshold, int edge, cv::
     // Any size pair, not only the pyramid's: the axis words the way MakeOrbFramePlan builds them.
     const LinearExactAxis ax = MakeLinearExactAxis(level.cols, next_size.width);
     const LinearExactAxis ay = MakeLinearExactAxis(level.rows, next_size.height);
-    for (int d = 0; d < next_size.width; ++d) coefs.push_back(PackOrbResizeCoef(ax.index0[d], ax.weight1[d]));
-    for (int d = 0; d < next_size.height; ++d) coefs.push_back(PackOrbResizeCoef(ay.index0[d], ay.weight1[d]));
+    for (int d = 0; d < next_size.width; ++d) coefs.push_back(drivers::PackOrbResizeCoef(ax.index0[d], ax.weight1[d]));
+    for (int d = 0; d < next_size.height; ++d) coefs.push_back(drivers::PackOrbResizeCoef(ay.index0[d], ay.weight1[d]));
   }
   const OrbLevelCsimOutput out = RunOrbLevelOnImage(level, threshold, edge, next_size, coefs);
+  const std::vector<FastCorner> corners = orb_frame::ToFastCorners(out.corners);
   // Corners: cv::FAST's, then the edge filter (DetectOrbLevelCorners applies edge_threshold >= 18 only, so filter
   // DetectFast9 here for any edge).
   std::vector<FastCorner> golden;
   for (const FastCorner& c : DetectFast9(level, FastOptions{threshold})) {
     if (c.x >= edge && c.x + edge < level.cols && c.y >= edge && c.y + edge < level.rows) golden.push_back(c);
   }
-  ASSERT_EQ(out.corners.size(), golden.size()) << what;
+  ASSERT_EQ(corners.size(), golden.size()) << what;
   EXPECT_EQ(out.corner_count, golden.size()) << what;
-  for (size_t i = 0; i < golden.size(); ++i) ASSERT_EQ(out.corners[i], golden[i]) << what << " corner " << i;
+  for (size_t i = 0; i < golden.size(); ++i) ASSERT_EQ(corners[i], golden[i]) << what << " corner " << i;
   ASSERT_EQ(cv::countNonZero(out.blurred != GaussianBlur7(level)), 0) << what << " blur";
   if (next_size.width > 0) {
     ASSERT_EQ(cv::countNonZero(out.next != ResizeLinearExact(level, next_size)), 0) << what << " resize";
@@ -86,10 +95,10 @@ TEST(OrbLevelAccelTest, ChainedLevelsEqualGoldenOnRealImages) {
     cv::Mat level = gray;
     for (int k = 0; k < options.nlevels; ++k) {
       const OrbLevelPlan& lp = plan.levels[k];
-      const OrbLevelCsimOutput out =
-          RunOrbLevelOnImage(level, options.fast_threshold, options.edge_threshold, lp.next_size, lp.resize_coefs);
+      const OrbLevelCsimOutput out = RunOrbLevelOnImage(level, options.fast_threshold, options.edge_threshold,
+                                                        lp.next_size, orb_frame::CoefWords(lp.resize_taps));
       const auto golden = DetectOrbLevelCorners(pyramid[k], cv::Mat(), options);
-      ASSERT_EQ(out.corners, golden) << image.name << " level " << k;
+      ASSERT_EQ(orb_frame::ToFastCorners(out.corners), golden) << image.name << " level " << k;
       ASSERT_EQ(cv::countNonZero(out.blurred != GaussianBlur7(pyramid[k])), 0) << image.name << " level " << k;
       if (k == 0) {
         std::cout << "[ info ] " << image.name << " level 0: " << out.corner_count << " corners, " << out.cycles
@@ -158,7 +167,7 @@ TEST(OrbLevelAccelTest, StridesPaddingAndCapacity) {
   for (uint32_t i = 0; i < 7; ++i) {
     uint32_t word;
     std::memcpy(&word, bus.at(r.corner_addr) + 4 * i, 4);
-    EXPECT_EQ(UnpackOrbCorner(word), golden[i]) << i;
+    EXPECT_EQ(orb_frame::ToFastCorners({drivers::UnpackOrbCorner(word)})[0], golden[i]) << i;
   }
   uint32_t after;
   std::memcpy(&after, bus.at(r.corner_addr) + 28, 4);
@@ -208,16 +217,16 @@ TEST(OrbLevelAccelTest, BadCoefficientTablesAreRefused) {
   const cv::Mat level = Noise(64, 64, 13);
   const LinearExactAxis ax = MakeLinearExactAxis(64, 53);
   std::vector<uint32_t> good;
-  for (int d = 0; d < 53; ++d) good.push_back(PackOrbResizeCoef(ax.index0[d], ax.weight1[d]));
-  for (int d = 0; d < 53; ++d) good.push_back(PackOrbResizeCoef(ax.index0[d], ax.weight1[d]));
+  for (int d = 0; d < 53; ++d) good.push_back(drivers::PackOrbResizeCoef(ax.index0[d], ax.weight1[d]));
+  for (int d = 0; d < 53; ++d) good.push_back(drivers::PackOrbResizeCoef(ax.index0[d], ax.weight1[d]));
   struct Case {
     const char* what;
     size_t index;
     uint32_t word;
   };
   const Case cases[] = {
-      {"weight 257", 3, PackOrbResizeCoef(ax.index0[3], 257)},
-      {"index past the source", 52, PackOrbResizeCoef(63, 10)},
+      {"weight 257", 3, drivers::PackOrbResizeCoef(ax.index0[3], 257)},
+      {"index past the source", 52, drivers::PackOrbResizeCoef(63, 10)},
       {"not increasing", 10, good[9]},
       {"row not increasing", 53 + 20, good[53 + 19]},
   };

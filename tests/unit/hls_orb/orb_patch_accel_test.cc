@@ -9,11 +9,12 @@
 #include <gtest/gtest.h>
 
 #include "hls/orb/orb_angle.h"
-#include "hls/orb/orb_csim.h"
+#include "sim/orb/orb_csim.h"
 #include "orb_brief_rom.h"
 #include "sw/core/data_dir.h"
 #include "sw/orb/gaussian_blur7.h"
 #include "sw/orb/harris_score.h"
+#include "sw/orb/orb_accel_engine.h"
 #include "sw/orb/orb_pyramid.h"
 #include "sw/orb/orientation.h"
 #include "sw/orb/retain_best.h"
@@ -22,6 +23,13 @@
 
 namespace covis {
 namespace {
+
+using sim::OrbBusMemory;
+using sim::OrbPatchOutRegs;
+using sim::OrbPatchRegs;
+using sim::RunOrbDescribeOnImage;
+using sim::RunOrbHarrisOnImage;
+using sim::RunOrbPatchCsim;
 
 cv::Mat Noise(int w, int h, uint32_t seed) {
   cv::Mat m(h, w, CV_8UC1);
@@ -79,7 +87,8 @@ TEST(OrbPatchAccelTest, AngleQuantiserEqualsGolden) {
 
 void ExpectDescribeEqualsGolden(const cv::Mat& level, const std::vector<OrbKeypoint>& kps, const std::string& what) {
   const cv::Mat blurred = GaussianBlur7(level);
-  const std::vector<OrbDescribeRecord> records = RunOrbDescribeOnImage(level, blurred, kps);
+  const std::vector<drivers::OrbDescribeRecord> records =
+      RunOrbDescribeOnImage(level, blurred, orb_frame::ToRecords(kps));
   ASSERT_EQ(records.size(), kps.size()) << what;
   for (size_t i = 0; i < kps.size(); ++i) {
     const OrbMoments m = IntensityMoments(level, kps[i].x, kps[i].y);
@@ -113,7 +122,7 @@ TEST(OrbPatchAccelTest, HarrisAndDescribeEqualGoldenOnRealImages) {
       std::vector<FastCorner> candidates;
       for (int i : RetainBest(scores, 2 * budgets[k])) candidates.push_back(corners[i]);
       uint32_t cycles = 0;
-      const std::vector<int64_t> harris = RunOrbHarrisOnImage(pyramid[k], candidates, &cycles);
+      const std::vector<int64_t> harris = RunOrbHarrisOnImage(pyramid[k], orb_frame::ToRecords(candidates), &cycles);
       ASSERT_EQ(harris.size(), candidates.size());
       for (size_t i = 0; i < candidates.size(); ++i) {
         ASSERT_EQ(harris[i], HarrisScore(pyramid[k], candidates[i].x, candidates[i].y)) << image.name << " " << k;
@@ -147,7 +156,7 @@ TEST(OrbPatchAccelTest, EveryAlignmentAndBorderOnNoise) {
   }
   for (int x = 4; x <= 77 - 5; ++x) corners.push_back({x, x % 2 ? 4 : 61 - 5, 0});
   ExpectDescribeEqualsGolden(level, kps, "noise");
-  const auto harris = RunOrbHarrisOnImage(level, corners);
+  const auto harris = RunOrbHarrisOnImage(level, orb_frame::ToRecords(corners));
   for (size_t i = 0; i < corners.size(); ++i) ASSERT_EQ(harris[i], HarrisScore(level, corners[i].x, corners[i].y)) << i;
 }
 
@@ -173,7 +182,7 @@ OrbPatchRegs PutPatchJob(Bus* bus, const cv::Mat& level, const std::vector<std::
   }
   r.kp_addr = Bus::kBase + 0x20000;
   for (size_t i = 0; i < xy.size(); ++i) {
-    const uint32_t w = PackOrbCorner(xy[i].first, xy[i].second, 99);
+    const uint32_t w = drivers::PackOrbCorner(xy[i].first, xy[i].second, 99);
     std::memcpy(bus->at(r.kp_addr) + 4 * i, &w, 4);
   }
   r.kp_count = static_cast<uint32_t>(xy.size());
@@ -189,7 +198,7 @@ TEST(OrbPatchAccelTest, KeypointsLeavingTheLevelGetZeroRecords) {
     const OrbPatchRegs r = PutPatchJob(&bus, level, xy, mode);
     const OrbPatchOutRegs out = RunOrbPatchCsim(bus.memory(), r);
     EXPECT_EQ(out.status, kOrbPatchStatusBadKeypoint) << mode;
-    const size_t bytes = mode == 0 ? kOrbHarrisRecordBytes : kOrbDescribeRecordBytes;
+    const size_t bytes = mode == 0 ? drivers::kOrbHarrisRecordBytes : drivers::kOrbDescribeRecordBytes;
     for (size_t i = 0; i < xy.size(); ++i) {
       const auto [x, y] = xy[i];
       const int reach = mode == 0 ? 4 : 18;
@@ -198,9 +207,9 @@ TEST(OrbPatchAccelTest, KeypointsLeavingTheLevelGetZeroRecords) {
       if (!inside) {
         for (size_t b = 0; b < bytes; ++b) ASSERT_EQ(rec[b], 0) << mode << " #" << i;
       } else if (mode == 0) {
-        EXPECT_EQ(UnpackOrbHarrisRecord(rec), HarrisScore(level, x, y)) << i;
+        EXPECT_EQ(drivers::UnpackOrbHarrisRecord(rec), HarrisScore(level, x, y)) << i;
       } else {
-        const OrbDescribeRecord d = UnpackOrbDescribeRecord(rec);
+        const drivers::OrbDescribeRecord d = drivers::UnpackOrbDescribeRecord(rec);
         EXPECT_EQ(d.m10, IntensityMoments(level, x, y).m10) << i;
       }
     }

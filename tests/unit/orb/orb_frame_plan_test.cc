@@ -5,7 +5,7 @@
 #include "sw/core/error.h"
 #include "sw/orb/linear_exact_resize.h"
 #include "sw/orb/orb_pyramid.h"
-#include "sw/orb/orb_records.h"
+#include "sw/orb/orb_accel_engine.h"
 #include "sw/core/data_dir.h"
 #include "tests/support/test_data.h"
 
@@ -27,8 +27,8 @@ TEST(OrbFramePlanTest, SizesBudgetsAndActiveLevels) {
   }
   EXPECT_EQ(plan.levels[7].size, cv::Size(179, 134));
   EXPECT_EQ(plan.levels[7].next_size, cv::Size(0, 0));
-  EXPECT_TRUE(plan.levels[7].resize_coefs.empty());
-  EXPECT_EQ(plan.levels[0].resize_coefs.size(), 533u + 400u);
+  EXPECT_TRUE(plan.levels[7].resize_taps.empty());
+  EXPECT_EQ(plan.levels[0].resize_taps.size(), 533u + 400u);
   EXPECT_EQ(plan.total_budget, 1000);
   EXPECT_EQ(plan.active_levels, 8);
 
@@ -41,7 +41,7 @@ TEST(OrbFramePlanTest, SizesBudgetsAndActiveLevels) {
   for (int k = small.active_levels; k < 8; ++k) EXPECT_FALSE(small.levels[k].detects);
 }
 
-TEST(OrbFramePlanTest, CoefficientWordsReproduceThePyramidOnRealImages) {
+TEST(OrbFramePlanTest, ResizeTapsReproduceThePyramidOnRealImages) {
   std::vector<test::NamedImage> images;
   for (const auto& image : test::AllRealImages()) {
     if (image.name == "graf1" || image.name == "box" || image.name == "kitti07/000000" || image.name == "rgbd/2") {
@@ -57,15 +57,19 @@ TEST(OrbFramePlanTest, CoefficientWordsReproduceThePyramidOnRealImages) {
     for (int k = 0; k + 1 < options.nlevels; ++k) {
       const OrbLevelPlan& level = plan.levels[k];
       ASSERT_EQ(level.next_size, pyramid[k + 1].size());
-      for (size_t i = 0; i < level.resize_coefs.size(); ++i) {
+      const std::vector<uint32_t> words = orb_frame::CoefWords(level.resize_taps);
+      for (size_t i = 0; i < level.resize_taps.size(); ++i) {
         const bool column = i < static_cast<size_t>(level.next_size.width);
         const uint32_t src = column ? level.size.width : level.size.height;
-        const uint32_t w1 = OrbResizeCoefWeight1(level.resize_coefs[i]);
+        const uint32_t w1 = level.resize_taps[i].weight1;
         EXPECT_LE(w1, 256u);
-        EXPECT_LT(OrbResizeCoefIndex0(level.resize_coefs[i]) + (w1 != 0 ? 1 : 0), src);
-        EXPECT_EQ(level.resize_coefs[i] >> 25, 0u);
+        EXPECT_LT(level.resize_taps[i].index0 + (w1 != 0 ? 1 : 0), src);
+        // The word orb_level reads holds the tap exactly.
+        EXPECT_EQ(words[i] >> 25, 0u);
+        EXPECT_EQ(drivers::OrbResizeCoefIndex0(words[i]), level.resize_taps[i].index0);
+        EXPECT_EQ(drivers::OrbResizeCoefWeight1(words[i]), w1);
       }
-      const cv::Mat next = ResizeWithOrbCoefs(pyramid[k], level.next_size, level.resize_coefs);
+      const cv::Mat next = ResizeWithOrbTaps(pyramid[k], level.next_size, level.resize_taps);
       ASSERT_EQ(cv::countNonZero(next != pyramid[k + 1]), 0) << image.name << " level " << k + 1;
     }
   }
@@ -80,9 +84,9 @@ TEST(OrbFramePlanTest, BadInputIsRejected) {
   options.nlevels = 9;
   EXPECT_THROW(MakeOrbFramePlan({640, 480}, options), InputError);
   cv::Mat src(10, 10, CV_8UC1, cv::Scalar(0));
-  EXPECT_THROW(ResizeWithOrbCoefs(src, {5, 5}, std::vector<uint32_t>(9)), InputError);
-  std::vector<uint32_t> words(10, PackOrbResizeCoef(9, 128));  // index1 = 10 is outside
-  EXPECT_THROW(ResizeWithOrbCoefs(src, {5, 5}, words), InputError);
+  EXPECT_THROW(ResizeWithOrbTaps(src, {5, 5}, std::vector<OrbResizeTap>(9)), InputError);
+  std::vector<OrbResizeTap> taps(10, OrbResizeTap{9, 128});  // index1 = 10 is outside
+  EXPECT_THROW(ResizeWithOrbTaps(src, {5, 5}, taps), InputError);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "sw/orb/orb_options.h"
 
+#include <chrono>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -56,9 +57,17 @@ TEST(OrbOptionsTest, CheckRejectsUnsupported) {
   bad([](OrbOptions& o) { o.fast_threshold = -1; });
 }
 
-TEST(OrbOptionsTest, BackendNames) {
-  for (const char* name : {"auto", "board", "sim", "sw"}) EXPECT_STREQ(OrbBackendName(ParseOrbBackend(name)), name);
-  EXPECT_THROW(ParseOrbBackend("gpu"), InputError);
+TEST(OrbOptionsTest, AcceleratorOptionsAreCheckedToo) {
+  OrbOptions o;
+  EXPECT_EQ(o.accel.backend, accel::Backend::kAuto);
+  EXPECT_NO_THROW(o.Check());
+  o.accel.timeout = std::chrono::microseconds(0);
+  EXPECT_THROW(o.Check(), InputError);
+  o = OrbOptions{};
+  o.accel.board.sysfs_root.clear();
+  EXPECT_THROW(o.Check(), InputError);
+  o.accel.backend = accel::Backend::kOff;  // software: the board's settings do not matter
+  EXPECT_NO_THROW(o.Check());
 }
 
 }  // namespace

@@ -9,7 +9,7 @@
 #include "sw/orb/gaussian_blur7.h"
 #include "sw/orb/harris_score.h"
 #include "sw/orb/orb_pyramid.h"
-#include "sw/orb/orb_records.h"
+#include "sw/orb/orb_accel_engine.h"
 #include "sw/core/data_dir.h"
 #include "tests/support/test_data.h"
 
@@ -28,8 +28,8 @@ std::vector<test::NamedImage> Subset() {
 }
 
 // The accelerated path as the driver runs it, with every IP output replaced by its golden phase function and every
-// hand-over through the memory record formats: orb_level's corner words, orb_patch's int64 Harris records and
-// 48-byte describe records.
+// hand-over through the memory record formats (drivers/orb/orb_records.h) and the engine's conversions:
+// orb_level's corner words, orb_patch's int64 Harris records and 48-byte describe records.
 OrbFeatures ExtractThroughHelpers(const cv::Mat& gray, const cv::Mat& mask, const OrbOptions& options) {
   const std::vector<cv::Mat> pyramid = BuildOrbPyramid(gray, options);
   const std::vector<cv::Mat> masks = BuildOrbMaskPyramid(mask, options);
@@ -39,33 +39,35 @@ OrbFeatures ExtractThroughHelpers(const cv::Mat& gray, const cv::Mat& mask, cons
     const cv::Mat& level = pyramid[k];
     // orb_level: edge-filtered corners, no mask.
     const std::vector<FastCorner> found = DetectOrbLevelCorners(level, cv::Mat(), options);
-    std::vector<uint32_t> words;
-    for (const FastCorner& c : found) words.push_back(PackOrbCorner(c.x, c.y, c.score));
-    const std::vector<FastCorner> corners = UnpackOrbCorners(words.data(), words.size());
+    const std::vector<uint32_t> words = drivers::PackOrbCorners(orb_frame::ToRecords(found));
+    const std::vector<FastCorner> corners =
+        orb_frame::ToFastCorners(drivers::UnpackOrbCorners(words.data(), words.size()));
     const std::vector<FastCorner> candidates =
         SelectOrbCandidates(corners, masks.empty() ? cv::Mat() : masks[k], budgets[k]);
     // orb_patch mode 0.
     std::vector<int64_t> harris;
     for (const FastCorner& c : candidates) {
-      uint8_t bytes[kOrbHarrisRecordBytes];
-      PackOrbHarrisRecord(HarrisScore(level, c.x, c.y), bytes);
-      harris.push_back(UnpackOrbHarrisRecord(bytes));
+      uint8_t bytes[drivers::kOrbHarrisRecordBytes];
+      drivers::PackOrbHarrisRecord(HarrisScore(level, c.x, c.y), bytes);
+      harris.push_back(drivers::UnpackOrbHarrisRecord(bytes));
     }
     levels[k].keypoints = SelectOrbByHarris(static_cast<int>(k), candidates, harris, budgets[k]);
     // orb_patch mode 1.
     if (levels[k].keypoints.empty()) continue;
     const cv::Mat blurred = GaussianBlur7(level);
+    std::vector<drivers::OrbDescribeRecord> records;
     for (const OrbKeypoint& kp : levels[k].keypoints) {
-      OrbDescribeRecord r;
+      drivers::OrbDescribeRecord r;
       const OrbMoments m = IntensityMoments(level, kp.x, kp.y);
       r.m10 = m.m10;
       r.m01 = m.m01;
       r.angle_bin = static_cast<uint8_t>(QuantizeOrbAngle(m.m10, m.m01));
       ComputeSteeredBrief(blurred, kp.x, kp.y, r.angle_bin, r.descriptor);
-      uint8_t bytes[kOrbDescribeRecordBytes];
-      PackOrbDescribeRecord(r, bytes);
-      levels[k].described.push_back(UnpackOrbDescribeRecord(bytes));
+      uint8_t bytes[drivers::kOrbDescribeRecordBytes];
+      drivers::PackOrbDescribeRecord(r, bytes);
+      records.push_back(drivers::UnpackOrbDescribeRecord(bytes));
     }
+    levels[k].described = orb_frame::ToDescribed(records, [](size_t i) { return "record " + std::to_string(i); });
   }
   return AssembleOrbFeatures(levels);
 }

@@ -1,5 +1,7 @@
 #include "sw/orb/orb.h"
 
+#include <chrono>
+
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
@@ -124,8 +126,9 @@ TEST(OrbTest, ClearErrors) {
   EXPECT_THROW(Orb::create(500, 1.2f, 9), InputError);
   EXPECT_THROW(Orb::create(500, 1.2f, 8, 31, 0, 2, cv::ORB::FAST_SCORE), InputError);
   EXPECT_THROW(Orb::create(500, 1.2f, 8, 31, 0, 2, cv::ORB::HARRIS_SCORE, 31, 20, "gpu"), InputError);
-  EXPECT_THROW(Orb::create(500, 1.2f, 8, 31, 0, 2, cv::ORB::HARRIS_SCORE, 31, 20, "board"), DeviceError);
-  EXPECT_THROW(Orb::create(500, 1.2f, 8, 31, 0, 2, cv::ORB::HARRIS_SCORE, 31, 20, "sim"), DeviceError);
+  OrbOptions no_timeout;
+  no_timeout.accel.timeout = std::chrono::microseconds(0);
+  EXPECT_THROW(Orb::create(no_timeout), InputError);
   auto orb = Orb::create(500, 1.2f, 8, 31, 0, 2, cv::ORB::HARRIS_SCORE, 31, 20, "sw");
   std::vector<cv::KeyPoint> kps;
   cv::Mat desc;

@@ -4,6 +4,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "drivers/orb/orb_records.h"
 #include "regs/orb_level_regs.h"
 #include "regs/orb_patch_regs.h"
 #include "sw/core/error.h"
@@ -11,7 +12,6 @@
 #include "sw/orb/gaussian_blur7.h"
 #include "sw/orb/harris_score.h"
 #include "sw/orb/orb_frame_plan.h"
-#include "sw/orb/orb_records.h"
 #include "sw/orb/orientation.h"
 #include "sw/orb/steered_brief.h"
 
@@ -20,6 +20,7 @@ namespace covis::test {
 namespace lregs = covis::regs::orb_level;
 namespace pregs = covis::regs::orb_patch;
 using drivers::DeviceInfo;
+using drivers::OrbCornerRecord;
 
 uint8_t* FakeDdr::At(uint64_t address, size_t length) {
   if (address < base || length > bytes.size() || address - base > bytes.size() - length) {
@@ -80,7 +81,7 @@ std::map<uint32_t, uint32_t> ReferenceLevel(const std::map<uint32_t, uint32_t>& 
           c.y >= static_cast<int>(height) - static_cast<int>(edge)) {
         continue;
       }
-      records.push_back(PackOrbCorner(c.x, c.y, c.score));
+      records.push_back(drivers::PackOrbCorner(c.x, c.y, c.score));
     }
     const uint32_t capacity = Arg(a, lregs::kCornerCapacity);
     const size_t written = std::min<size_t>(records.size(), capacity);
@@ -91,8 +92,10 @@ std::map<uint32_t, uint32_t> ReferenceLevel(const std::map<uint32_t, uint32_t>& 
     if (next_width > 0) {
       std::vector<uint32_t> coefs(next_width + next_height);
       std::memcpy(coefs.data(), ddr.At(Arg(a, lregs::kCoefAddr), coefs.size() * 4), coefs.size() * 4);
+      std::vector<OrbResizeTap> taps;
+      for (uint32_t word : coefs) taps.push_back({drivers::OrbResizeCoefIndex0(word), drivers::OrbResizeCoefWeight1(word)});
       const cv::Size next(static_cast<int>(next_width), static_cast<int>(next_height));
-      WritePlane(ddr, Arg(a, lregs::kNextAddr), Arg(a, lregs::kNextStride), ResizeWithOrbCoefs(level, next, coefs));
+      WritePlane(ddr, Arg(a, lregs::kNextAddr), Arg(a, lregs::kNextStride), ResizeWithOrbTaps(level, next, taps));
     }
     out[lregs::kCycles] = width * height;  // a model of one pixel per clock, not a measurement
   } catch (const DeviceError&) {
@@ -132,7 +135,7 @@ std::map<uint32_t, uint32_t> ReferencePatch(const std::map<uint32_t, uint32_t>& 
     uint8_t* records = ddr.At(Arg(a, pregs::kOutAddr), count * record_bytes);
     const int radius = mode == 0 ? static_cast<int>(pregs::kHarrisRadius) : static_cast<int>(pregs::kBriefRadius);
     for (uint32_t i = 0; i < count; ++i) {
-      const FastCorner c = UnpackOrbCorner(list[i]);
+      const OrbCornerRecord c = drivers::UnpackOrbCorner(list[i]);
       uint8_t* record = records + i * record_bytes;
       if (c.x < radius || c.y < radius || c.x >= static_cast<int>(width) - radius || c.y >= static_cast<int>(height) - radius) {
         std::memset(record, 0, record_bytes);
@@ -140,15 +143,15 @@ std::map<uint32_t, uint32_t> ReferencePatch(const std::map<uint32_t, uint32_t>& 
         continue;
       }
       if (mode == 0) {
-        PackOrbHarrisRecord(HarrisScore(level, c.x, c.y), record);
+        drivers::PackOrbHarrisRecord(HarrisScore(level, c.x, c.y), record);
       } else {
-        OrbDescribeRecord r;
+        drivers::OrbDescribeRecord r;
         const OrbMoments m = IntensityMoments(level, c.x, c.y);
         r.m10 = m.m10;
         r.m01 = m.m01;
         r.angle_bin = static_cast<uint8_t>(QuantizeOrbAngle(m.m10, m.m01));
         ComputeSteeredBrief(blur, c.x, c.y, r.angle_bin, r.descriptor);
-        PackOrbDescribeRecord(r, record);
+        drivers::PackOrbDescribeRecord(r, record);
       }
     }
     out[pregs::kCycles] = count * (mode == 0 ? 20u : 400u);  // a model, not a measurement

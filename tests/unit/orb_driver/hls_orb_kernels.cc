@@ -1,6 +1,6 @@
 #include "tests/unit/orb_driver/hls_orb_kernels.h"
 
-#include "hls/orb/orb_csim.h"
+#include "sim/orb/orb_csim.h"
 #include "regs/orb_level_regs.h"
 #include "regs/orb_patch_regs.h"
 
@@ -16,14 +16,14 @@ uint32_t Arg(const std::map<uint32_t, uint32_t>& args, uint32_t offset) {
   return it == args.end() ? 0 : it->second;
 }
 
-OrbBusMemory Memory(FakeDdr& ddr) { return OrbBusMemory{ddr.bytes.data(), ddr.bytes.size(), ddr.base}; }
+sim::OrbBusMemory Memory(FakeDdr& ddr) { return sim::OrbBusMemory{ddr.bytes.data(), ddr.bytes.size(), ddr.base}; }
 
 }  // namespace
 
 FakeOrbKernels HlsOrbKernels() {
   FakeOrbKernels k;
   k.level = [](const std::map<uint32_t, uint32_t>& a, FakeDdr& ddr) {
-    OrbLevelRegs r;
+    sim::OrbLevelRegs r;
     r.src_addr = Arg(a, lregs::kSrcAddr);
     r.src_stride = Arg(a, lregs::kSrcStride);
     r.width = Arg(a, lregs::kWidth);
@@ -39,12 +39,12 @@ FakeOrbKernels HlsOrbKernels() {
     r.next_width = Arg(a, lregs::kNextWidth);
     r.next_height = Arg(a, lregs::kNextHeight);
     r.coef_addr = Arg(a, lregs::kCoefAddr);
-    const OrbLevelOutRegs out = RunOrbLevelCsim(Memory(ddr), r);
+    const sim::OrbLevelOutRegs out = sim::RunOrbLevelCsim(Memory(ddr), r);
     return std::map<uint32_t, uint32_t>{
         {lregs::kCornerCount, out.corner_count}, {lregs::kStatus, out.status}, {lregs::kCycles, out.cycles}};
   };
   k.patch = [](const std::map<uint32_t, uint32_t>& a, FakeDdr& ddr) {
-    OrbPatchRegs r;
+    sim::OrbPatchRegs r;
     r.mode = Arg(a, pregs::kMode);
     r.level_addr = Arg(a, pregs::kLevelAddr);
     r.level_stride = Arg(a, pregs::kLevelStride);
@@ -55,7 +55,7 @@ FakeOrbKernels HlsOrbKernels() {
     r.kp_addr = Arg(a, pregs::kKpAddr);
     r.kp_count = Arg(a, pregs::kKpCount);
     r.out_addr = Arg(a, pregs::kOutAddr);
-    const OrbPatchOutRegs out = RunOrbPatchCsim(Memory(ddr), r);
+    const sim::OrbPatchOutRegs out = sim::RunOrbPatchCsim(Memory(ddr), r);
     return std::map<uint32_t, uint32_t>{{pregs::kStatus, out.status}, {pregs::kCycles, out.cycles}};
   };
   return k;

@@ -1,6 +1,6 @@
 #pragma once
-// The fake platform's kernels as hls/orb's C-simulation (RunOrbLevelCsim / RunOrbPatchCsim): the driver's schedule
-// then runs the HLS kernels themselves on the fake memory.
+// The fake platform's kernels as hls/orb's C-simulation (sim::RunOrbLevelCsim / sim::RunOrbPatchCsim): the driver
+// and the frame schedule then run the HLS kernels themselves on the fake memory.
 
 #include "tests/unit/orb_driver/fake_orb_platform.h"
 

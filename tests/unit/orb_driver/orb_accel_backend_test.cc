@@ -1,15 +1,15 @@
-// covis::Orb's backend registry with drivers/orb linked (covis_orb_accel): auto without a board and every backend
-// whose accelerator is absent run the golden model with identical results and say so; without the registration,
-// board / sim are a DeviceError.
+// covis::Orb's one factory (OrbBackend::Create): off is the golden model, every other choice the accelerated engine
+// (sw/orb/orb_accel_engine.h); auto without a board and every backend whose accelerator is absent run the golden
+// model with identical results and say so; a shared accelerator's options decide where a kernel runs.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <random>
 
-#include "drivers/accel/accel.h"
-#include "drivers/orb/orb_accel_backend.h"
+#include "sw/accel/accelerator.h"
 #include "sw/core/error.h"
 #include "sw/orb/orb.h"
+#include "sw/orb/orb_accel_engine.h"
 
 namespace covis {
 namespace {
@@ -24,24 +24,25 @@ cv::Mat Texture(int w, int h) {
   return m;
 }
 
-// No board: an empty sysfs tree.
-drivers::AccelOptions NoBoard() {
-  drivers::AccelOptions a;
+// No board: an empty sysfs tree; a twin without the ORB IPs.
+accel::AccelOptions NoBoard(accel::Backend backend) {
+  accel::AccelOptions a;
+  a.backend = backend;
   const auto root = std::filesystem::temp_directory_path() / "covis_orb_accel_backend_test_no_board";
   std::filesystem::create_directories(root);
   a.board.sysfs_root = (root / "sys").string();
   a.board.dev_root = (root / "dev").string();
-  a.sim.twin.top = "loopback";  // a twin without the ORB IPs
+  a.sim.twin.top = "loopback";
   a.log = false;
   return a;
 }
 
-void ExpectSameAsSoftware(OrbBackendKind kind) {
+void ExpectSameAsSoftware(const accel::AccelOptions& accel) {
   OrbOptions o;
   o.nfeatures = 300;
-  o.backend = kind;
+  o.accel = accel;
   cv::Ptr<Orb> orb = Orb::create(o);
-  o.backend = OrbBackendKind::kSw;
+  o.accel.backend = accel::Backend::kOff;
   cv::Ptr<Orb> sw = Orb::create(o);
   const cv::Mat image = Texture(320, 240);
   std::vector<cv::KeyPoint> k1, k2;
@@ -67,42 +68,61 @@ void ExpectSameAsSoftware(OrbBackendKind kind) {
   EXPECT_EQ(cv::norm(d3, d4, cv::NORM_HAMMING), 0.0);
 }
 
-TEST(OrbAccelBackend, IsRegisteredByLinkingCovisOrbAccel) { EXPECT_TRUE(OrbAcceleratorRegistered()); }
+TEST(OrbAccelBackend, OffIsTheGoldenModelAndEveryOtherChoiceTheEngine) {
+  OrbOptions o;
+  o.accel = NoBoard(accel::Backend::kOff);
+  EXPECT_EQ(dynamic_cast<OrbAccelEngine*>(OrbBackend::Create(o).get()), nullptr);
+  EXPECT_EQ(OrbBackend::Create(o)->Name(), "sw");
+  for (accel::Backend b : {accel::Backend::kAuto, accel::Backend::kBoard}) {
+    o.accel = NoBoard(b);
+    EXPECT_NE(dynamic_cast<OrbAccelEngine*>(OrbBackend::Create(o).get()), nullptr) << accel::BackendName(b);
+  }
+}
 
 TEST(OrbAccelBackend, EveryBackendWithoutItsAcceleratorRunsTheGoldenModel) {
-  drivers::SetDefaultAccelOptions(NoBoard());
-  for (OrbBackendKind kind : {OrbBackendKind::kAuto, OrbBackendKind::kBoard, OrbBackendKind::kSim}) {
-    SCOPED_TRACE(OrbBackendName(kind));
-    ExpectSameAsSoftware(kind);
+  std::vector<accel::Backend> backends = {accel::Backend::kAuto, accel::Backend::kBoard};
+  if (accel::TwinAvailable()) backends.push_back(accel::Backend::kSim);
+  for (accel::Backend b : backends) {
+    SCOPED_TRACE(accel::BackendName(b));
+    ExpectSameAsSoftware(NoBoard(b));
   }
-  drivers::SetDefaultAccelOptions(drivers::AccelOptions{});
 }
 
-TEST(OrbAccelBackend, AcceleratedOrbOfFindsTheDriverBehindTheBackend) {
-  drivers::SetDefaultAccelOptions(NoBoard());
+TEST(OrbAccelBackend, TheEngineBehindTheBackendSaysWhySoftwareRuns) {
   OrbOptions o;
-  o.backend = OrbBackendKind::kAuto;
+  o.accel = NoBoard(accel::Backend::kAuto);
   cv::Ptr<Orb> orb = Orb::create(o);
-  drivers::AcceleratedOrb* accelerated = drivers::AcceleratedOrbOf(orb->backend());
-  ASSERT_NE(accelerated, nullptr);
-  EXPECT_FALSE(accelerated->accelerated());
-  o.backend = OrbBackendKind::kSw;
+  auto* engine = dynamic_cast<OrbAccelEngine*>(&orb->backend());
+  ASSERT_NE(engine, nullptr);
+  EXPECT_FALSE(engine->accelerated());
+  EXPECT_EQ(engine->platform(), nullptr);
+  EXPECT_NE(engine->fallback().software_reason().find("no UIO device 'orb_level_accel'"), std::string::npos)
+      << engine->fallback().software_reason();
+  o.accel.backend = accel::Backend::kOff;
   cv::Ptr<Orb> sw = Orb::create(o);
-  EXPECT_EQ(drivers::AcceleratedOrbOf(sw->backend()), nullptr);
-  drivers::SetDefaultAccelOptions(drivers::AccelOptions{});
+  EXPECT_EQ(dynamic_cast<OrbAccelEngine*>(&sw->backend()), nullptr);
 }
 
-TEST(OrbAccelBackend, WithoutTheRegistrationBoardAndSimAreDeviceErrors) {
-  RegisterOrbAccelerator(nullptr);
+TEST(OrbAccelBackend, ASharedAcceleratorDecidesWhereItRuns) {
   OrbOptions o;
-  o.backend = OrbBackendKind::kSim;
-  EXPECT_THROW(Orb::create(o), DeviceError);
-  o.backend = OrbBackendKind::kBoard;
-  EXPECT_THROW(Orb::create(o), DeviceError);
-  o.backend = OrbBackendKind::kAuto;
-  EXPECT_EQ(Orb::create(o)->backendName(), "sw");
-  RegisterOrbAccelerator([](const OrbOptions& options) { return drivers::CreateAcceleratedOrbBackend(options); });
-  EXPECT_TRUE(OrbAcceleratorRegistered());
+  o.accel = NoBoard(accel::Backend::kAuto);
+  // The pipeline's accelerator is off: the golden model, whatever the ORB options say.
+  const auto off = accel::Accelerator::Create(NoBoard(accel::Backend::kOff));
+  EXPECT_EQ(dynamic_cast<OrbAccelEngine*>(OrbBackend::Create(o, off).get()), nullptr);
+  // A board accelerator: the engine, on that accelerator.
+  const auto board = accel::Accelerator::Create(NoBoard(accel::Backend::kBoard));
+  o.accel.backend = accel::Backend::kOff;
+  const std::unique_ptr<OrbBackend> backend = OrbBackend::Create(o, board);
+  ASSERT_NE(dynamic_cast<OrbAccelEngine*>(backend.get()), nullptr);
+  EXPECT_EQ(dynamic_cast<OrbAccelEngine*>(backend.get())->fallback().accelerator(), board);
+  // The board is absent: that was the engine's first fault, shared with every engine of the accelerator.
+  EXPECT_EQ(board->FaultCount(OrbKernelSite().kernel), 1);
+  EXPECT_THROW(OrbBackend::Create([] {
+                 OrbOptions bad;
+                 bad.nlevels = 9;
+                 return bad;
+               }()),
+               InputError);
 }
 
 }  // namespace

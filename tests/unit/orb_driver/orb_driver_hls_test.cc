@@ -1,10 +1,11 @@
-// The ORB driver's frame schedule with hls/orb's C-simulation as the two IPs (the fake platform's kernels are
-// RunOrbLevelCsim / RunOrbPatchCsim on its memory): the driver + HLS kernels equal the golden model bit for bit on
-// real images, at 500 and 1000 features.
+// The ORB driver and the frame schedule with hls/orb's C-simulation as the two IPs (the fake platform's kernels are
+// sim::RunOrbLevelCsim / sim::RunOrbPatchCsim on its memory): the driver + HLS kernels equal the golden model bit
+// for bit on real images, at 500 and 1000 features.
 #include <gtest/gtest.h>
 
 #include "drivers/orb/orb_driver.h"
 #include "sw/core/data_dir.h"
+#include "sw/orb/orb_accel_engine.h"
 #include "tests/support/test_data.h"
 #include "tests/unit/orb_driver/hls_orb_kernels.h"
 #include "tests/unit/orb_driver/orb_features_equal.h"
@@ -27,9 +28,10 @@ TEST(OrbDriverOnHlsKernels, RealImagesAreBitIdenticalToTheGoldenModel) {
     for (int n : {500, 1000}) {
       OrbOptions o;
       o.nfeatures = n;
-      o.backend = OrbBackendKind::kSw;
+      o.accel.backend = accel::Backend::kOff;
       const OrbFeatures expected = ExtractOrbGolden(gray, cv::Mat(), o);
-      EXPECT_TRUE(test::OrbFeaturesEqual(driver.Extract(gray, cv::Mat(), o), expected)) << named.name << " n=" << n;
+      EXPECT_TRUE(test::OrbFeaturesEqual(RunOrbFrame(driver, gray, cv::Mat(), o), expected))
+          << named.name << " n=" << n;
       EXPECT_EQ(platform.runs("orb_patch_accel") % 2, 0);  // Harris then describe, per level with keypoints
     }
   }
@@ -45,8 +47,8 @@ TEST(OrbDriverOnHlsKernels, MaskedFramesMatch) {
   OrbDriver driver(platform, OrbDriverOptions{});
   OrbOptions o;
   o.nfeatures = 800;
-  o.backend = OrbBackendKind::kSw;
-  EXPECT_TRUE(test::OrbFeaturesEqual(driver.Extract(gray, mask, o), ExtractOrbGolden(gray, mask, o)));
+  o.accel.backend = accel::Backend::kOff;
+  EXPECT_TRUE(test::OrbFeaturesEqual(RunOrbFrame(driver, gray, mask, o), ExtractOrbGolden(gray, mask, o)));
 }
 
 }  // namespace

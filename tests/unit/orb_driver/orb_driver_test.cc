@@ -1,17 +1,18 @@
-// The ORB driver's frame schedule against the fake platform (both IPs as C++ models of the contract's memory
-// formats, no Verilator): bit-identical to ExtractOrbGolden on real and synthetic images, buffers reused across
-// frames, every fault a DeviceError naming the device (and the fallback identical), limits refused before any run.
+// The ORB driver and the frame schedule (sw/orb/orb_accel_engine.h) against the fake platform (both IPs as C++
+// models of the contract's memory formats, no Verilator): bit-identical to ExtractOrbGolden on real and synthetic
+// images, buffers reused across frames, every fault a DeviceError naming the device (and the engine's fallback
+// identical), limits refused before any run.
 #include <gtest/gtest.h>
 
 #include <cstring>
 #include <random>
 
-#include "drivers/orb/accelerated_orb.h"
 #include "drivers/orb/orb_driver.h"
 #include "regs/orb_level_regs.h"
 #include "regs/orb_patch_regs.h"
 #include "sw/core/data_dir.h"
 #include "sw/core/error.h"
+#include "sw/orb/orb_accel_engine.h"
 #include "tests/support/test_data.h"
 #include "tests/unit/orb_driver/fake_orb_platform.h"
 #include "tests/unit/orb_driver/orb_features_equal.h"
@@ -39,15 +40,34 @@ OrbOptions Options(int nfeatures, int nlevels = 8) {
   OrbOptions o;
   o.nfeatures = nfeatures;
   o.nlevels = nlevels;
-  o.backend = OrbBackendKind::kSw;
+  o.accel.backend = accel::Backend::kOff;
   return o;
 }
 
-AccelOptions Quiet() {
-  AccelOptions a;
+accel::AccelOptions Quiet() {
+  accel::AccelOptions a;
   a.log = false;
   a.timeout = std::chrono::milliseconds(5);
   return a;
+}
+
+// One frame through the schedule on `driver`.
+OrbFeatures Extract(OrbDriver& driver, const cv::Mat& gray, const cv::Mat& mask, const OrbOptions& options,
+                    OrbRunStats* stats = nullptr) {
+  return RunOrbFrame(driver, gray, mask, options, stats);
+}
+
+// covis::Orb's accelerated engine on a fake platform of its own.
+struct FakeEngine {
+  FakeOrbPlatform* platform;
+  std::unique_ptr<OrbAccelEngine> engine;
+};
+FakeEngine MakeEngine(const OrbOptions& options, test::FakeOrbKernels kernels, size_t ddr_bytes = 32u << 20,
+                      bool with_patch = true) {
+  auto owned = std::make_unique<FakeOrbPlatform>(std::move(kernels), ddr_bytes, with_patch);
+  FakeOrbPlatform* platform = owned.get();
+  auto accelerator = accel::Accelerator::OnPlatform(std::move(owned), Quiet());
+  return FakeEngine{platform, std::make_unique<OrbAccelEngine>(options, std::move(accelerator))};
 }
 
 TEST(OrbDriver, RealImagesAreBitIdenticalToTheGoldenModel) {
@@ -64,10 +84,10 @@ TEST(OrbDriver, RealImagesAreBitIdenticalToTheGoldenModel) {
     ASSERT_FALSE(gray.empty()) << named.path;
     for (int n : {500, 1000}) {
       const OrbFeatures expected = ExtractOrbGolden(gray, cv::Mat(), Options(n));
-      const OrbFeatures got = driver.Extract(gray, cv::Mat(), Options(n));
+      OrbRunStats s;
+      const OrbFeatures got = Extract(driver, gray, cv::Mat(), Options(n), &s);
       EXPECT_TRUE(test::OrbFeaturesEqual(got, expected)) << named.name << " n=" << n;
       EXPECT_GT(got.keypoints.size(), 100u) << named.name;
-      const OrbRunStats& s = driver.last_run();
       ASSERT_FALSE(s.levels.empty());
       EXPECT_GT(s.levels[0].corners, s.levels[0].keypoints);
       EXPECT_GT(s.levels[0].stream_cycles, 0u);
@@ -86,15 +106,15 @@ TEST(OrbDriver, MasksLevelCountsAndThresholdsMatch) {
     for (int t : {10, 20, 40}) {
       OrbOptions o = Options(300, levels);
       o.fast_threshold = t;
-      EXPECT_TRUE(test::OrbFeaturesEqual(driver.Extract(gray, cv::Mat(), o), ExtractOrbGolden(gray, cv::Mat(), o)))
+      EXPECT_TRUE(test::OrbFeaturesEqual(Extract(driver, gray, cv::Mat(), o), ExtractOrbGolden(gray, cv::Mat(), o)))
           << levels << " levels, t " << t;
-      EXPECT_TRUE(test::OrbFeaturesEqual(driver.Extract(gray, mask, o), ExtractOrbGolden(gray, mask, o)))
+      EXPECT_TRUE(test::OrbFeaturesEqual(Extract(driver, gray, mask, o), ExtractOrbGolden(gray, mask, o)))
           << levels << " levels, t " << t << ", masked";
     }
   }
   OrbOptions o = Options(200);
   o.edge_threshold = 18;
-  EXPECT_TRUE(test::OrbFeaturesEqual(driver.Extract(gray, cv::Mat(), o), ExtractOrbGolden(gray, cv::Mat(), o)));
+  EXPECT_TRUE(test::OrbFeaturesEqual(Extract(driver, gray, cv::Mat(), o), ExtractOrbGolden(gray, cv::Mat(), o)));
 }
 
 TEST(OrbDriver, TinyImagesWithoutDetectingLevelsGiveNothingLikeTheGoldenModel) {
@@ -103,7 +123,7 @@ TEST(OrbDriver, TinyImagesWithoutDetectingLevelsGiveNothingLikeTheGoldenModel) {
   for (auto [w, h] : {std::pair{60, 60}, std::pair{63, 200}, std::pair{70, 70}, std::pair{100, 64}}) {
     const cv::Mat gray = Noise(w, h, 9);
     const OrbOptions o = Options(100, 2);
-    EXPECT_TRUE(test::OrbFeaturesEqual(driver.Extract(gray, cv::Mat(), o), ExtractOrbGolden(gray, cv::Mat(), o)))
+    EXPECT_TRUE(test::OrbFeaturesEqual(Extract(driver, gray, cv::Mat(), o), ExtractOrbGolden(gray, cv::Mat(), o)))
         << w << "x" << h;
   }
 }
@@ -113,16 +133,16 @@ TEST(OrbDriver, BuffersAreAllocatedOncePerImageSize) {
   {
     OrbDriver driver(platform, OrbDriverOptions{});
     const cv::Mat a = Noise(320, 240, 1), b = Noise(320, 240, 2), c = Noise(200, 150, 3);
-    driver.Extract(a, cv::Mat(), Options(500));
+    Extract(driver, a, cv::Mat(), Options(500));
     const size_t in_use = platform.buffers_in_use();
     EXPECT_GT(in_use, 0u);
     for (int i = 0; i < 3; ++i) {
-      EXPECT_TRUE(test::OrbFeaturesEqual(driver.Extract(i % 2 ? a : b, cv::Mat(), Options(500)),
+      EXPECT_TRUE(test::OrbFeaturesEqual(Extract(driver, i % 2 ? a : b, cv::Mat(), Options(500)),
                                          ExtractOrbGolden(i % 2 ? a : b, cv::Mat(), Options(500))));
       EXPECT_EQ(platform.buffers_in_use(), in_use);
     }
-    EXPECT_TRUE(test::OrbFeaturesEqual(driver.Extract(c, cv::Mat(), Options(500)), ExtractOrbGolden(c, cv::Mat(), Options(500))));
-    EXPECT_TRUE(test::OrbFeaturesEqual(driver.Extract(a, cv::Mat(), Options(500)), ExtractOrbGolden(a, cv::Mat(), Options(500))));
+    EXPECT_TRUE(test::OrbFeaturesEqual(Extract(driver, c, cv::Mat(), Options(500)), ExtractOrbGolden(c, cv::Mat(), Options(500))));
+    EXPECT_TRUE(test::OrbFeaturesEqual(Extract(driver, a, cv::Mat(), Options(500)), ExtractOrbGolden(a, cv::Mat(), Options(500))));
   }
   EXPECT_EQ(platform.buffers_in_use(), 0u);  // nothing leaks when the driver goes
 }
@@ -130,12 +150,12 @@ TEST(OrbDriver, BuffersAreAllocatedOncePerImageSize) {
 TEST(OrbDriver, BadInputIsAnInputErrorBeforeAnyRun) {
   FakeOrbPlatform platform(ReferenceOrbKernels());
   OrbDriver driver(platform, OrbDriverOptions{});
-  EXPECT_THROW(driver.Extract(cv::Mat(), cv::Mat(), Options(100)), InputError);
-  EXPECT_THROW(driver.Extract(cv::Mat(100, 100, CV_8UC3), cv::Mat(), Options(100)), InputError);
-  EXPECT_THROW(driver.Extract(Noise(100, 100, 1), cv::Mat(50, 50, CV_8UC1), Options(100)), InputError);
+  EXPECT_THROW(Extract(driver, cv::Mat(), cv::Mat(), Options(100)), InputError);
+  EXPECT_THROW(Extract(driver, cv::Mat(100, 100, CV_8UC3), cv::Mat(), Options(100)), InputError);
+  EXPECT_THROW(Extract(driver, Noise(100, 100, 1), cv::Mat(50, 50, CV_8UC1), Options(100)), InputError);
   // Too small for 8 levels: level 7 of a 1x1 image would be 0x0 (the golden model refuses it the same way).
   EXPECT_THROW(ExtractOrbGolden(cv::Mat(1, 1, CV_8UC1, cv::Scalar(9)), cv::Mat(), Options(100, 8)), InputError);
-  EXPECT_THROW(driver.Extract(cv::Mat(1, 1, CV_8UC1, cv::Scalar(9)), cv::Mat(), Options(100, 8)), InputError);
+  EXPECT_THROW(Extract(driver, cv::Mat(1, 1, CV_8UC1, cv::Scalar(9)), cv::Mat(), Options(100, 8)), InputError);
   EXPECT_EQ(platform.runs("orb_level_accel"), 0);
 }
 
@@ -143,7 +163,7 @@ TEST(OrbDriver, ImagesBeyondTheIpLimitsAreRefusedBeforeAnyRun) {
   FakeOrbPlatform platform(ReferenceOrbKernels(), 64u << 20);
   OrbDriver driver(platform, OrbDriverOptions{});
   try {
-    driver.Extract(Noise(2100, 100, 1), cv::Mat(), Options(100, 2));
+    Extract(driver, Noise(2100, 100, 1), cv::Mat(), Options(100, 2));
     FAIL() << "expected DeviceError";
   } catch (const DeviceError& e) {
     EXPECT_NE(std::string(e.what()).find("MAX_WIDTH 2048"), std::string::npos) << e.what();
@@ -154,7 +174,7 @@ TEST(OrbDriver, ImagesBeyondTheIpLimitsAreRefusedBeforeAnyRun) {
 TEST(OrbDriver, DmaRegionTooSmallIsRefusedBeforeAnyRun) {
   FakeOrbPlatform platform(ReferenceOrbKernels(), 256u << 10);
   OrbDriver driver(platform, OrbDriverOptions{});
-  EXPECT_THROW(driver.Extract(Noise(640, 480, 1), cv::Mat(), Options(100)), DeviceError);
+  EXPECT_THROW(Extract(driver, Noise(640, 480, 1), cv::Mat(), Options(100)), DeviceError);
   EXPECT_EQ(platform.runs("orb_level_accel"), 0);
 }
 
@@ -199,44 +219,44 @@ TEST(OrbDriver, IdentityIsChecked) {
 // One fault injected after a clean first frame: the next call must fall back with `reason_part` in the reason and
 // identical features, and stay in software.
 void ExpectFallback(const std::function<void(FakeOrbPlatform&)>& inject, const std::string& reason_part) {
-  auto owned = std::make_unique<FakeOrbPlatform>(ReferenceOrbKernels());
-  FakeOrbPlatform& platform = *owned;
-  AcceleratedOrb orb(std::move(owned), Quiet());
+  FakeEngine fake = MakeEngine(Options(300), ReferenceOrbKernels());
+  OrbAccelEngine& orb = *fake.engine;
   const cv::Mat gray = Noise(320, 240, 5);
   const OrbFeatures expected = ExtractOrbGolden(gray, cv::Mat(), Options(300));
-  ASSERT_TRUE(test::OrbFeaturesEqual(orb.Extract(gray, cv::Mat(), Options(300)), expected));
-  ASSERT_EQ(orb.last_backend(), "fake") << orb.last_fallback_reason();
-  EXPECT_EQ(orb.last_run().backend, "fake");
-  EXPECT_FALSE(orb.last_run().phases.empty());
-  inject(platform);
-  EXPECT_TRUE(test::OrbFeaturesEqual(orb.Extract(gray, cv::Mat(), Options(300)), expected));
-  EXPECT_EQ(orb.last_backend(), "software");
-  EXPECT_EQ(orb.last_run().backend, "software");
-  EXPECT_NE(orb.last_fallback_reason().find(reason_part), std::string::npos) << orb.last_fallback_reason();
-  const int runs = platform.runs("orb_level_accel");
-  EXPECT_TRUE(test::OrbFeaturesEqual(orb.Extract(gray, cv::Mat(), Options(300)), expected));
-  EXPECT_EQ(orb.last_backend(), "software");
-  EXPECT_EQ(platform.runs("orb_level_accel"), runs);
+  ASSERT_TRUE(test::OrbFeaturesEqual(orb.Extract(gray, cv::Mat()), expected));
+  ASSERT_EQ(orb.fallback().last_backend(), "fake") << orb.fallback().last_reason();
+  EXPECT_EQ(orb.LastRun().backend, "fake");
+  EXPECT_FALSE(orb.LastRun().phases.empty());
+  inject(*fake.platform);
+  EXPECT_TRUE(test::OrbFeaturesEqual(orb.Extract(gray, cv::Mat()), expected));
+  EXPECT_EQ(orb.fallback().last_backend(), "software");
+  EXPECT_EQ(orb.LastRun().backend, "software");
+  EXPECT_EQ(orb.Name(), "sw");
+  EXPECT_NE(orb.fallback().last_reason().find(reason_part), std::string::npos) << orb.fallback().last_reason();
+  const int runs = fake.platform->runs("orb_level_accel");
+  EXPECT_TRUE(test::OrbFeaturesEqual(orb.Extract(gray, cv::Mat()), expected));
+  EXPECT_EQ(orb.fallback().last_backend(), "software");
+  EXPECT_EQ(fake.platform->runs("orb_level_accel"), runs);
 }
 
-TEST(AcceleratedOrb, LevelHangTimesOutAndFallsBack) {
+TEST(OrbAccelEngine, LevelHangTimesOutAndFallsBack) {
   ExpectFallback([](FakeOrbPlatform& p) { p.faults("orb_level_accel").hang = true; },
                  "orb_level_accel at 0x40000000: level 0 pass (320x240) did not complete within 5");
 }
 
-TEST(AcceleratedOrb, PatchHangTimesOutAndFallsBack) {
+TEST(OrbAccelEngine, PatchHangTimesOutAndFallsBack) {
   ExpectFallback([](FakeOrbPlatform& p) { p.faults("orb_patch_accel").hang = true; },
                  "orb_patch_accel at 0x40010000: Harris pass of level 0");
 }
 
-TEST(AcceleratedOrb, AxiErrorStatusIsReportedAndFallsBack) {
+TEST(OrbAccelEngine, AxiErrorStatusIsReportedAndFallsBack) {
   ExpectFallback([](FakeOrbPlatform& p) { p.faults("orb_patch_accel").status_or = regs::orb_patch::kStatusAxiError; },
                  "axi_error: a burst was answered SLVERR/DECERR); the pass read [0x1");
   ExpectFallback([](FakeOrbPlatform& p) { p.faults("orb_level_accel").status_or = regs::orb_level::kStatusOverflow; },
                  "overflow");
 }
 
-TEST(AcceleratedOrb, RegisterSlaveErrorIsReportedWithTheAddress) {
+TEST(OrbAccelEngine, RegisterSlaveErrorIsReportedWithTheAddress) {
   ExpectFallback([](FakeOrbPlatform& p) { p.faults("orb_patch_accel").slverr_address = 0x4001'0000 + regs::orb_patch::kKpCount; },
                  "SLVERR at " + std::to_string(0x4001'0000 + regs::orb_patch::kKpCount));
 }
@@ -267,32 +287,66 @@ void ExpectCorruptionCaught(bool describe, const std::string& reason_part) {
       return out;
     };
   }
-  AcceleratedOrb orb(std::make_unique<FakeOrbPlatform>(kernels), Quiet());
+  FakeEngine fake = MakeEngine(Options(300), kernels);
+  OrbAccelEngine& orb = *fake.engine;
   const cv::Mat gray = Noise(320, 240, 6);
   const OrbFeatures expected = ExtractOrbGolden(gray, cv::Mat(), Options(300));
-  ASSERT_TRUE(test::OrbFeaturesEqual(orb.Extract(gray, cv::Mat(), Options(300)), expected));
-  ASSERT_EQ(orb.last_backend(), "fake");
+  ASSERT_TRUE(test::OrbFeaturesEqual(orb.Extract(gray, cv::Mat()), expected));
+  ASSERT_EQ(orb.fallback().last_backend(), "fake");
   *corrupt = true;
-  EXPECT_TRUE(test::OrbFeaturesEqual(orb.Extract(gray, cv::Mat(), Options(300)), expected));
-  EXPECT_EQ(orb.last_backend(), "software");
-  EXPECT_NE(orb.last_fallback_reason().find(reason_part), std::string::npos) << orb.last_fallback_reason();
-  EXPECT_NE(orb.last_fallback_reason().find(" at 0x1"), std::string::npos) << orb.last_fallback_reason();
+  EXPECT_TRUE(test::OrbFeaturesEqual(orb.Extract(gray, cv::Mat()), expected));
+  EXPECT_EQ(orb.fallback().last_backend(), "software");
+  const std::string& reason = orb.fallback().last_reason();
+  EXPECT_NE(reason.find(reason_part), std::string::npos) << reason;
+  EXPECT_NE(reason.find(" at 0x1"), std::string::npos) << reason;
 }
 
-TEST(AcceleratedOrb, InconsistentDescribeRecordIsRefusedWithTheAddress) {
+TEST(OrbAccelEngine, InconsistentDescribeRecordIsRefusedWithTheAddress) {
   ExpectCorruptionCaught(true, "describe record 0 of level 0");
 }
 
-TEST(AcceleratedOrb, CornerRecordsOutOfOrderAreRefusedWithTheAddress) {
+TEST(OrbAccelEngine, CornerRecordsOutOfOrderAreRefusedWithTheAddress) {
   ExpectCorruptionCaught(false, "corner record 1");
 }
 
-TEST(AcceleratedOrb, MissingDeviceFallsBackAtConstruction) {
-  AcceleratedOrb orb(std::make_unique<FakeOrbPlatform>(ReferenceOrbKernels(), 8u << 20, false), Quiet());
+TEST(OrbAccelEngine, MissingDeviceFallsBackAtConstruction) {
+  FakeEngine fake = MakeEngine(Options(100), ReferenceOrbKernels(), 8u << 20, false);
+  OrbAccelEngine& orb = *fake.engine;
   EXPECT_FALSE(orb.accelerated());
+  EXPECT_EQ(orb.Name(), "sw");
   const cv::Mat gray = Noise(200, 150, 1);
-  EXPECT_TRUE(test::OrbFeaturesEqual(orb.Extract(gray, cv::Mat(), Options(100)), ExtractOrbGolden(gray, cv::Mat(), Options(100))));
-  EXPECT_EQ(orb.last_backend(), "software");
+  EXPECT_TRUE(test::OrbFeaturesEqual(orb.Extract(gray, cv::Mat()), ExtractOrbGolden(gray, cv::Mat(), Options(100))));
+  EXPECT_EQ(orb.fallback().last_backend(), "software");
+  EXPECT_NE(orb.fallback().last_reason().find("no device 'orb_patch_accel'"), std::string::npos)
+      << orb.fallback().last_reason();
+  EXPECT_EQ(fake.platform->runs("orb_level_accel"), 0);
+}
+
+// Two engines made from one accelerator share its platform and its fault state: a fault of one sends both to
+// software.
+TEST(OrbAccelEngine, EnginesOfOneAcceleratorShareThePlatformAndTheFaultState) {
+  auto owned = std::make_unique<FakeOrbPlatform>(ReferenceOrbKernels());
+  FakeOrbPlatform* platform = owned.get();
+  const auto accelerator = accel::Accelerator::OnPlatform(std::move(owned), Quiet());
+  OrbAccelEngine a(Options(300), accelerator), b(Options(200), accelerator);
+  EXPECT_EQ(a.platform(), platform);
+  EXPECT_EQ(b.platform(), platform);
+  const cv::Mat gray = Noise(320, 240, 7);
+  ASSERT_TRUE(test::OrbFeaturesEqual(a.Extract(gray, cv::Mat()), ExtractOrbGolden(gray, cv::Mat(), Options(300))));
+  ASSERT_TRUE(test::OrbFeaturesEqual(b.Extract(gray, cv::Mat()), ExtractOrbGolden(gray, cv::Mat(), Options(200))));
+  EXPECT_EQ(a.fallback().last_backend(), "fake");
+  EXPECT_EQ(b.fallback().last_backend(), "fake");
+  platform->faults("orb_patch_accel").hang = true;
+  EXPECT_TRUE(test::OrbFeaturesEqual(a.Extract(gray, cv::Mat()), ExtractOrbGolden(gray, cv::Mat(), Options(300))));
+  EXPECT_EQ(a.fallback().last_backend(), "software");
+  EXPECT_EQ(accelerator->FaultCount(OrbKernelSite().kernel), 1);
+  platform->faults("orb_patch_accel").hang = false;
+  const int runs = platform->runs("orb_level_accel");
+  EXPECT_TRUE(test::OrbFeaturesEqual(b.Extract(gray, cv::Mat()), ExtractOrbGolden(gray, cv::Mat(), Options(200))));
+  EXPECT_EQ(b.fallback().last_backend(), "software");
+  EXPECT_EQ(b.fallback().software_reason(), "accelerator failed");
+  EXPECT_FALSE(b.accelerated());
+  EXPECT_EQ(platform->runs("orb_level_accel"), runs);  // b no longer reaches the IPs
 }
 
 }  // namespace

@@ -1,25 +1,51 @@
-#include "sw/orb/orb_records.h"
+#include "drivers/orb/orb_records.h"
 
 #include <cstring>
+#include <iterator>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
-#include "sw/core/error.h"
+#include "drivers/device/errors.h"
 
-namespace covis {
+namespace covis::drivers {
 namespace {
 
 TEST(OrbRecordsTest, CornerRecordLayout) {
   EXPECT_EQ(PackOrbCorner(0x123, 0x456, 0x78), 0x78456123u);
-  const FastCorner c = UnpackOrbCorner(0xFFABC123u);
+  const OrbCornerRecord c = UnpackOrbCorner(0xFFABC123u);
   EXPECT_EQ(c.x, 0x123);
   EXPECT_EQ(c.y, 0xABC);
   EXPECT_EQ(c.score, 0xFF);
   const uint32_t words[] = {PackOrbCorner(31, 40, 20), PackOrbCorner(4094, 4094, 255)};
   const auto corners = UnpackOrbCorners(words, 2);
   ASSERT_EQ(corners.size(), 2u);
-  EXPECT_EQ(corners[0], (FastCorner{31, 40, 20}));
-  EXPECT_EQ(corners[1], (FastCorner{4094, 4094, 255}));
+  EXPECT_EQ(corners[0], (OrbCornerRecord{31, 40, 20}));
+  EXPECT_EQ(corners[1], (OrbCornerRecord{4094, 4094, 255}));
+  const std::vector<uint32_t> back = PackOrbCorners(corners);
+  EXPECT_EQ(back, std::vector<uint32_t>(std::begin(words), std::end(words)));
+  EXPECT_EQ(kOrbMaxLevelSide, 4095u);
+}
+
+TEST(OrbRecordsTest, MisplacedCornersAreFound) {
+  // A 100x80 level with edge 31: x in 31..68, y in 31..48.
+  const std::vector<OrbCornerRecord> good = {{31, 31, 9}, {68, 31, 9}, {40, 32, 9}, {31, 48, 9}};
+  EXPECT_EQ(FirstMisplacedOrbCorner(good, 100, 80, 31), good.size());
+  EXPECT_EQ(FirstMisplacedOrbCorner({}, 100, 80, 31), 0u);
+  auto bad = good;
+  bad[2] = {69, 32, 9};  // x = width - edge
+  EXPECT_EQ(FirstMisplacedOrbCorner(bad, 100, 80, 31), 2u);
+  bad = good;
+  bad[3] = {31, 49, 9};  // y = height - edge
+  EXPECT_EQ(FirstMisplacedOrbCorner(bad, 100, 80, 31), 3u);
+  bad = good;
+  std::swap(bad[0], bad[1]);  // out of raster order
+  EXPECT_EQ(FirstMisplacedOrbCorner(bad, 100, 80, 31), 1u);
+  bad = good;
+  bad[1] = bad[0];  // a repeated corner is not after its predecessor either
+  EXPECT_EQ(FirstMisplacedOrbCorner(bad, 100, 80, 31), 1u);
+  EXPECT_EQ(FirstMisplacedOrbCorner({{5, 5, 1}}, 100, 80, 31), 0u);
 }
 
 TEST(OrbRecordsTest, ResizeCoefLayout) {
@@ -69,4 +95,4 @@ TEST(OrbRecordsTest, HarrisRecordRoundTrip) {
 }
 
 }  // namespace
-}  // namespace covis
+}  // namespace covis::drivers

@@ -1,12 +1,12 @@
-#include "sim/orb/orb_cosim.h"
+#include "sw/cosim/orb_cosim.h"
 
 #include <cstring>
 
 #include "sim/device/sim_platform.h"
-#include "hls/orb/orb_csim.h"
-#include "drivers/device/errors.h"
+#include "sw/core/error.h"
+#include "sw/cosim/orb_hls.h"
 
-namespace covis::sim {
+namespace covis::cosim {
 
 std::string OrbFeaturesDiff(const OrbFeatures& got, const OrbFeatures& expected) {
   if (got.keypoints.size() != expected.keypoints.size()) {
@@ -34,10 +34,10 @@ std::string OrbFeaturesDiff(const OrbFeatures& got, const OrbFeatures& expected)
   return "";
 }
 
-drivers::AccelOptions OrbCosimAccelOptions(double stall, uint64_t seed) {
-  drivers::AccelOptions a;
-  a.backend = drivers::AccelBackend::kSim;
-  a.sim.twin.top = drivers::kOrbTwinTop;
+accel::AccelOptions OrbCosimAccelOptions(double stall, uint64_t seed) {
+  accel::AccelOptions a;
+  a.backend = accel::Backend::kSim;
+  a.sim.twin.top = OrbKernelSite().twin_top;
   a.sim.twin.ddr.size_bytes = 64ull << 20;
   if (stall > 0) a.sim.twin.ddr.SetAllStalls(stall, seed);
   a.timeout = std::chrono::milliseconds(100);  // fabric time per IP run; a 1226x370 level 0 pass is ~3 ms
@@ -45,7 +45,8 @@ drivers::AccelOptions OrbCosimAccelOptions(double stall, uint64_t seed) {
   return a;
 }
 
-OrbCheck CheckOrbOnImage(const cv::Mat& gray, const OrbOptions& options, drivers::AcceleratedOrb* orb) {
+OrbCheck CheckOrbOnImage(const cv::Mat& gray, OrbAccelEngine* orb) {
+  const OrbOptions& options = orb->options();
   OrbCheck check;
   check.size = gray.size();
   const OrbFeatures golden = ExtractOrbGolden(gray, cv::Mat(), options);
@@ -59,20 +60,21 @@ OrbCheck CheckOrbOnImage(const cv::Mat& gray, const OrbOptions& options, drivers
   }
   check.hls_equal = hls_diff.empty();
 
-  auto* platform = dynamic_cast<drivers::SimPlatform*>(orb->platform());
+  auto* platform = dynamic_cast<sim::SimPlatform*>(orb->platform());
   uint64_t read0 = 0, written0 = 0;
   if (platform) {
     read0 = platform->twin().ddr().bytes_read();
     written0 = platform->twin().ddr().bytes_written();
   }
-  const OrbFeatures rtl = orb->Extract(gray, cv::Mat(), options);
+  const OrbFeatures rtl = orb->Extract(gray, cv::Mat());
   std::string rtl_diff;
-  if (orb->last_backend() != "sim") {
-    rtl_diff = "the twin did not run (" +
-               (orb->last_fallback_reason().empty() ? std::string("no ORB top") : orb->last_fallback_reason()) + ")";
+  if (orb->fallback().last_backend() != "sim") {
+    const std::string& reason = orb->fallback().last_reason().empty() ? orb->fallback().software_reason()
+                                                                       : orb->fallback().last_reason();
+    rtl_diff = "the twin did not run (" + (reason.empty() ? std::string("no ORB top") : reason) + ")";
   } else {
     rtl_diff = OrbFeaturesDiff(rtl, golden);
-    check.run = orb->last_driver_run();
+    check.run = orb->last_frame();
     if (platform) {
       check.ddr_bytes_read = platform->twin().ddr().bytes_read() - read0;
       check.ddr_bytes_written = platform->twin().ddr().bytes_written() - written0;
@@ -84,4 +86,4 @@ OrbCheck CheckOrbOnImage(const cv::Mat& gray, const OrbOptions& options, drivers
   return check;
 }
 
-}  // namespace covis::sim
+}  // namespace covis::cosim

@@ -1,18 +1,17 @@
-#include "hls/orb/orb_csim.h"
+#include "sim/orb/orb_csim.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 #include <string>
 
+#include <opencv2/core.hpp>
+
+#include "drivers/device/errors.h"
 #include "hls/orb/orb_level_accel.h"
 #include "hls/orb/orb_patch_accel.h"
-#include "sw/core/error.h"
-#include "sw/core/image_io.h"
-#include "sw/orb/orb_frame_plan.h"
-#include "sw/orb/orb_pyramid.h"
-#include "sw/orb/orb_select.h"
 
-namespace covis {
+namespace covis::sim {
 namespace {
 
 using Words = std::vector<ap_uint<64>>;
@@ -52,7 +51,7 @@ void Store(const OrbBusMemory& m, const Region& r, const Words& words, size_t by
   }
 }
 
-std::string Hex(uint32_t v) {
+std::string StatusText(uint32_t v) {
   char text[16];
   std::snprintf(text, sizeof(text), "0x%X", v);
   return text;
@@ -171,11 +170,12 @@ void CheckLevelImage(const cv::Mat& image, const char* what) {
   if (image.empty() || image.type() != CV_8UC1) throw InputError(std::string(what) + ": expected a CV_8UC1 image");
 }
 
-uint32_t KeypointRecords(ScratchMemory* memory, const std::vector<std::pair<int, int>>& xy) {
-  const uint32_t addr = memory->Allocate(4 * xy.size());
-  for (size_t i = 0; i < xy.size(); ++i) {
-    const uint32_t word = PackOrbCorner(static_cast<uint32_t>(xy[i].first), static_cast<uint32_t>(xy[i].second), 0);
-    std::memcpy(memory->At(addr) + 4 * i, &word, 4);
+uint32_t KeypointRecords(ScratchMemory* memory, const std::vector<drivers::OrbCornerRecord>& keypoints) {
+  const uint32_t addr = memory->Allocate(drivers::kOrbCornerRecordBytes * keypoints.size());
+  for (size_t i = 0; i < keypoints.size(); ++i) {
+    const uint32_t word = drivers::PackOrbCorner(static_cast<uint32_t>(keypoints[i].x),
+                                                 static_cast<uint32_t>(keypoints[i].y), 0);
+    std::memcpy(memory->At(addr) + drivers::kOrbCornerRecordBytes * i, &word, drivers::kOrbCornerRecordBytes);
   }
   return addr;
 }
@@ -183,7 +183,7 @@ uint32_t KeypointRecords(ScratchMemory* memory, const std::vector<std::pair<int,
 }  // namespace
 
 OrbLevelCsimOutput RunOrbLevelOnImage(const cv::Mat& level, int threshold, int edge, cv::Size next_size,
-                                      const std::vector<uint32_t>& resize_coefs) {
+                                      const std::vector<uint32_t>& coef_words) {
   CheckLevelImage(level, "orb_level C-sim");
   ScratchMemory memory;
   OrbLevelRegs regs;
@@ -202,12 +202,12 @@ OrbLevelCsimOutput RunOrbLevelOnImage(const cv::Mat& level, int threshold, int e
     regs.next_height = static_cast<uint32_t>(next_size.height);
     regs.next_stride = static_cast<uint32_t>(RoundUp8(next_size.width));
     regs.next_addr = memory.Allocate(static_cast<size_t>(regs.next_stride) * next_size.height);
-    regs.coef_addr = memory.Allocate(4 * resize_coefs.size());
-    std::memcpy(memory.At(regs.coef_addr), resize_coefs.data(), 4 * resize_coefs.size());
+    regs.coef_addr = memory.Allocate(drivers::kOrbCoefWordBytes * coef_words.size());
+    std::memcpy(memory.At(regs.coef_addr), coef_words.data(), drivers::kOrbCoefWordBytes * coef_words.size());
   }
   const OrbLevelOutRegs result = RunOrbLevelCsim(memory.Bus(), regs);
   if (result.status != 0) {
-    throw DeviceError("orb_level C-sim: status " + Hex(result.status) + " on a " + std::to_string(level.cols) + "x" +
+    throw DeviceError("orb_level C-sim: status " + StatusText(result.status) + " on a " + std::to_string(level.cols) + "x" +
                       std::to_string(level.rows) + " level");
   }
   OrbLevelCsimOutput out;
@@ -215,13 +215,13 @@ OrbLevelCsimOutput RunOrbLevelOnImage(const cv::Mat& level, int threshold, int e
   out.cycles = result.cycles;
   std::vector<uint32_t> records(result.corner_count);
   if (!records.empty()) std::memcpy(records.data(), memory.At(regs.corner_addr), 4 * records.size());
-  out.corners = UnpackOrbCorners(records.data(), records.size());
+  out.corners = drivers::UnpackOrbCorners(records.data(), records.size());
   out.blurred = memory.GetImage(regs.blur_addr, regs.blur_stride, level.cols, level.rows);
   if (next_size.width > 0) out.next = memory.GetImage(regs.next_addr, regs.next_stride, next_size.width, next_size.height);
   return out;
 }
 
-std::vector<int64_t> RunOrbHarrisOnImage(const cv::Mat& level, const std::vector<FastCorner>& corners,
+std::vector<int64_t> RunOrbHarrisOnImage(const cv::Mat& level, const std::vector<drivers::OrbCornerRecord>& corners,
                                          uint32_t* cycles) {
   CheckLevelImage(level, "orb_patch C-sim");
   std::vector<int64_t> harris;
@@ -233,26 +233,25 @@ std::vector<int64_t> RunOrbHarrisOnImage(const cv::Mat& level, const std::vector
   regs.level_addr = memory.PutImage(level, &regs.level_stride);
   regs.width = static_cast<uint32_t>(level.cols);
   regs.height = static_cast<uint32_t>(level.rows);
-  std::vector<std::pair<int, int>> xy;
-  for (const FastCorner& c : corners) xy.emplace_back(c.x, c.y);
-  regs.kp_addr = KeypointRecords(&memory, xy);
+  regs.kp_addr = KeypointRecords(&memory, corners);
   regs.kp_count = static_cast<uint32_t>(corners.size());
-  regs.out_addr = memory.Allocate(kOrbHarrisRecordBytes * corners.size());
+  regs.out_addr = memory.Allocate(drivers::kOrbHarrisRecordBytes * corners.size());
   const OrbPatchOutRegs result = RunOrbPatchCsim(memory.Bus(), regs);
-  if (result.status != 0) throw DeviceError("orb_patch C-sim (Harris): status " + Hex(result.status));
+  if (result.status != 0) throw DeviceError("orb_patch C-sim (Harris): status " + StatusText(result.status));
   if (cycles != nullptr) *cycles = result.cycles;
   for (size_t i = 0; i < corners.size(); ++i) {
-    harris.push_back(UnpackOrbHarrisRecord(memory.At(regs.out_addr) + kOrbHarrisRecordBytes * i));
+    harris.push_back(drivers::UnpackOrbHarrisRecord(memory.At(regs.out_addr) + drivers::kOrbHarrisRecordBytes * i));
   }
   return harris;
 }
 
-std::vector<OrbDescribeRecord> RunOrbDescribeOnImage(const cv::Mat& level, const cv::Mat& blurred,
-                                                     const std::vector<OrbKeypoint>& keypoints, uint32_t* cycles) {
+std::vector<drivers::OrbDescribeRecord> RunOrbDescribeOnImage(const cv::Mat& level, const cv::Mat& blurred,
+                                                              const std::vector<drivers::OrbCornerRecord>& keypoints,
+                                                              uint32_t* cycles) {
   CheckLevelImage(level, "orb_patch C-sim");
   CheckLevelImage(blurred, "orb_patch C-sim blurred level");
   if (blurred.size() != level.size()) throw InputError("orb_patch C-sim: blurred level size differs from the level");
-  std::vector<OrbDescribeRecord> records;
+  std::vector<drivers::OrbDescribeRecord> records;
   if (cycles != nullptr) *cycles = 0;
   if (keypoints.empty()) return records;
   ScratchMemory memory;
@@ -262,55 +261,177 @@ std::vector<OrbDescribeRecord> RunOrbDescribeOnImage(const cv::Mat& level, const
   regs.blur_addr = memory.PutImage(blurred, &regs.blur_stride);
   regs.width = static_cast<uint32_t>(level.cols);
   regs.height = static_cast<uint32_t>(level.rows);
-  std::vector<std::pair<int, int>> xy;
-  for (const OrbKeypoint& kp : keypoints) xy.emplace_back(kp.x, kp.y);
-  regs.kp_addr = KeypointRecords(&memory, xy);
+  regs.kp_addr = KeypointRecords(&memory, keypoints);
   regs.kp_count = static_cast<uint32_t>(keypoints.size());
-  regs.out_addr = memory.Allocate(kOrbDescribeRecordBytes * keypoints.size());
+  regs.out_addr = memory.Allocate(drivers::kOrbDescribeRecordBytes * keypoints.size());
   const OrbPatchOutRegs result = RunOrbPatchCsim(memory.Bus(), regs);
-  if (result.status != 0) throw DeviceError("orb_patch C-sim (describe): status " + Hex(result.status));
+  if (result.status != 0) throw DeviceError("orb_patch C-sim (describe): status " + StatusText(result.status));
   if (cycles != nullptr) *cycles = result.cycles;
   for (size_t i = 0; i < keypoints.size(); ++i) {
-    records.push_back(UnpackOrbDescribeRecord(memory.At(regs.out_addr) + kOrbDescribeRecordBytes * i));
+    records.push_back(
+        drivers::UnpackOrbDescribeRecord(memory.At(regs.out_addr) + drivers::kOrbDescribeRecordBytes * i));
   }
   return records;
 }
 
-OrbHlsFrame ExtractOrbHls(const cv::Mat& gray, const cv::Mat& mask, const OrbOptions& options) {
-  options.Check();
-  CheckGray8(gray, "ORB input");
-  if (!mask.empty()) {
-    CheckGray8(mask, "ORB mask");
-    if (mask.size() != gray.size()) {
-      throw InputError("ORB mask is " + std::to_string(mask.cols) + "x" + std::to_string(mask.rows) +
-                       " but the image is " + std::to_string(gray.cols) + "x" + std::to_string(gray.rows));
-    }
+namespace {
+
+constexpr uint32_t kBase = 0x10000000u;  // non-zero, so that address arithmetic is exercised
+
+std::string SizeText(uint32_t width, uint32_t height) { return std::to_string(width) + "x" + std::to_string(height); }
+
+}  // namespace
+
+void OrbCsimIps::CheckImageSize(uint32_t width, uint32_t height) const {
+  if (width > drivers::kOrbMaxLevelSide || height > drivers::kOrbMaxLevelSide || width > kOrbLevelMaxWidth ||
+      height > kOrbLevelMaxHeight) {
+    throw DeviceError("orb_level C-sim: image " + SizeText(width, height) + " exceeds the kernel's line buffers (" +
+                      "COVIS_ORB_MAX_WIDTH " + std::to_string(kOrbLevelMaxWidth) + ", COVIS_ORB_MAX_HEIGHT " +
+                      std::to_string(kOrbLevelMaxHeight) + ")");
   }
-  const OrbFramePlan plan = MakeOrbFramePlan(gray.size(), options);
-  const std::vector<cv::Mat> masks = BuildOrbMaskPyramid(mask, options);
-  OrbHlsFrame frame;
-  frame.levels.resize(plan.levels.size());
-  std::vector<OrbLevelOutput> outputs(plan.levels.size());
-  cv::Mat level = gray.isContinuous() ? gray : gray.clone();
-  for (int k = 0; k < plan.active_levels; ++k) {
-    const OrbLevelPlan& lp = plan.levels[k];
-    const bool more = k + 1 < plan.active_levels;
-    const OrbLevelCsimOutput pass = RunOrbLevelOnImage(level, options.fast_threshold, options.edge_threshold,
-                                                       more ? lp.next_size : cv::Size(), lp.resize_coefs);
-    OrbHlsLevelStats& stats = frame.levels[k];
-    stats.corners = pass.corner_count;
-    stats.level_cycles = pass.cycles;
-    const std::vector<FastCorner> candidates =
-        SelectOrbCandidates(pass.corners, masks.empty() ? cv::Mat() : masks[k], lp.budget);
-    stats.candidates = static_cast<uint32_t>(candidates.size());
-    const std::vector<int64_t> harris = RunOrbHarrisOnImage(level, candidates, &stats.harris_cycles);
-    outputs[k].keypoints = SelectOrbByHarris(k, candidates, harris, lp.budget);
-    stats.keypoints = static_cast<uint32_t>(outputs[k].keypoints.size());
-    outputs[k].described = RunOrbDescribeOnImage(level, pass.blurred, outputs[k].keypoints, &stats.describe_cycles);
-    if (more) level = pass.next;
-  }
-  frame.features = AssembleOrbFeatures(outputs);
-  return frame;
 }
 
-}  // namespace covis
+uint32_t OrbCsimIps::Allocate(size_t bytes) {
+  const uint32_t address = static_cast<uint32_t>(kBase + memory_.size());
+  memory_.resize(memory_.size() + RoundUp8(std::max<size_t>(bytes, 8)), 0);
+  return address;
+}
+
+uint8_t* OrbCsimIps::At(uint32_t address) { return memory_.data() + (address - kBase); }
+
+OrbBusMemory OrbCsimIps::Bus() { return OrbBusMemory{memory_.data(), memory_.size(), kBase}; }
+
+void OrbCsimIps::Prepare(const drivers::OrbFrameShape& shape) {
+  if (!levels_.empty() && shape_ == shape) return;
+  shape_ = shape;
+  levels_.assign(shape.levels.size(), Level{});
+  memory_.clear();
+  uint32_t next_image = 0;
+  for (size_t k = 0; k < shape.levels.size(); ++k) {
+    const drivers::OrbLevelShape& ls = shape.levels[k];
+    Level& level = levels_[k];
+    level.stride = static_cast<uint32_t>(RoundUp8(ls.width));
+    level.image = k == 0 ? Allocate(static_cast<size_t>(level.stride) * ls.height) : next_image;
+    level.blur = Allocate(static_cast<size_t>(level.stride) * ls.height);
+    const uint32_t inner_w = ls.width > 2 * shape.edge ? ls.width - 2 * shape.edge : 0;
+    const uint32_t inner_h = ls.height > 2 * shape.edge ? ls.height - 2 * shape.edge : 0;
+    level.corner_capacity = (inner_w + 1) / 2 * ((inner_h + 1) / 2);
+    level.corners = Allocate(drivers::kOrbCornerRecordBytes * level.corner_capacity);
+    if (ls.next_width != 0) {
+      next_image = Allocate(static_cast<size_t>(RoundUp8(ls.next_width)) * ls.next_height);
+      level.coefs = Allocate(drivers::kOrbCoefWordBytes * ls.coef_words.size());
+      std::memcpy(At(level.coefs), ls.coef_words.data(), drivers::kOrbCoefWordBytes * ls.coef_words.size());
+    }
+  }
+  frame_bytes_ = memory_.size();
+}
+
+void OrbCsimIps::LoadImage(const uint8_t* pixels, size_t step) {
+  const drivers::OrbLevelShape& ls = shape_.levels.at(0);
+  for (uint32_t y = 0; y < ls.height; ++y) {
+    uint8_t* row = At(levels_[0].image) + static_cast<size_t>(y) * levels_[0].stride;
+    std::memcpy(row, pixels + y * step, ls.width);
+    std::memset(row + ls.width, 0, levels_[0].stride - ls.width);
+  }
+}
+
+void OrbCsimIps::StartLevel(int k, uint32_t threshold) {
+  const drivers::OrbLevelShape& ls = shape_.levels.at(k);
+  Level& level = levels_[k];
+  OrbLevelRegs regs;
+  regs.src_addr = level.image;
+  regs.src_stride = level.stride;
+  regs.width = ls.width;
+  regs.height = ls.height;
+  regs.threshold = threshold;
+  regs.edge = shape_.edge;
+  regs.corner_addr = level.corners;
+  regs.corner_capacity = level.corner_capacity;
+  regs.blur_addr = level.blur;
+  regs.blur_stride = level.stride;
+  if (ls.next_width != 0) {
+    regs.next_addr = levels_[k + 1].image;
+    regs.next_stride = levels_[k + 1].stride;
+    regs.next_width = ls.next_width;
+    regs.next_height = ls.next_height;
+    regs.coef_addr = level.coefs;
+  }
+  level.result = RunOrbLevelCsim(Bus(), regs);
+}
+
+drivers::OrbLevelPass OrbCsimIps::WaitLevel(int k) {
+  const drivers::OrbLevelShape& ls = shape_.levels.at(k);
+  const Level& level = levels_[k];
+  if (level.result.status != 0) {
+    throw DeviceError("orb_level C-sim: status " + StatusText(level.result.status) + " on a " +
+                      SizeText(ls.width, ls.height) + " level");
+  }
+  std::vector<uint32_t> words(level.result.corner_count);
+  if (!words.empty()) std::memcpy(words.data(), At(level.corners), drivers::kOrbCornerRecordBytes * words.size());
+  drivers::OrbLevelPass pass;
+  pass.corners = drivers::UnpackOrbCorners(words.data(), words.size());
+  pass.cycles = level.result.cycles;
+  const size_t bad = drivers::FirstMisplacedOrbCorner(pass.corners, ls.width, ls.height, shape_.edge);
+  if (bad < pass.corners.size()) {
+    throw DeviceError("orb_level C-sim: corner record " + std::to_string(bad) + " of a " +
+                      SizeText(ls.width, ls.height) + " level is not inside the edge in raster order");
+  }
+  return pass;
+}
+
+OrbPatchOutRegs OrbCsimIps::RunPatch(int k, uint32_t mode, const std::vector<drivers::OrbCornerRecord>& keypoints,
+                                     size_t record_bytes, const char* what) {
+  const drivers::OrbLevelShape& ls = shape_.levels.at(k);
+  const Level& level = levels_[k];
+  memory_.resize(frame_bytes_);
+  const std::vector<uint32_t> list = drivers::PackOrbCorners(keypoints);
+  const uint32_t list_address = Allocate(drivers::kOrbCornerRecordBytes * list.size());
+  std::memcpy(At(list_address), list.data(), drivers::kOrbCornerRecordBytes * list.size());
+  records_ = Allocate(record_bytes * keypoints.size());
+  OrbPatchRegs regs;
+  regs.mode = mode;
+  regs.level_addr = level.image;
+  regs.level_stride = level.stride;
+  regs.blur_addr = level.blur;
+  regs.blur_stride = level.stride;
+  regs.width = ls.width;
+  regs.height = ls.height;
+  regs.kp_addr = list_address;
+  regs.kp_count = static_cast<uint32_t>(keypoints.size());
+  regs.out_addr = records_;
+  const OrbPatchOutRegs result = RunOrbPatchCsim(Bus(), regs);
+  if (result.status != 0) {
+    throw DeviceError(std::string("orb_patch C-sim (") + what + "): status " + StatusText(result.status));
+  }
+  return result;
+}
+
+drivers::OrbHarrisPass OrbCsimIps::RunHarris(int k, const std::vector<drivers::OrbCornerRecord>& keypoints) {
+  drivers::OrbHarrisPass pass;
+  if (keypoints.empty()) return pass;
+  pass.cycles = RunPatch(k, kOrbPatchModeHarris, keypoints, drivers::kOrbHarrisRecordBytes, "Harris").cycles;
+  for (size_t i = 0; i < keypoints.size(); ++i) {
+    pass.scores.push_back(drivers::UnpackOrbHarrisRecord(At(records_) + drivers::kOrbHarrisRecordBytes * i));
+  }
+  return pass;
+}
+
+drivers::OrbDescribePass OrbCsimIps::RunDescribe(int k, const std::vector<drivers::OrbCornerRecord>& keypoints) {
+  drivers::OrbDescribePass pass;
+  if (keypoints.empty()) return pass;
+  pass.cycles = RunPatch(k, kOrbPatchModeDescribe, keypoints, drivers::kOrbDescribeRecordBytes, "describe").cycles;
+  for (size_t i = 0; i < keypoints.size(); ++i) {
+    try {
+      pass.records.push_back(drivers::UnpackOrbDescribeRecord(At(records_) + drivers::kOrbDescribeRecordBytes * i));
+    } catch (const DeviceError& e) {
+      throw DeviceError(DescribeRecordPlace(k, i) + ": " + e.what());
+    }
+  }
+  return pass;
+}
+
+std::string OrbCsimIps::DescribeRecordPlace(int k, size_t i) const {
+  return "orb_patch C-sim: describe record " + std::to_string(i) + " of level " + std::to_string(k);
+}
+
+}  // namespace covis::sim

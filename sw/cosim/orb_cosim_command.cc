@@ -9,14 +9,15 @@
 #include <vector>
 
 #include "sim/common/cosim_registry.h"
-#include "sim/orb/orb_cosim.h"
+#include "sw/accel/accelerator.h"
 #include "sw/cli/args.h"
 #include "sw/core/data_dir.h"
-#include "drivers/device/errors.h"
+#include "sw/core/error.h"
 #include "sw/core/image_io.h"
 #include "sw/core/real_images.h"
+#include "sw/cosim/orb_cosim.h"
 
-namespace covis::sim {
+namespace covis::cosim {
 namespace {
 
 constexpr const char* kUsage =
@@ -56,7 +57,6 @@ int RunOrbCosim(const std::vector<std::string>& argv) {
   OrbOptions options;
   options.nfeatures = args.GetInt("--nfeatures", 1000);
   options.nlevels = args.GetInt("--nlevels", 8);
-  options.backend = OrbBackendKind::kSw;
   options.Check();
   const int kitti = args.GetInt("--kitti", 20);
   if (kitti < 0 || kitti > 160) throw InputError("--kitti " + std::to_string(kitti) + ": expected 0..160");
@@ -92,8 +92,9 @@ int RunOrbCosim(const std::vector<std::string>& argv) {
   }
   if (limit > 0 && static_cast<size_t>(limit) < images.size()) images.resize(limit);
 
-  const drivers::AccelOptions accel = OrbCosimAccelOptions(stall, seed);
-  drivers::AcceleratedOrb orb(accel);
+  const accel::AccelOptions accel = OrbCosimAccelOptions(stall, seed);
+  options.accel = accel;
+  OrbAccelEngine orb(options, accel::Accelerator::Create(accel));
   std::cout << "ORB cosimulation: nfeatures " << options.nfeatures << ", " << options.nlevels << " levels, FAST t "
             << options.fast_threshold << ", twin clock " << accel.sim.twin.clock_hz / 1e6 << " MHz, "
             << (stall > 0 ? "seeded random DDR stalls p=" + std::to_string(stall).substr(0, 4) + " on AR/R/AW/W/B (seed " +
@@ -109,7 +110,7 @@ int RunOrbCosim(const std::vector<std::string>& argv) {
   double total_wall = 0;
   for (const NamedImage& e : images) {
     const cv::Mat gray = LoadGray8(e.path);
-    const OrbCheck c = CheckOrbOnImage(gray, options, &orb);
+    const OrbCheck c = CheckOrbOnImage(gray, &orb);
     const double ms = c.run.fabric_seconds() * 1e3;
     std::cout << std::left << std::setw(16) << e.name << std::setw(11)
               << (std::to_string(c.size.width) + "x" + std::to_string(c.size.height)) << std::right << std::setw(7)
@@ -125,7 +126,7 @@ int RunOrbCosim(const std::vector<std::string>& argv) {
     }
     if (args.Flag("--phases")) {
       for (size_t k = 0; k < c.run.levels.size(); ++k) {
-        const drivers::OrbLevelRun& l = c.run.levels[k];
+        const OrbLevelRun& l = c.run.levels[k];
         std::cout << "    level " << k << " " << l.size.width << "x" << l.size.height << ": stream " << l.stream_cycles
                   << ", harris " << l.harris_cycles << " (" << l.candidates << " candidates), describe "
                   << l.describe_cycles << " (" << l.keypoints << " keypoints), " << l.corners << " corners\n";
@@ -146,7 +147,7 @@ int RunOrbCosim(const std::vector<std::string>& argv) {
 }
 
 }  // namespace
-}  // namespace covis::sim
+}  // namespace covis::cosim
 
 COVIS_COSIM_KERNEL("orb", "ORB (both IPs): golden == HLS == RTL twin through the driver on the real images",
-                   covis::sim::RunOrbCosim);
+                   covis::cosim::RunOrbCosim);

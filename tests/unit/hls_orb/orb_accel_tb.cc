@@ -1,7 +1,9 @@
-// Vitis-HLS-style C-simulation testbench for orb_level_accel and orb_patch_accel (csim_design in script_level.tcl /
-// script_patch.tcl; also built and run here as the ctest hls_orb_accel_tb). Returns 0 when both kernels equal the
-// golden model on every generated frame, 1 otherwise. Frames are generated (no data files): seeded noise smoothed into
-// blobs, at an odd width, a pyramid-level pair and the edge cases of the patch engine.
+// Vitis-HLS-style C-simulation testbench for orb_level_accel and orb_patch_accel (csim_design in
+// hls/orb/script_level.tcl / script_patch.tcl; also built and run here as the ctest hls_orb_accel_tb). It lives with
+// the tests because it compares the kernels with the golden model (sw/orb), which the hls/ layer does not include.
+// Returns 0 when both kernels equal the golden model on every generated frame, 1 otherwise. Frames are generated (no
+// data files): seeded noise smoothed into blobs, at an odd width, a pyramid-level pair and the edge cases of the patch
+// engine.
 #include <cstdint>
 #include <cstdio>
 #include <vector>
@@ -9,13 +11,14 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "hls/orb/orb_csim.h"
+#include "hls/common/xorshift_tb.h"
+#include "sim/orb/orb_csim.h"
+#include "sw/cosim/orb_hls.h"
 #include "sw/orb/gaussian_blur7.h"
 #include "sw/orb/harris_score.h"
 #include "sw/orb/linear_exact_resize.h"
 #include "sw/orb/orb_frame_plan.h"
 #include "sw/orb/orb_golden.h"
-#include "hls/common/xorshift_tb.h"
 
 namespace {
 
@@ -35,9 +38,10 @@ cv::Mat MakeFrame(int width, int height, uint32_t seed) {
 bool LevelCase(const cv::Mat& level, const char* name) {
   covis::OrbOptions options;
   const covis::OrbFramePlan plan = covis::MakeOrbFramePlan(level.size(), options);
-  const auto out = covis::RunOrbLevelOnImage(level, 20, 31, plan.levels[0].next_size, plan.levels[0].resize_coefs);
+  const auto out = covis::sim::RunOrbLevelOnImage(level, 20, 31, plan.levels[0].next_size,
+                                                  covis::orb_frame::CoefWords(plan.levels[0].resize_taps));
   const auto corners = covis::DetectOrbLevelCorners(level, cv::Mat(), options);
-  const bool ok = out.corners == corners && cv::countNonZero(out.blurred != covis::GaussianBlur7(level)) == 0 &&
+  const bool ok = covis::orb_frame::ToFastCorners(out.corners) == corners && cv::countNonZero(out.blurred != covis::GaussianBlur7(level)) == 0 &&
                   cv::countNonZero(out.next != covis::ResizeLinearExact(level, plan.levels[0].next_size)) == 0;
   std::printf("orb_level %-12s %4dx%-4d: %5zu corners (golden %5zu): %s\n", name, level.cols, level.rows,
               out.corners.size(), corners.size(), ok ? "PASS" : "FAIL");

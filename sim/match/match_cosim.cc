@@ -11,7 +11,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "hls/match/match_csim.h"
-#include "sim/common/cosim_registry.h"
+#include "sw/cli/cosim_registry.h"
 #include "sim/match/match_twin.h"
 #include "sw/cli/args.h"
 #include "sw/core/data_dir.h"

@@ -2,4 +2,3 @@
 # and `covis demo-fast` (a generated scene).
 target_sources(covis_cosim PRIVATE ${CMAKE_CURRENT_LIST_DIR}/fast_report.cc)
 target_link_libraries(covis_cosim PUBLIC covis_fast covis_fast_detector covis_sim_fast)
-target_sources(covis PRIVATE ${CMAKE_CURRENT_LIST_DIR}/fast_cosim_command.cc ${CMAKE_CURRENT_LIST_DIR}/demo_fast_command.cc)

@@ -7,5 +7,3 @@ add_library(covis_eval STATIC
 target_link_libraries(covis_eval PUBLIC covis_core)
 covis_target_defaults(covis_eval)
 
-target_sources(covis PRIVATE eval_command.cc)
-target_link_libraries(covis PRIVATE covis_eval)

@@ -14,5 +14,3 @@ target_link_libraries(covis_fast_detector PUBLIC covis_fast covis_accel covis_fa
 covis_target_defaults(covis_fast_detector)
 
 # `covis fast`: --accel picks the board, the PL twin or software.
-target_sources(covis PRIVATE fast_command.cc)
-target_link_libraries(covis PRIVATE covis_fast_detector covis_cli_accel)

@@ -27,5 +27,3 @@ target_link_libraries(covis_orb PUBLIC covis_core covis_fast covis_accel covis_o
 target_compile_options(covis_orb PRIVATE $<$<CONFIG:Release>:-O3>)
 covis_target_defaults(covis_orb)
 
-target_sources(covis PRIVATE orb_command.cc)
-target_link_libraries(covis PRIVATE covis_orb covis_cli_accel)

@@ -9,5 +9,3 @@ target_link_libraries(covis_pipeline
   PUBLIC covis_core covis_orb covis_match covis_fast_detector covis_accel_legacy covis_sfm covis_synth)
 covis_target_defaults(covis_pipeline)
 
-target_sources(covis PRIVATE demo_command.cc)
-target_link_libraries(covis PRIVATE covis_pipeline covis_cli_accel)

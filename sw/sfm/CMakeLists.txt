@@ -14,5 +14,3 @@ add_library(covis_sfm STATIC
 target_link_libraries(covis_sfm PUBLIC covis_core covis_geometry covis_eval covis_orb covis_match Ceres::ceres)
 covis_target_defaults(covis_sfm)
 
-target_sources(covis PRIVATE sfm_command.cc)
-target_link_libraries(covis PRIVATE covis_sfm covis_cli_accel)

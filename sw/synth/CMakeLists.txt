@@ -6,5 +6,3 @@ add_library(covis_synth STATIC
 target_link_libraries(covis_synth PUBLIC covis_core)
 covis_target_defaults(covis_synth)
 
-target_sources(covis PRIVATE synth_command.cc)
-target_link_libraries(covis PRIVATE covis_synth)

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/common/cosim_registry.h"
+#include "sw/cli/cosim_registry.h"
 #include "sw/accel/accelerator.h"
 #include "sw/cli/args.h"
 #include "sw/core/data_dir.h"

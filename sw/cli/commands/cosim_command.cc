@@ -1,11 +1,11 @@
 // `covis cosim <kernel> [options]`: dispatches to the handler the kernel registered (cosim_registry.h).
 #include <iostream>
 
-#include "sim/common/cosim_registry.h"
+#include "sw/cli/cosim_registry.h"
 #include "sw/cli/command.h"
 #include "drivers/device/errors.h"
 
-namespace covis::sim {
+namespace covis::cli {
 
 std::map<std::string, CosimKernel>& CosimKernels() {
   static std::map<std::string, CosimKernel> kernels;
@@ -39,7 +39,7 @@ int RunCosim(const std::vector<std::string>& args) {
 }
 
 }  // namespace
-}  // namespace covis::sim
+}  // namespace covis::cli
 
 COVIS_CLI_COMMAND("cosim", "golden == HLS == RTL check of a kernel on real data (covis cosim <kernel>)",
-                  covis::sim::RunCosim);
+                  covis::cli::RunCosim);

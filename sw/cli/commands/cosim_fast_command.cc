@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/common/cosim_registry.h"
+#include "sw/cli/cosim_registry.h"
 #include "sim/fast/fast_twin.h"
 #include "sw/cli/args.h"
 #include "sw/core/data_dir.h"

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <utility>
 
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
@@ -44,6 +45,76 @@ double MedianRotationFreeAngle(const std::vector<Eigen::Vector2d>& x0, const std
   return angle[angle.size() / 2];
 }
 
+// E from normalised correspondences by the route `options` names, and the RANSAC inlier mask; an empty E when
+// RANSAC found none.
+cv::Mat EssentialMatrix(const std::vector<cv::Point2d>& p0, const std::vector<cv::Point2d>& p1, double focal_px,
+                        const TwoViewOptions& options, cv::Mat* mask) {
+  cv::Mat E;
+  const cv::Mat I = cv::Mat::eye(3, 3, CV_64F);
+  if (options.essential == EssentialMethod::kFivePoint) {
+    E = cv::findEssentialMat(p0, p1, I, cv::RANSAC, options.ransac_confidence, options.ransac_threshold_px / focal_px, *mask);
+  } else {
+    // F on normalised coordinates with K = I is E up to the rank/equal-singular-value constraint, which we
+    // enforce afterwards; the pixel threshold of the seeds' route scales the same way.
+    cv::Mat F = cv::findFundamentalMat(p0, p1, cv::FM_RANSAC, options.ransac_threshold_px / focal_px,
+                                       options.ransac_confidence, *mask);
+    if (F.rows == 3 && F.cols == 3) {
+      cv::Mat w, u, vt;
+      cv::SVDecomp(F, w, u, vt);
+      const double s = 0.5 * (w.at<double>(0) + w.at<double>(1));
+      E = u * cv::Mat::diag((cv::Mat_<double>(3, 1) << s, s, 0)) * vt;
+    }
+  }
+  return E;
+}
+
+// Triangulates the pairs selected by `mask` with the pose in *result; those in front of both cameras become
+// inliers (result->inlier, result->points, result->inliers). Returns their parallax angles [deg].
+std::vector<double> TriangulateInliers(const std::vector<Eigen::Vector2d>& x0, const std::vector<Eigen::Vector2d>& x1,
+                                       const cv::Mat& mask, TriangulationMethod method, TwoViewResult* result) {
+  Eigen::Matrix<double, 3, 4> P0 = Eigen::Matrix<double, 3, 4>::Zero(), P1;
+  P0.leftCols<3>().setIdentity();
+  P1.leftCols<3>() = result->R;
+  P1.col(3) = result->t;
+  std::vector<int> index;
+  std::vector<Eigen::Vector2d> a, b;
+  for (size_t i = 0; i < x0.size(); ++i) {
+    if (mask.at<uchar>(static_cast<int>(i))) {
+      index.push_back(static_cast<int>(i));
+      a.push_back(x0[i]);
+      b.push_back(x1[i]);
+    }
+  }
+  const std::vector<Eigen::Vector3d> X = Triangulate(P0, P1, a, b, method);
+  const Eigen::Vector3d c1 = -result->R.transpose() * result->t;
+  std::vector<double> parallax;
+  for (size_t k = 0; k < X.size(); ++k) {
+    if (!X[k].allFinite()) continue;
+    const Eigen::Vector3d in1 = result->R * X[k] + result->t;
+    if (X[k].z() <= 0 || in1.z() <= 0) continue;
+    const double angle = ParallaxAngle(X[k], Eigen::Vector3d::Zero(), c1) * 180.0 / M_PI;
+    parallax.push_back(angle);
+    result->inlier[index[k]] = 1;
+    result->points[index[k]] = X[k];
+  }
+  result->inliers = static_cast<int>(parallax.size());
+  return parallax;
+}
+
+// The median and ranked parallax and the flow-to-parallax ratio the baseline tests decide on.
+void MeasureParallax(std::vector<double> parallax, double focal_px, const TwoViewOptions& options, TwoViewResult* result) {
+  std::nth_element(parallax.begin(), parallax.begin() + parallax.size() / 2, parallax.end());
+  result->median_parallax_deg = parallax[parallax.size() / 2];
+  result->ranked_parallax_deg = result->median_parallax_deg;
+  if (options.parallax_rank > 0) {
+    const size_t r = std::min(parallax.size(), static_cast<size_t>(options.parallax_rank)) - 1;
+    std::nth_element(parallax.begin(), parallax.begin() + r, parallax.end(), std::greater<double>());
+    result->ranked_parallax_deg = parallax[r];
+  }
+  const double parallax_px = std::tan(result->median_parallax_deg * M_PI / 180.0) * focal_px;
+  result->flow_to_parallax = parallax_px > 0 ? result->rotation_free_flow_px / parallax_px : 0;
+}
+
 }  // namespace
 
 void TwoViewOptions::Check() const {
@@ -82,22 +153,8 @@ TwoViewResult EstimateTwoView(const std::vector<Eigen::Vector2d>& x0, const std:
     p0[i] = {x0[i].x(), x0[i].y()};
     p1[i] = {x1[i].x(), x1[i].y()};
   }
-  cv::Mat mask, E;
-  const cv::Mat I = cv::Mat::eye(3, 3, CV_64F);
-  if (options.essential == EssentialMethod::kFivePoint) {
-    E = cv::findEssentialMat(p0, p1, I, cv::RANSAC, options.ransac_confidence, options.ransac_threshold_px / focal_px, mask);
-  } else {
-    // F on normalised coordinates with K = I is E up to the rank/equal-singular-value constraint, which we
-    // enforce afterwards; the pixel threshold of the seeds' route scales the same way.
-    cv::Mat F = cv::findFundamentalMat(p0, p1, cv::FM_RANSAC, options.ransac_threshold_px / focal_px,
-                                       options.ransac_confidence, mask);
-    if (F.rows == 3 && F.cols == 3) {
-      cv::Mat w, u, vt;
-      cv::SVDecomp(F, w, u, vt);
-      const double s = 0.5 * (w.at<double>(0) + w.at<double>(1));
-      E = u * cv::Mat::diag((cv::Mat_<double>(3, 1) << s, s, 0)) * vt;
-    }
-  }
+  cv::Mat mask;
+  const cv::Mat E = EssentialMatrix(p0, p1, focal_px, options, &mask);
   if (E.rows != 3 || E.cols != 3) {
     result.status = TwoViewStatus::kDegenerate;
     result.essential_seconds = Seconds(start);
@@ -106,7 +163,7 @@ TwoViewResult EstimateTwoView(const std::vector<Eigen::Vector2d>& x0, const std:
   cv::Mat R, t;
   result.essential_inliers = cv::countNonZero(mask);
   result.rotation_free_flow_px = MedianRotationFreeAngle(x0, x1, mask) * focal_px;
-  const int good = cv::recoverPose(E, p0, p1, I, R, t, mask);
+  const int good = cv::recoverPose(E, p0, p1, cv::Mat::eye(3, 3, CV_64F), R, t, mask);
   result.essential_seconds = Seconds(start);
   if (good < options.min_inliers) {
     // recoverPose counts only points nearer than 50 baselines: many epipolar inliers of which few are that near
@@ -121,47 +178,13 @@ TwoViewResult EstimateTwoView(const std::vector<Eigen::Vector2d>& x0, const std:
   }
 
   start = ProcessCpuClock::now();
-  Eigen::Matrix<double, 3, 4> P0 = Eigen::Matrix<double, 3, 4>::Zero(), P1;
-  P0.leftCols<3>().setIdentity();
-  P1.leftCols<3>() = result.R;
-  P1.col(3) = result.t;
-  std::vector<int> index;
-  std::vector<Eigen::Vector2d> a, b;
-  for (size_t i = 0; i < x0.size(); ++i) {
-    if (mask.at<uchar>(static_cast<int>(i))) {
-      index.push_back(static_cast<int>(i));
-      a.push_back(x0[i]);
-      b.push_back(x1[i]);
-    }
-  }
-  const std::vector<Eigen::Vector3d> X = Triangulate(P0, P1, a, b, options.triangulation);
-  const Eigen::Vector3d c1 = -result.R.transpose() * result.t;
-  std::vector<double> parallax;
-  for (size_t k = 0; k < X.size(); ++k) {
-    if (!X[k].allFinite()) continue;
-    const Eigen::Vector3d in1 = result.R * X[k] + result.t;
-    if (X[k].z() <= 0 || in1.z() <= 0) continue;
-    const double angle = ParallaxAngle(X[k], Eigen::Vector3d::Zero(), c1) * 180.0 / M_PI;
-    parallax.push_back(angle);
-    result.inlier[index[k]] = 1;
-    result.points[index[k]] = X[k];
-  }
-  result.inliers = static_cast<int>(parallax.size());
+  std::vector<double> parallax = TriangulateInliers(x0, x1, mask, options.triangulation, &result);
   result.triangulation_seconds = Seconds(start);
   if (result.inliers < options.min_inliers) {
     result.status = TwoViewStatus::kDegenerate;
     return result;
   }
-  std::nth_element(parallax.begin(), parallax.begin() + parallax.size() / 2, parallax.end());
-  result.median_parallax_deg = parallax[parallax.size() / 2];
-  result.ranked_parallax_deg = result.median_parallax_deg;
-  if (options.parallax_rank > 0) {
-    const size_t r = std::min(parallax.size(), static_cast<size_t>(options.parallax_rank)) - 1;
-    std::nth_element(parallax.begin(), parallax.begin() + r, parallax.end(), std::greater<double>());
-    result.ranked_parallax_deg = parallax[r];
-  }
-  const double parallax_px = std::tan(result.median_parallax_deg * M_PI / 180.0) * focal_px;
-  result.flow_to_parallax = parallax_px > 0 ? result.rotation_free_flow_px / parallax_px : 0;
+  MeasureParallax(std::move(parallax), focal_px, options, &result);
   result.status = BaselineStatus(result, options);
   return result;
 }

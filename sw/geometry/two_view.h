@@ -10,7 +10,7 @@ namespace covis::geometry {
 
 enum class EssentialMethod {
   kFivePoint,         // cv::findEssentialMat, Nistér five-point inside RANSAC
-  kFromFundamental,   // the seeds' route: 8-point RANSAC F on pixels, E = K^T F K
+  kFromFundamental,   // the seeds' route: 8-point RANSAC F on normalised points, singular values set to (s, s, 0)
 };
 
 struct TwoViewOptions {
@@ -62,7 +62,7 @@ struct TwoViewResult {
 
 // Relative pose of two calibrated views from normalised correspondences: E (five-point or F -> E), the four
 // (R, t) solutions decided by cheirality (cv::recoverPose), then triangulation of the inliers. `focal_px` turns
-// the pixel RANSAC threshold into normalised units; `K` is only used by the F route.
+// the pixel RANSAC threshold into normalised units.
 TwoViewResult EstimateTwoView(const std::vector<Eigen::Vector2d>& x0, const std::vector<Eigen::Vector2d>& x1,
                               double focal_px, const TwoViewOptions& options);
 

@@ -97,6 +97,121 @@ cv::Mat FiniteRows(const pcl::PointCloud<pcl::SHOT352>& d, std::vector<int>* row
   return out;
 }
 
+// Resolution-relative mode: every radius of *o is scaled by the model's resolution.
+void ScaleToModelResolution(const PclCloud::Ptr& model, RecognizerOptions* o, RecognitionResult* r) {
+  auto t0 = Clock::now();
+  r->model_resolution = recognize_detail::CloudResolution(model);
+  r->times.resolution = MsSince(t0);
+  for (ShotOptions* s : {&o->model, &o->scene}) {
+    s->sampling_radius *= r->model_resolution;
+    s->shot_radius *= r->model_resolution;
+  }
+  o->rf_radius *= r->model_resolution;
+  o->cg_size *= r->model_resolution;
+}
+
+void RecordFrontEnds(const FrontEnd& m, const FrontEnd& s, RecognitionResult* r) {
+  StageTimes& t = r->times;
+  t.model_normals = m.normals_ms;
+  t.model_sampling = m.sampling_ms;
+  t.model_descriptors = m.descriptors_ms;
+  t.scene_normals = s.normals_ms;
+  t.scene_sampling = s.sampling_ms;
+  t.scene_descriptors = s.descriptors_ms;
+  r->model_keypoints = static_cast<int>(m.keypoints->size());
+  r->scene_keypoints = static_cast<int>(s.keypoints->size());
+}
+
+// Non-finite descriptors take no part (the tutorial skips such scene rows; its kd-tree drops such model rows), row
+// numbers are mapped back to keypoint indices.
+pcl::CorrespondencesPtr FindCorrespondences(const FrontEnd& m, const FrontEnd& s, const RecognizerOptions& o,
+                                            CorrespondenceSearch* search, RecognitionResult* r) {
+  auto t0 = Clock::now();
+  std::vector<int> model_rows, scene_rows;
+  const cv::Mat model_desc = FiniteRows(*m.descriptors, &model_rows);
+  const cv::Mat scene_desc = FiniteRows(*s.descriptors, &scene_rows);
+  r->model_finite_descriptors = model_desc.rows;
+  r->scene_finite_descriptors = scene_desc.rows;
+  pcl::CorrespondencesPtr corrs(new pcl::Correspondences);
+  for (const DescriptorMatch& d : search->Nearest(model_desc, scene_desc))
+    if (d.squared_distance < o.max_descriptor_distance_sq)
+      corrs->emplace_back(model_rows[d.model_row], scene_rows[d.scene_row], d.squared_distance);
+  r->times.search = MsSince(t0);
+  r->times.search_fabric_ms = search->LastFabricMs();
+  r->times.fabric_clock_mhz = search->FabricClockMhz();
+  r->correspondences = static_cast<int>(corrs->size());
+  return corrs;
+}
+
+// Instance hypotheses of the grouping: a pose and the correspondences that voted for it, per instance.
+struct Groups {
+  std::vector<Eigen::Matrix4f, Eigen::aligned_allocator<Eigen::Matrix4f>> poses;
+  std::vector<pcl::Correspondences> clustered;
+};
+
+Groups GroupByHough(const FrontEnd& m, const FrontEnd& s, const pcl::CorrespondencesPtr& corrs, const RecognizerOptions& o,
+                    StageTimes* t) {
+  auto t0 = Clock::now();
+  RfCloud::Ptr model_rf = BoardFrames(m, o.rf_radius, o.model.threads);
+  RfCloud::Ptr scene_rf = BoardFrames(s, o.rf_radius, o.scene.threads);
+  t->reference_frames = MsSince(t0);
+  t0 = Clock::now();
+  pcl::Hough3DGrouping<PointT, PointT, pcl::ReferenceFrame, pcl::ReferenceFrame> hough;
+  hough.setHoughBinSize(o.cg_size);
+  hough.setHoughThreshold(o.cg_threshold);
+  hough.setUseInterpolation(o.hough_interpolation);
+  hough.setUseDistanceWeight(false);
+  hough.setInputCloud(m.keypoints);
+  hough.setInputRf(model_rf);
+  hough.setSceneCloud(s.keypoints);
+  hough.setSceneRf(scene_rf);
+  hough.setModelSceneCorrespondences(corrs);
+  Groups groups;
+  hough.recognize(groups.poses, groups.clustered);
+  t->grouping = MsSince(t0);
+  return groups;
+}
+
+Groups GroupByConsistency(const FrontEnd& m, const FrontEnd& s, const pcl::CorrespondencesPtr& corrs,
+                          const RecognizerOptions& o, StageTimes* t) {
+  auto t0 = Clock::now();
+  pcl::GeometricConsistencyGrouping<PointT, PointT> gc;
+  gc.setGCSize(o.cg_size);
+  gc.setGCThreshold(static_cast<int>(o.cg_threshold));
+  gc.setInputCloud(m.keypoints);
+  gc.setSceneCloud(s.keypoints);
+  gc.setModelSceneCorrespondences(corrs);
+  Groups groups;
+  gc.recognize(groups.poses, groups.clustered);
+  t->grouping = MsSince(t0);
+  return groups;
+}
+
+// One instance at the pose the grouping found (refined by ICP when asked for), with its error measures.
+RecognizedInstance PlaceInstance(const FrontEnd& m, const FrontEnd& s, const Eigen::Matrix4f& grouped_pose,
+                                 const pcl::Correspondences& cluster, const RecognizerOptions& o, StageTimes* t) {
+  Eigen::Matrix4f pose = grouped_pose;
+  RecognizedInstance inst;
+  inst.correspondences = static_cast<int>(cluster.size());
+  if (o.icp) {
+    auto t0 = Clock::now();
+    const recognize_detail::IcpResult icp = recognize_detail::RefineIcp(*m.cloud, s, pose, o.icp_max_iterations, o.icp_max_distance);
+    if (icp.converged) {
+      pose = icp.pose;
+      inst.icp_refined = true;
+      inst.icp_fitness = icp.fitness;
+    }
+    t->icp += MsSince(t0);
+  }
+  inst.R = pose.topLeftCorner<3, 3>().cast<double>();
+  inst.t = pose.topRightCorner<3, 1>().cast<double>();
+  auto t0 = Clock::now();
+  inst.rms = PlacementRms(*m.cloud, s, pose);
+  inst.keypoint_rms = KeypointRms(m, s, cluster, pose);
+  t->rms += MsSince(t0);
+  return inst;
+}
+
 }  // namespace
 
 void RecognizerOptions::Check() const {
@@ -156,101 +271,15 @@ RecognitionResult Recognize(const Cloud& model, const Cloud& scene, const Recogn
 
   PclCloud::Ptr model_pcl = recognize_detail::ToPcl(model);
   PclCloud::Ptr scene_pcl = recognize_detail::ToPcl(scene);
-  if (o.use_cloud_resolution) {
-    auto t0 = Clock::now();
-    r.model_resolution = recognize_detail::CloudResolution(model_pcl);
-    t.resolution = MsSince(t0);
-    for (ShotOptions* s : {&o.model, &o.scene}) {
-      s->sampling_radius *= r.model_resolution;
-      s->shot_radius *= r.model_resolution;
-    }
-    o.rf_radius *= r.model_resolution;
-    o.cg_size *= r.model_resolution;
-  }
-
+  if (o.use_cloud_resolution) ScaleToModelResolution(model_pcl, &o, &r);
   const FrontEnd m = recognize_detail::RunFrontEnd(model_pcl, o.model, recognize_detail::GridOf(model));
   const FrontEnd s = recognize_detail::RunFrontEnd(scene_pcl, o.scene, recognize_detail::GridOf(scene));
-  t.model_normals = m.normals_ms;
-  t.model_sampling = m.sampling_ms;
-  t.model_descriptors = m.descriptors_ms;
-  t.scene_normals = s.normals_ms;
-  t.scene_sampling = s.sampling_ms;
-  t.scene_descriptors = s.descriptors_ms;
-  r.model_keypoints = static_cast<int>(m.keypoints->size());
-  r.scene_keypoints = static_cast<int>(s.keypoints->size());
-
-  // Search: non-finite descriptors take no part (the tutorial skips such scene rows; its kd-tree drops such model
-  // rows), row numbers are mapped back to keypoint indices.
-  auto t0 = Clock::now();
-  std::vector<int> model_rows, scene_rows;
-  const cv::Mat model_desc = FiniteRows(*m.descriptors, &model_rows);
-  const cv::Mat scene_desc = FiniteRows(*s.descriptors, &scene_rows);
-  r.model_finite_descriptors = model_desc.rows;
-  r.scene_finite_descriptors = scene_desc.rows;
-  pcl::CorrespondencesPtr corrs(new pcl::Correspondences);
-  for (const DescriptorMatch& d : search->Nearest(model_desc, scene_desc))
-    if (d.squared_distance < o.max_descriptor_distance_sq)
-      corrs->emplace_back(model_rows[d.model_row], scene_rows[d.scene_row], d.squared_distance);
-  t.search = MsSince(t0);
-  t.search_fabric_ms = search->LastFabricMs();
-  t.fabric_clock_mhz = search->FabricClockMhz();
-  r.correspondences = static_cast<int>(corrs->size());
-
-  std::vector<Eigen::Matrix4f, Eigen::aligned_allocator<Eigen::Matrix4f>> poses;
-  std::vector<pcl::Correspondences> clustered;
-  if (o.grouping == Grouping::kHough) {
-    t0 = Clock::now();
-    RfCloud::Ptr model_rf = BoardFrames(m, o.rf_radius, o.model.threads);
-    RfCloud::Ptr scene_rf = BoardFrames(s, o.rf_radius, o.scene.threads);
-    t.reference_frames = MsSince(t0);
-    t0 = Clock::now();
-    pcl::Hough3DGrouping<PointT, PointT, pcl::ReferenceFrame, pcl::ReferenceFrame> hough;
-    hough.setHoughBinSize(o.cg_size);
-    hough.setHoughThreshold(o.cg_threshold);
-    hough.setUseInterpolation(o.hough_interpolation);
-    hough.setUseDistanceWeight(false);
-    hough.setInputCloud(m.keypoints);
-    hough.setInputRf(model_rf);
-    hough.setSceneCloud(s.keypoints);
-    hough.setSceneRf(scene_rf);
-    hough.setModelSceneCorrespondences(corrs);
-    hough.recognize(poses, clustered);
-    t.grouping = MsSince(t0);
-  } else {
-    t0 = Clock::now();
-    pcl::GeometricConsistencyGrouping<PointT, PointT> gc;
-    gc.setGCSize(o.cg_size);
-    gc.setGCThreshold(static_cast<int>(o.cg_threshold));
-    gc.setInputCloud(m.keypoints);
-    gc.setSceneCloud(s.keypoints);
-    gc.setModelSceneCorrespondences(corrs);
-    gc.recognize(poses, clustered);
-    t.grouping = MsSince(t0);
-  }
+  RecordFrontEnds(m, s, &r);
+  const pcl::CorrespondencesPtr corrs = FindCorrespondences(m, s, o, search, &r);
+  const Groups groups = o.grouping == Grouping::kHough ? GroupByHough(m, s, corrs, o, &t) : GroupByConsistency(m, s, corrs, o, &t);
   t.clustering = t.reference_frames + t.grouping;
-
-  for (std::size_t i = 0; i < poses.size(); ++i) {
-    Eigen::Matrix4f pose = poses[i];
-    RecognizedInstance inst;
-    inst.correspondences = static_cast<int>(clustered[i].size());
-    if (o.icp) {
-      t0 = Clock::now();
-      const recognize_detail::IcpResult icp =
-          recognize_detail::RefineIcp(*m.cloud, s, pose, o.icp_max_iterations, o.icp_max_distance);
-      if (icp.converged) {
-        pose = icp.pose;
-        inst.icp_refined = true;
-        inst.icp_fitness = icp.fitness;
-      }
-      t.icp += MsSince(t0);
-    }
-    inst.R = pose.topLeftCorner<3, 3>().cast<double>();
-    inst.t = pose.topRightCorner<3, 1>().cast<double>();
-    t0 = Clock::now();
-    inst.rms = PlacementRms(*m.cloud, s, pose);
-    inst.keypoint_rms = KeypointRms(m, s, clustered[i], pose);
-    t.rms += MsSince(t0);
-    r.instances.push_back(inst);
+  for (std::size_t i = 0; i < groups.poses.size(); ++i) {
+    r.instances.push_back(PlaceInstance(m, s, groups.poses[i], groups.clustered[i], o, &t));
   }
   t.total = t.resolution + t.model_normals + t.scene_normals + t.model_sampling + t.scene_sampling +
             t.model_descriptors + t.scene_descriptors + t.search + t.clustering + t.icp;

@@ -8,6 +8,11 @@ add_library(covis_sfm STATIC
   bundle_adjustment.cc
   pose_manifold.cc
   visual_odometry.cc
+  vo_initialisation.cc
+  vo_tracking.cc
+  vo_keyframe.cc
+  vo_fusion.cc
+  vo_culling.cc
   export.cc
   run.cc
 )

@@ -40,7 +40,6 @@ struct MapPoint {
   Eigen::Vector3d X;
   cv::Mat descriptor;  // 1 row: of the latest observation (the view most like the next frames)
   std::vector<Observation> observations;
-  int last_matched_frame = -1;
   bool bad = false;
 };
 

@@ -42,148 +42,203 @@ std::string Json(const std::string& s) {
   return o;
 }
 
-}  // namespace
+Camera CameraFor(const RunOptions& options, const Sequence& sequence) {
+  if (!options.calibration.empty()) return ReadCalibration(options.calibration);
+  if (auto c = sequence.Calibration()) return *c;
+  throw InputError("no calibration for " + options.data + ": pass --calib FILE (KITTI calib.txt or OpenCV YAML)");
+}
 
-RunReport RunSfm(const RunOptions& options) {
-  options.Check();
-  PrepareOut(options);
-  std::unique_ptr<Sequence> sequence = OpenSequence(options.data, options.max_frames);
-  Camera camera;
-  if (!options.calibration.empty()) {
-    camera = ReadCalibration(options.calibration);
-  } else if (auto c = sequence->Calibration()) {
-    camera = *c;
-  } else {
-    throw InputError("no calibration for " + options.data + ": pass --calib FILE (KITTI calib.txt or OpenCV YAML)");
-  }
-  VisualOdometry vo(camera, options.vo);
+// The visual odometry of the run, on the front end options.vo names, and, when that front end is accelerated and
+// options.compare_software is set, a software-only one that runs on the same frames.
+struct Pipelines {
+  std::unique_ptr<VisualOdometry> vo;
+  std::unique_ptr<VisualOdometry> software;  // null when only one path runs
+  bool accelerated = false;
+};
+
+// Where the ORB and matcher backends are created (by the VisualOdometry constructors, see CreateFrontEnd) and the
+// accelerator options are read.
+Pipelines CreatePipelines(const RunOptions& options, const Camera& camera) {
+  Pipelines p;
+  p.vo = std::make_unique<VisualOdometry>(camera, options.vo);
   // "auto" without a board resolves to software: then there is one path only.
-  const bool accelerated = options.vo.front_end.backend != FrontEndBackend::kOff &&
-                           (vo.front_end().detector_run || vo.front_end().matcher_run ||
-                            options.vo.front_end.backend != FrontEndBackend::kAuto);
-  std::unique_ptr<VisualOdometry> software_vo;
-  if (accelerated && options.compare_software) {
+  p.accelerated = options.vo.front_end.backend != FrontEndBackend::kOff &&
+                  (p.vo->front_end().detector_run || p.vo->front_end().matcher_run ||
+                   options.vo.front_end.backend != FrontEndBackend::kAuto);
+  if (p.accelerated && options.compare_software) {
     VisualOdometryOptions sw = options.vo;
     sw.front_end.backend = FrontEndBackend::kOff;
     sw.front_end_factory = nullptr;
-    software_vo = std::make_unique<VisualOdometry>(camera, sw);
+    p.software = std::make_unique<VisualOdometry>(camera, sw);
   }
-  RunReport report;
+  return p;
+}
+
+// Feeds every frame of the sequence to each pipeline; returns the number of frames.
+int ProcessSequence(Sequence* sequence, const Pipelines& pipelines, bool progress) {
+  VisualOdometry& vo = *pipelines.vo;
+  int frames = 0;
   while (auto frame = sequence->Next()) {
     vo.Process(*frame);
-    if (software_vo) software_vo->Process(*frame);
-    ++report.frames;
-    if (options.progress && report.frames % 20 == 0) {
-      std::cerr << "  frame " << report.frames << ": " << ToString(vo.frames().back().status) << ", "
+    if (pipelines.software) pipelines.software->Process(*frame);
+    ++frames;
+    if (progress && frames % 20 == 0) {
+      std::cerr << "  frame " << frames << ": " << ToString(vo.frames().back().status) << ", "
                 << vo.map().keyframes.size() << " keyframes\n";
     }
   }
-  if (report.frames == 0) throw InputError("no frames in " + options.data);
-  vo.Finish();
-  if (software_vo) {
-    software_vo->Finish();
-    report.compared = true;
-    const auto& a = vo.frames();
-    const auto& b = software_vo->frames();
-    for (size_t i = 0; i < std::max(a.size(), b.size()); ++i) {
-      if (i >= a.size() || i >= b.size() || a[i].status != b[i].status) {
-        ++report.differing_frames;
-        continue;
-      }
-      const double d = (a[i].pose.t - b[i].pose.t).norm() + (a[i].pose.R - b[i].pose.R).norm();
-      report.max_pose_difference = std::max(report.max_pose_difference, d);
-      report.differing_frames += d != 0.0;
-    }
-  }
-  report.segments = vo.segments();
-  report.gate = vo.gate_stats();
-  for (const FrameResult& f : vo.frames()) {
-    report.tracked += f.status == FrameStatus::kTracked;
-    report.lost += f.status != FrameStatus::kTracked;
-  }
-  report.failed = vo.failed();
-  report.events = vo.events();
-  report.keyframes = static_cast<int>(vo.map().keyframes.size());
-  for (const MapPoint& p : vo.map().points) report.points += !p.bad && p.observations.size() >= 2;
-  report.trajectory = TrackedTrajectory(vo);
-  report.front_end = vo.front_end().detector_name + " + " + vo.front_end().matcher_name;
+  return frames;
+}
 
-  const VisualOdometry& sw_run = software_vo ? *software_vo : vo;
+// Frame-by-frame comparison of the accelerated path `a` with the software path `b`.
+void CompareWithSoftware(const VisualOdometry& accelerated, const VisualOdometry& software, RunReport* report) {
+  report->compared = true;
+  const auto& a = accelerated.frames();
+  const auto& b = software.frames();
+  for (size_t i = 0; i < std::max(a.size(), b.size()); ++i) {
+    if (i >= a.size() || i >= b.size() || a[i].status != b[i].status) {
+      ++report->differing_frames;
+      continue;
+    }
+    const double d = (a[i].pose.t - b[i].pose.t).norm() + (a[i].pose.R - b[i].pose.R).norm();
+    report->max_pose_difference = std::max(report->max_pose_difference, d);
+    report->differing_frames += d != 0.0;
+  }
+}
+
+void Summarise(const VisualOdometry& vo, RunReport* report) {
+  report->segments = vo.segments();
+  report->gate = vo.gate_stats();
+  for (const FrameResult& f : vo.frames()) {
+    report->tracked += f.status == FrameStatus::kTracked;
+    report->lost += f.status != FrameStatus::kTracked;
+  }
+  report->failed = vo.failed();
+  report->events = vo.events();
+  report->keyframes = static_cast<int>(vo.map().keyframes.size());
+  for (const MapPoint& p : vo.map().points) report->points += !p.bad && p.observations.size() >= 2;
+  report->trajectory = TrackedTrajectory(vo);
+  report->front_end = vo.front_end().detector_name + " + " + vo.front_end().matcher_name;
+}
+
+// The software path's table first (speed-ups are against it), then the accelerated path's.
+std::vector<StageTable> StageTables(const Pipelines& pipelines) {
+  const VisualOdometry& sw_run = pipelines.software ? *pipelines.software : *pipelines.vo;
   StageTable software;
   software.path = "software";
   software.stages = sw_run.timer().Table();
   software.total_seconds = sw_run.timer().MeanTotal();
   software.frames = sw_run.timer().frames();
   software.wall_seconds = sw_run.timer().MeanWall();
-  if (!accelerated) {
-    report.tables = {software, AcceleratedPlaceholder(software, "not run (--accel off; --accel sim runs the twin)")};
-  } else {
-    const StageTable acc = AcceleratedTable(vo.timer(), vo.front_end().detector_note, vo.front_end().matcher_note);
-    report.tables = software_vo ? std::vector<StageTable>{software, acc} : std::vector<StageTable>{acc};
+  if (!pipelines.accelerated) {
+    return {software, AcceleratedPlaceholder(software, "not run (--accel off; --accel sim runs the twin)")};
   }
+  const FrontEnd& front_end = pipelines.vo->front_end();
+  const StageTable acc = AcceleratedTable(pipelines.vo->timer(), front_end.detector_note, front_end.matcher_note);
+  return pipelines.software ? std::vector<StageTable>{software, acc} : std::vector<StageTable>{acc};
+}
 
-  const eval::Trajectory* reference = nullptr;
-  eval::Trajectory gt;
-  if (!sequence->GroundTruth().empty() && report.trajectory.size() >= 3) {
-    gt = eval::ReadTrajectory(sequence->GroundTruth(), sequence->Times());
-    reference = &gt;
-    report.ground_truth_length = eval::PathLength(gt);
-    eval::AteOptions ate;
-    ate.align = eval::AlignmentKind::kSim3;
-    ate.max_time_difference = 0.02;
-    report.ate = eval::ComputeAte(report.trajectory, gt, ate);
-    std::vector<double> spacing;
-    for (size_t i = 1; i < gt.size(); ++i) spacing.push_back(gt[i].stamp - gt[i - 1].stamp);
-    std::nth_element(spacing.begin(), spacing.begin() + spacing.size() / 2, spacing.end());
-    eval::RpeOptions rpe;
-    rpe.delta = spacing[spacing.size() / 2];
-    rpe.scale = report.ate->alignment.scale;
-    report.rpe_frame = eval::ComputeRpe(report.trajectory, gt, rpe);
-  }
+double MedianSpacing(const eval::Trajectory& trajectory) {
+  std::vector<double> spacing;
+  for (size_t i = 1; i < trajectory.size(); ++i) spacing.push_back(trajectory[i].stamp - trajectory[i - 1].stamp);
+  std::nth_element(spacing.begin(), spacing.begin() + spacing.size() / 2, spacing.end());
+  return spacing[spacing.size() / 2];
+}
 
-  if (!options.out.empty()) {
-    eval::WriteTum(options.out / "trajectory.tum", report.trajectory);
-    eval::WriteKitti(options.out / "trajectory.kitti", report.trajectory);
-    WritePly(options.out / "map.ply", vo.map());
-    WriteStagesCsv(options.out / "stages.csv", report.tables);
-    std::ostringstream extra;
-    extra << "\"sequence\": \"" << Json(sequence->Describe()) << "\", \"front_end\": \"" << Json(report.front_end)
-          << "\", \"frames\": " << report.frames << ", \"tracked\": " << report.tracked << ", \"lost\": " << report.lost
-          << ", \"failed\": " << (report.failed ? "true" : "false") << ", \"keyframes\": " << report.keyframes
-          << ", \"segments\": " << report.segments << ", \"cpu_ms_per_frame\": " << report.tables[0].total_seconds * 1e3
-          << ", \"wall_ms_per_frame\": " << report.tables[0].wall_seconds * 1e3;
-    if (report.compared) {
-      extra << ", \"accelerated_vs_software\": {\"differing_frames\": " << report.differing_frames
-            << ", \"max_pose_difference\": " << report.max_pose_difference << "}";
-    }
-    if (report.ate) {
-      extra << ", \"ate_sim3_rmse_m\": " << report.ate->translation.rmse << ", \"ate_pairs\": " << report.ate->pairs
-            << ", \"rpe_frame_trans_rmse_m\": " << report.rpe_frame->translation.rmse
-            << ", \"rpe_frame_rot_rmse_deg\": " << report.rpe_frame->rotation.rmse;
-    }
-    WriteStagesJson(options.out / "stages.json", report.tables, extra.str());
-    DrawStagesChart(options.out / "stages.png", report.tables, "covis sfm: " + sequence->Describe());
-    if (reference) {
-      eval::Trajectory aligned = report.trajectory;
-      for (auto& p : aligned) {
-        const Eigen::Vector3d c = report.ate->alignment.Apply(p.pose.translation());
-        p.pose.translation() = c;
-      }
-      DrawTrajectories(options.out / "trajectory.png", aligned, reference);
-    } else {
-      DrawTrajectories(options.out / "trajectory.png", report.trajectory, nullptr);
-    }
-    {
-      std::ofstream frames(options.out / "frames.csv");
-      frames << "index,stamp,name,status,keyframe,matches,inliers,segment\n";
-      for (const FrameResult& f : vo.frames()) {
-        frames << f.index << "," << std::fixed << std::setprecision(6) << f.stamp << "," << f.name << "," << ToString(f.status)
-               << "," << f.keyframe << "," << f.matches << "," << f.inliers << "," << f.segment << "\n";
-      }
-    }
-    if (options.colmap) WriteColmap(options.out / "colmap", vo.map(), camera, vo.frames());
-    std::ofstream(options.out / "report.txt") << FormatReport(report);
+// Sim(3)-aligned ATE and one-frame RPE against the ground truth found with the data; returns that ground truth,
+// or nothing when there is none or fewer than 3 frames were tracked.
+std::optional<eval::Trajectory> EvaluateAgainstGroundTruth(const Sequence& sequence, RunReport* report) {
+  if (sequence.GroundTruth().empty() || report->trajectory.size() < 3) return std::nullopt;
+  eval::Trajectory gt = eval::ReadTrajectory(sequence.GroundTruth(), sequence.Times());
+  report->ground_truth_length = eval::PathLength(gt);
+  eval::AteOptions ate;
+  ate.align = eval::AlignmentKind::kSim3;
+  ate.max_time_difference = 0.02;
+  report->ate = eval::ComputeAte(report->trajectory, gt, ate);
+  eval::RpeOptions rpe;
+  rpe.delta = MedianSpacing(gt);
+  rpe.scale = report->ate->alignment.scale;
+  report->rpe_frame = eval::ComputeRpe(report->trajectory, gt, rpe);
+  return gt;
+}
+
+// The run's figures for stages.json, besides the stage table.
+std::string StagesJsonFields(const Sequence& sequence, const RunReport& report) {
+  std::ostringstream extra;
+  extra << "\"sequence\": \"" << Json(sequence.Describe()) << "\", \"front_end\": \"" << Json(report.front_end)
+        << "\", \"frames\": " << report.frames << ", \"tracked\": " << report.tracked << ", \"lost\": " << report.lost
+        << ", \"failed\": " << (report.failed ? "true" : "false") << ", \"keyframes\": " << report.keyframes
+        << ", \"segments\": " << report.segments << ", \"cpu_ms_per_frame\": " << report.tables[0].total_seconds * 1e3
+        << ", \"wall_ms_per_frame\": " << report.tables[0].wall_seconds * 1e3;
+  if (report.compared) {
+    extra << ", \"accelerated_vs_software\": {\"differing_frames\": " << report.differing_frames
+          << ", \"max_pose_difference\": " << report.max_pose_difference << "}";
   }
+  if (report.ate) {
+    extra << ", \"ate_sim3_rmse_m\": " << report.ate->translation.rmse << ", \"ate_pairs\": " << report.ate->pairs
+          << ", \"rpe_frame_trans_rmse_m\": " << report.rpe_frame->translation.rmse
+          << ", \"rpe_frame_rot_rmse_deg\": " << report.rpe_frame->rotation.rmse;
+  }
+  return extra.str();
+}
+
+// The estimate, Sim(3)-aligned onto `reference` when there is one.
+void DrawTrajectoryFigure(const fs::path& path, const RunReport& report, const eval::Trajectory* reference) {
+  if (!reference) {
+    DrawTrajectories(path, report.trajectory, nullptr);
+    return;
+  }
+  eval::Trajectory aligned = report.trajectory;
+  for (auto& p : aligned) {
+    const Eigen::Vector3d c = report.ate->alignment.Apply(p.pose.translation());
+    p.pose.translation() = c;
+  }
+  DrawTrajectories(path, aligned, reference);
+}
+
+void WriteFramesCsv(const fs::path& path, const std::vector<FrameResult>& results) {
+  std::ofstream frames(path);
+  frames << "index,stamp,name,status,keyframe,matches,inliers,segment\n";
+  for (const FrameResult& f : results) {
+    frames << f.index << "," << std::fixed << std::setprecision(6) << f.stamp << "," << f.name << "," << ToString(f.status)
+           << "," << f.keyframe << "," << f.matches << "," << f.inliers << "," << f.segment << "\n";
+  }
+}
+
+void WriteOutputs(const RunOptions& options, const Sequence& sequence, const VisualOdometry& vo, const Camera& camera,
+                  const RunReport& report, const eval::Trajectory* reference) {
+  eval::WriteTum(options.out / "trajectory.tum", report.trajectory);
+  eval::WriteKitti(options.out / "trajectory.kitti", report.trajectory);
+  WritePly(options.out / "map.ply", vo.map());
+  WriteStagesCsv(options.out / "stages.csv", report.tables);
+  WriteStagesJson(options.out / "stages.json", report.tables, StagesJsonFields(sequence, report));
+  DrawStagesChart(options.out / "stages.png", report.tables, "covis sfm: " + sequence.Describe());
+  DrawTrajectoryFigure(options.out / "trajectory.png", report, reference);
+  WriteFramesCsv(options.out / "frames.csv", vo.frames());
+  if (options.colmap) WriteColmap(options.out / "colmap", vo.map(), camera, vo.frames());
+  std::ofstream(options.out / "report.txt") << FormatReport(report);
+}
+
+}  // namespace
+
+RunReport RunSfm(const RunOptions& options) {
+  options.Check();
+  PrepareOut(options);
+  std::unique_ptr<Sequence> sequence = OpenSequence(options.data, options.max_frames);
+  const Camera camera = CameraFor(options, *sequence);
+  const Pipelines pipelines = CreatePipelines(options, camera);
+  RunReport report;
+  report.frames = ProcessSequence(sequence.get(), pipelines, options.progress);
+  if (report.frames == 0) throw InputError("no frames in " + options.data);
+  pipelines.vo->Finish();
+  if (pipelines.software) {
+    pipelines.software->Finish();
+    CompareWithSoftware(*pipelines.vo, *pipelines.software, &report);
+  }
+  Summarise(*pipelines.vo, &report);
+  report.tables = StageTables(pipelines);
+  const std::optional<eval::Trajectory> ground_truth = EvaluateAgainstGroundTruth(*sequence, &report);
+  if (!options.out.empty()) WriteOutputs(options, *sequence, *pipelines.vo, camera, report, ground_truth ? &*ground_truth : nullptr);
   return report;
 }
 

@@ -116,7 +116,7 @@ class VisualOdometry {
   const StageTimer& timer() const { return timer_; }
   const std::vector<std::string>& events() const { return events_; }
   const FrontEnd& front_end() const { return front_end_; }
-  // Matches of the last processed frame to map points (keypoint index -> map point), for visualisation.
+  // Features of the last processed frame, for visualisation.
   const Features& last_features() const { return last_features_; }
   // Per keypoint of the last processed frame: the map point it was matched to (PnP inlier), or -1.
   const std::vector<int>& last_point_of() const { return last_frame_point_of_; }
@@ -136,23 +136,78 @@ class VisualOdometry {
     std::vector<int> candidates;  // map point per query row
     std::vector<std::vector<cv::DMatch>> knn;
   };
+  // Initialisation candidates: the reference frame and the frames after it.
+  struct Pending {
+    int frame;
+    Features features;
+  };
+  // A pair of pending frames and their two-view geometry.
+  struct InitialPair {
+    size_t ref_index = 0;             // in pending_
+    int ref_frame = 0, frame = 0;     // in frames_
+    std::vector<cv::DMatch> matches;  // query = keypoint of the reference, train = keypoint of the current frame
+    geometry::TwoViewResult two_view;
+  };
+
+  // Per frame (visual_odometry.cc).
+  void CheckFrameSize(const Frame& frame);
   Features Detect(const cv::Mat& gray);
   std::vector<std::vector<cv::DMatch>> Knn(const cv::Mat& query, const cv::Mat& train);
+  FrameStatus ProcessWhileInitialising(const Features& features, const FrameResult& result);
+  FrameStatus ProcessTracking(const Frame& frame, const Features& features, FrameResult result);
+  void RecordLostFrame(const Frame& frame, const Tracked& tracked, FrameResult result);
+  void AdvanceMotionModel(const Tracked& tracked, int frame_index);
+  void SetReference(FrameResult* result);
+
+  // Initialisation (vo_initialisation.cc).
   bool TryInitialise(const Features& features, int frame);
-  MapSearch SearchMap(const Features& features, const std::vector<int>& points, const Pose* predicted, double radius);
-  // radius <= 0: no gate (no motion prior).
-  Tracked TrackWith(const Features& features, const MapSearch& search, const Pose& predicted, double radius);
-  void StartNewSegment(int frame);
-  // Baseline between two poses over the median depth of the given map points seen from `pose`.
-  double BaselineRatio(const Pose& pose, const Pose& keyframe, const std::vector<int>& point_of) const;
-  Tracked SolvePose(const Features& features, const std::vector<cv::DMatch>& matches, const std::vector<int>& candidates);
-  void InsertKeyframe(const Features& features, const Tracked& tracked, int frame);
-  int FuseLocalPoints(int keyframe);
-  int CullUnconfirmedPoints(int keyframe);
-  int TriangulateWith(int new_kf, int old_kf);
-  void RunLocalBundleAdjustment();
+  InitialPair EstimateInitialPair(size_t ref_index, const Features& features, int frame);
+  std::vector<cv::DMatch> MatchUngated(const Features& query, const Features& train);
+  geometry::TwoViewResult EstimateRelativePose(const Features& ref, const Features& current,
+                                               const std::vector<cv::DMatch>& matches);
+  std::string DescribeInitialPair(const InitialPair& pair) const;
+  void RestartInitialisationFromLastFrame();
+  bool InitialiseFrom(const InitialPair& pair, const Features& features);
+  void AddInitialKeyframes(const InitialPair& pair, const Features& features);
+  int AddInitialPoints(const InitialPair& pair, int first_keyframe);
+  void MarkInitialReference(const InitialPair& pair, int first_keyframe);
+  void PoseFramesBetweenInitialPair(size_t ref_index, int first_keyframe);
+  void PoseSkippedFrames(int first_keyframe);
+  void RecordLateTrackedFrame(FrameResult* result, const Tracked& tracked, int reference_keyframe) const;
+  void StartTrackingAfterInitialisation(const InitialPair& pair, int first_keyframe, int created);
+  void StartNewSegment(int frame_index);
+
+  // Tracking against the map (vo_tracking.cc).
+  Tracked TrackFrame(const Frame& frame, const Features& features);
+  Tracked TrackLocalMap(const Features& features);
+  void Relocalise(const Frame& frame, const Features& features, Tracked* tracked);
   std::vector<int> LocalPoints() const;
   std::vector<int> RelocalisationPoints() const;
+  MapSearch SearchMap(const Features& features, const std::vector<int>& points, const Pose* predicted, double radius);
+  void SearchCell(const Features& features, const std::vector<int>& points, const std::vector<int>& queries,
+                  const std::vector<int>& train, MapSearch* search);
+  // radius <= 0: no gate (no motion prior).
+  Tracked TrackWith(const Features& features, const MapSearch& search, const Pose& predicted, double radius);
+  Tracked SolvePose(const Features& features, const std::vector<cv::DMatch>& matches, const std::vector<int>& candidates);
+  int ClassifyMatches(const Features& features, const std::vector<cv::DMatch>& matches, const std::vector<int>& candidates,
+                      Tracked* tracked) const;
+
+  // Keyframes: when, what they add, the local bundle adjustment (vo_keyframe.cc).
+  bool NeedsKeyframe(int frame_index, const Tracked& tracked) const;
+  // Baseline between two poses over the median depth of the given map points seen from `pose`.
+  double BaselineRatio(const Pose& pose, const Pose& keyframe, const std::vector<int>& point_of) const;
+  void InsertKeyframe(const Features& features, const Tracked& tracked, int frame);
+  int AddKeyframe(const Features& features, const Tracked& tracked, int frame);
+  int TriangulateWith(int new_kf, int old_kf);
+  std::vector<cv::DMatch> MatchAlongEpipolarLines(int new_kf, int old_kf, const std::vector<int>& new_keypoints,
+                                                  const std::vector<int>& old_keypoints);
+  int AddTriangulatedPoints(int new_kf, int old_kf, const std::vector<int>& new_keypoints,
+                            const std::vector<int>& old_keypoints, const std::vector<cv::DMatch>& matches);
+  void RunLocalBundleAdjustment();
+
+  // Map maintenance at a new keyframe (vo_fusion.cc, vo_culling.cc).
+  int FuseLocalPoints(int keyframe);
+  int CullUnconfirmedPoints(int keyframe);
 
   Camera camera_;
   VisualOdometryOptions options_;
@@ -170,11 +225,6 @@ class VisualOdometry {
   Pose anchor_pose_, anchor_velocity_;
   int anchor_frame_index_ = 0;
   GateStats gate_stats_;
-  // Initialisation candidates: the reference frame and the frames after it.
-  struct Pending {
-    int frame;
-    Features features;
-  };
   std::vector<Pending> pending_;
   // Frames of this segment dropped from pending_ (degenerate pairs): posed against the map after initialisation.
   std::vector<Pending> skipped_;

@@ -6,8 +6,9 @@
               and Linux headers, libgpiod
     sim/      the Verilator twin, one implementation of the device interface: sim/, drivers/, hls/, regs/, the
               Verilated models, and sw/core/ (images and data paths for the cosimulation tools)
-    sw/       the vision library: sw/; drivers/ only through the seam sw/accel/ (and sw/core/error.h, which
-              re-exports the error types of the device layer); sim/ only in the seam and in the tools that exist to
+    sw/       the vision library: sw/; drivers/ only through the seam sw/accel/ and in each kernel's accelerated
+              engine sw/<k>/<k>_accel_engine.* (its own driver, drivers/<k>/), and in sw/core/error.h, which
+              re-exports the error types of the device layer; sim/ only in the seam and in the tools that exist to
               drive the twin (sw/cosim/, sw/cli/)
 No layer below sw/ includes sw/ (but for sim's use of sw/core), and nothing but sim/, the seam, the twin tools and
 tests includes sim/. Exit status 1 with one line per forbidden include; 0 when the tree is clean.
@@ -68,7 +69,18 @@ RULES = [
 ]
 
 
+def accel_engine_rule(path):
+    """sw/<k>/<k>_accel_engine.*: the kernel's engine on its driver, drivers/<k>/ (and the seam, sw/accel/)."""
+    parts = path.split("/")
+    if len(parts) == 3 and parts[0] == "sw" and parts[2].startswith(parts[1] + "_accel_engine."):
+        return ("sw/", "drivers/" + parts[1] + "/"), any_angle
+    return None
+
+
 def rule_for(path):
+    engine = accel_engine_rule(path)
+    if engine:
+        return engine
     for pattern, quoted, angle in RULES:
         if fnmatch.fnmatch(path, pattern):
             return quoted, angle

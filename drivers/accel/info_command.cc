@@ -46,8 +46,8 @@ void Describe(Platform& platform, std::ostream& out) {
         MatchDriver match(platform, MatchDriverOptions{});
         out << "  match_accel: ID " << Hex(regs::match::kIdValue) << " (MATC), version " << Hex(match.version())
             << ", LANES " << match.lanes() << ", TRAIN_WORDS " << match.train_words() << " (on chip: "
-            << match.TileRows(covis::match::Metric::kHamming, 32) << " ORB rows, "
-            << match.TileRows(covis::match::Metric::kSquaredL2U8, 352) << " SHOT352 rows); driver speaks major "
+            << match.TileRows(match::Metric::kHamming, 32) << " ORB rows, "
+            << match.TileRows(match::Metric::kSquaredL2, 352) << " SHOT352 rows); driver speaks major "
             << regs::match::kVersionMajor << ": usable\n";
       } catch (const DeviceError& e) {
         out << "  match_accel: NOT usable: " << e.what() << "\n";

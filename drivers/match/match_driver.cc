@@ -1,28 +1,50 @@
 #include "drivers/match/match_driver.h"
 
 #include <algorithm>
-#include <cstdio>
+#include <atomic>
 #include <cstring>
+#include <map>
+#include <mutex>
 #include <vector>
 
-#include "hls/match/match_csim.h"
-#include "regs/match_regs.h"
 #include "drivers/device/errors.h"
+#include "drivers/device/hex.h"
+#include "regs/match_regs.h"
 
 namespace covis::drivers {
 
 namespace regs = covis::regs::match;
-using match::DescriptorView;
-using match::KnnEntry;
-using match::KnnResult;
+using match::ByteRows;
 using match::Metric;
+using match::Neighbour;
+using match::NeighbourLists;
 
 namespace {
 
-std::string Hex(uint64_t v) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "0x%08llx", static_cast<unsigned long long>(v));
-  return text;
+// What the train memory of the IP behind each platform holds: the key of the train set the last run left on chip,
+// 0 when unknown. Kept per platform, not per driver: the engines sharing one accelerator each drive the same IP,
+// and every run replaces what another driver left there.
+struct ChipContents {
+  std::mutex mutex;
+  std::map<const Platform*, uint64_t> key;
+};
+
+ChipContents& Chips() {
+  static ChipContents chips;
+  return chips;
+}
+
+uint64_t ChipKey(const Platform& platform) {
+  ChipContents& chips = Chips();
+  std::lock_guard<std::mutex> lock(chips.mutex);
+  auto it = chips.key.find(&platform);
+  return it == chips.key.end() ? 0 : it->second;
+}
+
+void SetChipKey(const Platform& platform, uint64_t key) {
+  ChipContents& chips = Chips();
+  std::lock_guard<std::mutex> lock(chips.mutex);
+  chips.key[&platform] = key;
 }
 
 std::string Where(const Device& d) { return d.info().name + " at " + Hex(d.info().base_address); }
@@ -38,11 +60,6 @@ std::string StatusText(uint32_t status) {
     if (status & bit) names += std::string(names.empty() ? "" : " ") + name;
   }
   return Hex(status) + (names.empty() ? "" : " (" + names + ")");
-}
-
-// Largest distance a real neighbour can have: anything above is a corrupted beat.
-uint64_t MaxDistance(Metric metric, int dims) {
-  return metric == Metric::kHamming ? 8ull * static_cast<uint64_t>(dims) : 255ull * 255ull * static_cast<uint64_t>(dims);
 }
 
 }  // namespace
@@ -97,48 +114,48 @@ MatchDriver::MatchDriver(Platform& platform, const MatchDriverOptions& options)
   accel_->Write32(regs::kGie, 1);
   accel_->Write32(regs::kIer, regs::kIrqDone);
   accel_->EnableInterrupt();
+  SetChipKey(platform_, 0);
 }
 
-bool MatchDriver::Supports(Metric metric, int dims, int k) {
-  if (k < 1 || k > match::kMaxK) return false;
-  if (metric == Metric::kHamming) return dims >= 1 && dims <= match::hw::kHammingMaxBytes;
-  return dims >= 1 && dims <= match::kMaxL2Dims;
+uint64_t MatchDriver::NewTrainKey() {
+  static std::atomic<uint64_t> next{1};
+  return next.fetch_add(1);
 }
 
 int MatchDriver::TileRows(Metric metric, int dims) const {
-  int rows = match::hw::TileRows(metric, dims, static_cast<int>(train_words_));
+  int rows = match::TileRows(metric, dims, static_cast<int>(train_words_));
   if (options_.max_tile_rows > 0) rows = std::min(rows, options_.max_tile_rows);
   return rows;
 }
 
 void MatchDriver::SoftReset() {
-  chip_key_ = 0;
+  ForgetChip();
   dma_->Reset();
   accel_->Write32(regs::kIsr, accel_->Read32(regs::kIsr));
   accel_->EnableInterrupt();
 }
 
-KnnResult MatchDriver::Search(Metric metric, const DescriptorView& query, const DescriptorView& train, int k,
-                              uint64_t train_key) {
-  if (k < 1 || k > match::kMaxK) {
-    throw InputError("matcher accelerator: k must be 1.." + std::to_string(match::kMaxK) + ", got " + std::to_string(k));
-  }
+void MatchDriver::ForgetChip() { SetChipKey(platform_, 0); }
+
+NeighbourLists MatchDriver::Search(Metric metric, const ByteRows& query, const ByteRows& train, int k,
+                                   uint64_t train_key) {
   if (query.rows < 0 || train.rows < 0) throw InputError("matcher accelerator: negative row count");
   if (query.rows > 0 && train.rows > 0 && query.dims != train.dims) {
     throw InputError("matcher accelerator: query descriptors have " + std::to_string(query.dims) + " bytes, train " +
                      std::to_string(train.dims));
   }
   const int dims = train.rows > 0 ? train.dims : query.dims;
-  KnnResult total(k, query.rows);
-  last_run_ = MatchRunStats{};
-  if (query.rows == 0 || train.rows == 0) return total;  // nothing to ask the IP (it refuses n = 0)
-  if (!Supports(metric, dims, k)) {
-    throw InputError("matcher accelerator: " + std::to_string(dims) + "-byte descriptors are not supported for " +
-                     (metric == Metric::kHamming ? "Hamming (1..32 bytes)" : "squared L2 (1..352 bytes)"));
+  const bool empty = query.rows == 0 || train.rows == 0;  // nothing to ask the IP (it refuses n = 0)
+  // k is checked always, the size only when there is something to search.
+  if (const std::string refused = match::RequestError(metric, empty ? 1 : dims, k); !refused.empty()) {
+    throw InputError("matcher accelerator: " + refused);
   }
+  NeighbourLists total(k, query.rows);
+  last_run_ = MatchRunStats{};
+  if (empty) return total;
 
   // Every size is settled before the first register access.
-  const int words = match::hw::WordsPerRow(metric, dims);
+  const int words = match::BeatsPerRow(metric, dims);
   const size_t beat_limit = dma_->max_transfer_bytes() / 8;
   int tile_rows = TileRows(metric, dims);
   if (static_cast<size_t>(words) * 2 > beat_limit) {
@@ -162,7 +179,7 @@ KnnResult MatchDriver::Search(Metric metric, const DescriptorView& query, const 
 
   const auto counters_before = platform_.Counters();
   const auto wall_before = std::chrono::steady_clock::now();
-  const bool reuse_chip = tiles == 1 && train_key != 0 && train_key == chip_key_;
+  const bool reuse_chip = tiles == 1 && train_key != 0 && train_key == ChipKey(platform_);
   std::vector<uint64_t> beats;
   for (int tile = 0; tile < tiles; ++tile) {
     const int first = tile * tile_rows;
@@ -171,24 +188,24 @@ KnnResult MatchDriver::Search(Metric metric, const DescriptorView& query, const 
       Run run{metric, dims, k, first, n, reuse_chip || q0 > 0, q0, std::min(chunk_rows, query.rows - q0),
               src.get(), 0, out.get()};
       beats.clear();
-      if (!run.keep_train) match::hw::PackRows(train, metric, first, n, &beats);
-      match::hw::PackRows(query, metric, q0, run.query_rows, &beats);
+      if (!run.keep_train) match::PackRows(train, metric, first, n, &beats);
+      match::PackRows(query, metric, q0, run.query_rows, &beats);
       run.src_bytes = beats.size() * 8;
       std::memcpy(src->data(), beats.data(), run.src_bytes);  // the beats are little-endian, as ARM and x86 are
       src->SyncForDevice();
-      chip_key_ = 0;  // until this run has completed
+      SetChipKey(platform_, 0);  // until this run has completed
       RunOnce(run, &beats);
       for (int q = 0; q < run.query_rows; ++q) {
-        KnnEntry* best = &total.At(q0 + q, 0);
+        Neighbour* best = &total.At(q0 + q, 0);
         for (int r = 0; r < k; ++r) {
-          const KnnEntry e = match::hw::UnpackResult(beats[static_cast<size_t>(q) * k + r]);
-          if (e.train == match::kNoNeighbour) break;
-          match::KnnInsert(best, k, e.train, e.distance);
+          const Neighbour n = match::UnpackNeighbour(beats[static_cast<size_t>(q) * k + r]);
+          if (n.train == match::kNoTrain) break;
+          match::InsertNeighbour(best, k, n.train, n.distance);
         }
       }
       ++last_run_.runs;
       if (!run.keep_train) ++last_run_.train_uploads;
-      if (tiles == 1) chip_key_ = train_key;
+      if (tiles == 1) SetChipKey(platform_, train_key);
     }
   }
   last_run_.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_before).count();
@@ -205,8 +222,7 @@ void MatchDriver::RunOnce(const Run& run, std::vector<uint64_t>* beats_out) {
   accel_->Write32(regs::kNTrain, run.keep_train ? 0u : static_cast<uint32_t>(run.train_rows));
   accel_->Write32(regs::kNQuery, static_cast<uint32_t>(run.query_rows));
   accel_->Write32(regs::kK, static_cast<uint32_t>(run.k));
-  accel_->Write32(regs::kMetric, run.metric == Metric::kHamming ? match::hw::kMetricHamming
-                                                                : match::hw::kMetricSquaredL2);
+  accel_->Write32(regs::kMetric, static_cast<uint32_t>(run.metric));
   accel_->Write32(regs::kDims, static_cast<uint32_t>(run.dims));
   accel_->Write32(regs::kTrainBase, static_cast<uint32_t>(run.train_first));
   accel_->Write32(regs::kFlags, run.keep_train ? regs::kFlagsKeepTrain : 0u);
@@ -253,21 +269,21 @@ void MatchDriver::RunOnce(const Run& run, std::vector<uint64_t>* beats_out) {
   std::memcpy(beats_out->data(), run.out->data(), out_bytes);
 
   // A result that cannot come from this tile is a transfer or memory fault, not a neighbour.
-  const uint64_t max_distance = MaxDistance(run.metric, run.dims);
+  const uint64_t max_distance = match::MaxDistance(run.metric, run.dims);
   for (int q = 0; q < run.query_rows; ++q) {
     for (int r = 0; r < run.k; ++r) {
       const size_t i = static_cast<size_t>(q) * run.k + r;
       const uint64_t beat = (*beats_out)[i];
-      const KnnEntry e = match::hw::UnpackResult(beat);
+      const Neighbour e = match::UnpackNeighbour(beat);
       bool ok;
       if (r >= run.train_rows) {
-        ok = e.train == match::kNoNeighbour;
+        ok = e.train == match::kNoTrain;
       } else {
         ok = e.train >= run.train_first && e.train < run.train_first + run.train_rows && e.distance <= max_distance;
         if (ok && r > 0) {
-          const KnnEntry p = match::hw::UnpackResult((*beats_out)[i - 1]);
+          const Neighbour p = match::UnpackNeighbour((*beats_out)[i - 1]);
           ok = p.distance < e.distance || (p.distance == e.distance && p.train < e.train);
-          for (int s = 0; ok && s < r; ++s) ok = match::hw::UnpackResult((*beats_out)[i - r + s]).train != e.train;
+          for (int s = 0; ok && s < r; ++s) ok = match::UnpackNeighbour((*beats_out)[i - r + s]).train != e.train;
         }
       }
       if (!ok) {

@@ -1,22 +1,24 @@
 #pragma once
 // Driver of the matcher accelerator (hw/ip/match match_accel behind a 64-bit stream DMA, hw/top/rtl/pl_match_top.sv),
 // written only against the device interface and the constants generated from hw/ip/match/data/match.regs.json, so
-// the same code runs on the board and in the twin.
+// the same code runs on the board and in the twin. It speaks the IP's records (match_records.h): byte rows, a
+// metric and k in, neighbour lists out.
 //
 // One Search is one or more accelerator runs. The train set is cut into tiles of at most the on-chip capacity
 // (the IP's TRAIN_WORDS register), the queries into chunks that fit the DMA's length register; the first chunk of a
 // tile streams the tile's rows followed by the queries, later chunks set flags.keep_train and stream queries only.
-// Partial k-NN lists of the tiles are merged in ascending train order with the very rule of the golden model
-// (hls/match/match_csim.h MergeTile), so the result equals GoldenKnn bit for bit.
+// The lists of the tiles are merged in ascending train order (match::MergeTile), so the result equals one exact
+// search over the whole train set.
 
 #include <chrono>
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "drivers/device/axi_dma.h"
 #include "drivers/device/device.h"
-#include "sw/match/knn_types.h"
+#include "drivers/match/match_records.h"
 
 namespace covis::drivers {
 
@@ -46,22 +48,22 @@ class MatchDriver {
   // Opens both devices and checks the IP's ID and VERSION registers: DeviceError on a mismatch.
   MatchDriver(Platform& platform, const MatchDriverOptions& options);
 
-  // Whether the IP takes this metric, descriptor size and k (Hamming 1..32 bytes, squared L2 1..352, k 1..4).
-  static bool Supports(match::Metric metric, int dims, int k);
+  // A key no other train set of this process has, for Search's `train_key`.
+  static uint64_t NewTrainKey();
 
-  // Exact k-NN of every query row against `train` (GoldenKnn's tie rule and no-neighbour slots). `train_key`
-  // names the train set for keep_train across calls: a non-zero key equal to the last call's, with a train set
-  // that fits on chip in one tile, streams the queries only. InputError for a request the IP does not take
-  // (checked first); DeviceError for a transfer the DMA cannot do (checked before any register is touched), a
-  // timeout, a bus or DMA error, a STATUS bit or a malformed result (each naming the address).
-  match::KnnResult Search(match::Metric metric, const match::DescriptorView& query,
-                          const match::DescriptorView& train, int k, uint64_t train_key = 0);
+  // Exact k-NN of every query row against `train`. `train_key` (from NewTrainKey, 0 = none) names the train set:
+  // when the last run on this platform's IP, by any driver, left the train set of the same key on chip (it fitted
+  // one tile), only the queries are streamed. InputError for a request the IP does not take (checked first);
+  // DeviceError for a transfer the DMA cannot do (checked before any register is touched), a timeout, a bus or DMA
+  // error, a STATUS bit or a malformed result (each naming the address).
+  match::NeighbourLists Search(match::Metric metric, const match::ByteRows& query, const match::ByteRows& train, int k,
+                               uint64_t train_key = 0);
 
   // Back to a known state after a fault: DMA soft reset, interrupt acknowledged; the on-chip train set is
   // considered lost.
   void SoftReset();
   // The caller reset the fabric (PL reset line): the on-chip train set is lost.
-  void ForgetChip() { chip_key_ = 0; }
+  void ForgetChip();
 
   uint32_t version() const { return version_; }
   uint32_t lanes() const { return lanes_; }
@@ -79,7 +81,6 @@ class MatchDriver {
   std::unique_ptr<Device> accel_, dma_device_;
   std::unique_ptr<AxiDma> dma_;
   uint32_t version_ = 0, lanes_ = 0, train_words_ = 0;
-  uint64_t chip_key_ = 0;  // train_key of what the IP's train memory holds (0 = unknown)
   MatchRunStats last_run_;
 };
 

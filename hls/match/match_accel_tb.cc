@@ -40,7 +40,7 @@ uint32_t Distance(const Set& a, int i, const Set& b, int j, bool l2) {
   return d;
 }
 
-// Rows padded to whole 256-bit words, 8 bytes per beat, little endian (match_csim.h PackRows).
+// Rows padded to whole 256-bit words, 8 bytes per beat, little endian (drivers/match/match_records.h PackRows).
 void Pack(const Set& s, bool l2, hls::stream<MatchBeat>& out, bool last_at_end) {
   const int beats = 4 * (l2 ? (s.dims + 31) / 32 : 1);
   for (int r = 0; r < s.rows; ++r) {

@@ -1,6 +1,6 @@
 #pragma once
 // Types and limits of the match_accel kernel (synthesizable; shared by the kernel and its host wrapper).
-// The stream format is described in match_csim.h and docs/kernels/match.md.
+// The stream format is described in drivers/match/match_records.h and docs/kernels/match.md.
 
 #include "hls/common/hls_compat.h"
 

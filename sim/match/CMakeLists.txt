@@ -1,3 +1,11 @@
+# The HLS kernel run as C-simulation, fed with the IP's records (match_csim.*: RunMatchCsim, no Verilator).
+add_library(covis_match_csim STATIC match_csim.cc)
+target_link_libraries(covis_match_csim PUBLIC covis_hls_match_kernel covis_match_records)
+covis_target_defaults(covis_match_csim)
+if(NOT COVIS_WITH_TWIN)
+  return()
+endif()
+
 # The Verilator twin of match_accel: the RTL of hw/ip/match driven through its AXI4-Lite and AXI4-Stream ports.
 # The build parameters are those of the default IP (LANES 26 Hamming lanes, L2_LANES 12, TRAIN_WORDS 4096); the twin
 # reads them back from the LANES / L2_LANES / TRAIN_WORDS registers, so a rebuild with other values needs no code
@@ -17,12 +25,9 @@ verilate(covis_sim_match_rtl OPT_SLOW ${COVIS_VERILATOR_OPT_SLOW}
   VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast ${COVIS_MATCH_TWIN_PARAMS})
 
 add_library(covis_sim_match STATIC match_twin.cc)
-target_link_libraries(covis_sim_match PUBLIC covis_core covis_match_regs covis_hls_common PRIVATE covis_sim_match_rtl)
+target_link_libraries(covis_sim_match PUBLIC covis_device covis_match_records PRIVATE covis_sim_match_rtl)
 target_include_directories(covis_sim_match PRIVATE
   ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/covis_sim_match_rtl.dir/Vmatch_accel.dir)
 covis_target_defaults(covis_sim_match)
 
-# `covis cosim match` lives in the executable. The matcher's "sim" backend is the driver on the PL twin, registered
-# by drivers/match/match_engine_registration.cc.
-target_sources(covis PRIVATE match_cosim.cc)
-target_link_libraries(covis PRIVATE covis_sim_match covis_hls_match covis_match covis_recognize)
+# `covis cosim match` is sw/cosim/match_cosim*; the matcher's --accel sim is its driver on the PL twin (sim/pl).

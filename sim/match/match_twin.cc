@@ -2,10 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
-#include <deque>
 #include <random>
-#include <sstream>
+#include <string>
 
 // Verilator's runtime headers are not -Wextra clean; they are not ours to fix.
 #pragma GCC diagnostic push
@@ -14,26 +12,18 @@
 
 #include "Vmatch_accel.h"
 #pragma GCC diagnostic pop
-#include "hls/match/match_csim.h"
-#include "regs/match_regs.h"
 #include "drivers/device/errors.h"
+#include "drivers/device/hex.h"
+#include "regs/match_regs.h"
 
 namespace covis::sim {
 
 namespace regs = covis::regs::match;
-using match::DescriptorView;
-using match::KnnResult;
-using match::Metric;
+namespace records = drivers::match;
+using records::ByteRows;
+using records::Metric;
+using records::NeighbourLists;
 
-namespace {
-
-std::string Hex(uint32_t v) {
-  std::ostringstream s;
-  s << "0x" << std::hex << v;
-  return s.str();
-}
-
-}  // namespace
 
 void MatchTwinOptions::Check() const {
   auto prob = [](double p, const char* name) {
@@ -57,10 +47,6 @@ struct MatchTwin::Impl {
   std::uniform_real_distribution<double> uniform{0.0, 1.0};
   uint64_t cycles = 0;
   MatchTwinInfo info;
-  // What the IP's train memory holds, as far as this host knows (for keep_train).
-  bool chip_valid = false;
-  const void* chip_owner = nullptr;
-  int chip_tile = -1;
 
   explicit Impl(const MatchTwinOptions& o) : options(o), rng(o.seed) {
     context = std::make_unique<VerilatedContext>();
@@ -227,44 +213,41 @@ uint32_t MatchTwin::ReadRegister(uint32_t offset) { return impl_->Read(offset); 
 MatchTwin::RawRun MatchTwin::RunRaw(uint32_t n_train, uint32_t n_query, uint32_t k, uint32_t metric, uint32_t dims,
                                     uint32_t train_base, uint32_t flags, const std::vector<uint64_t>& src,
                                     uint64_t timeout_cycles) {
-  impl_->chip_valid = false;
   return impl_->Raw(n_train, n_query, k, metric, dims, train_base, flags, src, timeout_cycles);
 }
 
-MatchTwinRun MatchTwin::Run(Metric metric, const DescriptorView& query, const DescriptorView& train, int k) {
-  if (k < 1 || k > match::kMaxK) throw InputError("match twin: k must be 1.." + std::to_string(match::kMaxK) + ", got " + std::to_string(k));
+MatchTwinRun MatchTwin::Run(Metric metric, const ByteRows& query, const ByteRows& train, int k) {
   if (query.rows > 0 && train.rows > 0 && query.dims != train.dims) {
     throw InputError("match twin: query descriptors have " + std::to_string(query.dims) + " bytes, train " +
                      std::to_string(train.dims));
   }
   const int dims = train.rows > 0 ? train.dims : query.dims;
-  const int max_dims = metric == Metric::kHamming ? match::hw::kHammingMaxBytes : match::kMaxL2Dims;
-  if (query.rows > 0 && (dims < 1 || dims > max_dims)) {
-    throw InputError("match twin: " + std::to_string(dims) + "-byte descriptors; the IP takes 1.." +
-                     std::to_string(max_dims) + " for this metric");
+  // k is checked always, the size only when there are queries to search with it.
+  if (const std::string refused = records::RequestError(metric, query.rows > 0 ? dims : 1, k); !refused.empty()) {
+    throw InputError("match twin: " + refused);
   }
   MatchTwinRun out;
-  out.result = KnnResult(k, query.rows);
+  out.result = NeighbourLists(k, query.rows);
   if (query.rows == 0 || train.rows == 0) return out;  // nothing to ask the IP (it refuses n = 0)
 
   const Impl& c = *impl_;
-  int tile_rows = match::hw::TileRows(metric, dims, static_cast<int>(c.info.train_words));
+  int tile_rows = records::TileRows(metric, dims, static_cast<int>(c.info.train_words));
   if (c.options.max_tile_rows > 0) tile_rows = std::min(tile_rows, c.options.max_tile_rows);
-  const int words = match::hw::WordsPerRow(metric, dims);
-  const uint32_t metric_reg = metric == Metric::kHamming ? match::hw::kMetricHamming : match::hw::kMetricSquaredL2;
+  const int words = records::BeatsPerRow(metric, dims);
+  const uint32_t metric_reg = static_cast<uint32_t>(metric);
   const uint64_t start_cycles = impl_->cycles;
 
   std::vector<uint64_t> src;
   for (int first = 0, tile = 0; first < train.rows; first += tile_rows, ++tile) {
     const int n = std::min(tile_rows, train.rows - first);
     src.clear();
-    match::hw::PackRows(train, metric, first, n, &src);
-    match::hw::PackRows(query, metric, 0, query.rows, &src);
+    records::PackRows(train, metric, first, n, &src);
+    records::PackRows(query, metric, 0, query.rows, &src);
     // Cycle model without overlap (docs/kernels/match.md; the IP overlaps loads and emits with the scan, so this
     // bounds it from above), with generous slack for gaps and stalls.
     const double lanes = metric == Metric::kHamming ? c.info.lanes : c.info.l2_lanes;
     const double batches = std::ceil(query.rows / lanes);
-    const double steps = match::hw::RowWords256(metric, dims);
+    const double steps = records::RowWords256(metric, dims);
     const double ideal = static_cast<double>(n) * words + query.rows * static_cast<double>(words) +
                          batches * (n * steps + 16.0) + static_cast<double>(query.rows) * k;
     const double slack = 1.0 / ((1.0 - c.options.src_gap_probability) * (1.0 - c.options.knn_stall_probability));
@@ -272,17 +255,16 @@ MatchTwinRun MatchTwin::Run(Metric metric, const DescriptorView& query, const De
                                                           : static_cast<uint64_t>(16.0 * ideal * slack) + 100000;
     RawRun raw = impl_->Raw(static_cast<uint32_t>(n), static_cast<uint32_t>(query.rows), static_cast<uint32_t>(k),
                             metric_reg, static_cast<uint32_t>(dims), static_cast<uint32_t>(first), 0, src, timeout);
-    impl_->chip_valid = false;
     if (raw.status != 0) throw DeviceError("match twin: STATUS " + Hex(raw.status) + " after a run of " +
                                            std::to_string(n) + " train x " + std::to_string(query.rows) + " queries");
     if (raw.out.size() != static_cast<size_t>(query.rows) * k) {
       throw DeviceError("match twin: " + std::to_string(raw.out.size()) + " result beats, expected " +
                         std::to_string(static_cast<size_t>(query.rows) * k));
     }
-    KnnResult part(k, query.rows);
-    for (size_t i = 0; i < raw.out.size(); ++i) part.entries[i] = match::hw::UnpackResult(raw.out[i]);
+    NeighbourLists part(k, query.rows);
+    for (size_t i = 0; i < raw.out.size(); ++i) part.entries[i] = records::UnpackNeighbour(raw.out[i]);
     if (tile == 0) out.result = part;
-    else match::hw::MergeTile(part, &out.result);
+    else records::MergeTile(part, &out.result);
     out.stats.core_cycles += raw.core_cycles;
     ++out.stats.runs;
   }
@@ -290,52 +272,10 @@ MatchTwinRun MatchTwin::Run(Metric metric, const DescriptorView& query, const De
   return out;
 }
 
-MatchTwinRun RunMatchTwin(Metric metric, const DescriptorView& query, const DescriptorView& train, int k,
+MatchTwinRun RunMatchTwin(Metric metric, const ByteRows& query, const ByteRows& train, int k,
                           const MatchTwinOptions& options) {
   MatchTwin twin(options);
   return twin.Run(metric, query, train, k);
-}
-
-// ------------------------------------------------------------------------------------------------------------
-MatchTwinEngine::MatchTwinEngine(const MatchTwinOptions& options) : options_(options) { options_.Check(); }
-
-bool MatchTwinEngine::Supports(Metric metric, int dims, int k) const {
-  if (k < 1 || k > match::kMaxK) return false;
-  if (metric == Metric::kHamming) return dims >= 1 && dims <= match::hw::kHammingMaxBytes;
-  return dims >= 1 && dims <= match::kMaxL2Dims;
-}
-
-void MatchTwinEngine::SetTrain(Metric metric, const DescriptorView& train) {
-  if (train.rows > 0 && !Supports(metric, train.dims, 1)) {
-    throw InputError("sim matcher: " + std::to_string(train.dims) + "-byte descriptors are not supported for " +
-                     (metric == Metric::kHamming ? "Hamming (1..32 bytes)" : "squared L2 (1..352 bytes)"));
-  }
-  metric_ = metric;
-  dims_ = train.dims;
-  rows_ = train.rows;
-  train_.resize(static_cast<size_t>(train.rows) * train.dims);
-  for (int r = 0; r < train.rows; ++r) std::memcpy(&train_[static_cast<size_t>(r) * train.dims], train.Row(r), train.dims);
-}
-
-match::KnnResult MatchTwinEngine::Search(const DescriptorView& query, int k) {
-  if (!twin_) twin_ = std::make_unique<MatchTwin>(options_);
-  DescriptorView train{train_.data(), rows_, dims_, static_cast<size_t>(dims_)};
-  MatchTwinRun run = twin_->Run(metric_, query, train, k);
-  last_ = run.stats;
-  return std::move(run.result);
-}
-
-AccelRunStats MatchTwinEngine::LastRunStats() const {
-  AccelRunStats s;
-  s.backend = "sim";
-  s.fabric_cycles = last_.cycles;
-  s.clock_hz = options_.clock_hz;
-  s.phases.emplace_back("core", last_.core_cycles);
-  return s;
-}
-
-std::unique_ptr<match::KnnEngine> CreateMatchTwinEngine(const MatchTwinOptions& options) {
-  return std::make_unique<MatchTwinEngine>(options);
 }
 
 }  // namespace covis::sim

@@ -1,14 +1,14 @@
 #pragma once
 // The Verilator twin of match_accel (hw/ip/match): the RTL driven only through its ports, AXI4-Lite for control,
 // the `src` and `knn` AXI4-Streams for data, with seeded random TVALID gaps and TREADY back-pressure. Every wait is
-// bounded in cycles; a hung or misbehaving core is a covis::DeviceError.
+// bounded in cycles; a hung or misbehaving core is a covis::DeviceError. It speaks the IP's records
+// (drivers/match/match_records.h), as the driver does.
 
 #include <cstdint>
 #include <memory>
-#include <string>
+#include <vector>
 
-#include "sw/match/knn_engine.h"
-#include "sw/match/knn_types.h"
+#include "drivers/match/match_records.h"
 
 namespace covis::sim {
 
@@ -31,7 +31,7 @@ struct MatchTwinStats {
 };
 
 struct MatchTwinRun {
-  match::KnnResult result;
+  drivers::match::NeighbourLists result;
   MatchTwinStats stats;
 };
 
@@ -53,8 +53,8 @@ class MatchTwin {
   // Exact k-NN of `query` against `train` on the twin: tiles the train set to the on-chip capacity, merges the
   // partial results. Throws InputError for parameters the IP does not take (checked before touching it) and
   // DeviceError when the IP reports an error, times out or answers a bus error.
-  MatchTwinRun Run(match::Metric metric, const match::DescriptorView& query, const match::DescriptorView& train,
-                   int k);
+  MatchTwinRun Run(drivers::match::Metric metric, const drivers::match::ByteRows& query,
+                   const drivers::match::ByteRows& train, int k);
 
   // One raw accelerator run with register values as given (for the error-path tests): streams `src` beats (the
   // last with TLAST), collects `knn` beats, returns the STATUS register. Throws DeviceError on timeout.
@@ -76,32 +76,7 @@ class MatchTwin {
 };
 
 // One-shot form: a fresh twin, one Run.
-MatchTwinRun RunMatchTwin(match::Metric metric, const match::DescriptorView& query,
-                          const match::DescriptorView& train, int k, const MatchTwinOptions& options = {});
-
-// covis::Matcher's "sim" backend: a KnnEngine on the twin. Last run's statistics via LastStats().
-class MatchTwinEngine : public match::KnnEngine {
- public:
-  explicit MatchTwinEngine(const MatchTwinOptions& options = {});
-  std::string Name() const override { return "sim"; }
-  bool Supports(match::Metric metric, int dims, int k) const override;
-  void SetTrain(match::Metric metric, const match::DescriptorView& train) override;
-  match::KnnResult Search(const match::DescriptorView& query, int k) override;
-  const MatchTwinStats& LastStats() const { return last_; }
-  // backend "sim", every host-visible clock of the last Search (register accesses, streams, tiles) at
-  // MatchTwinOptions.clock_hz; phase "core" is the sum of the IP's CYCLES register over the tiles.
-  AccelRunStats LastRunStats() const override;
-
- private:
-  MatchTwinOptions options_;
-  std::unique_ptr<MatchTwin> twin_;
-  match::Metric metric_ = match::Metric::kHamming;
-  int dims_ = 0;
-  int rows_ = 0;
-  std::vector<uint8_t> train_;
-  MatchTwinStats last_;
-};
-
-std::unique_ptr<match::KnnEngine> CreateMatchTwinEngine(const MatchTwinOptions& options = {});
+MatchTwinRun RunMatchTwin(drivers::match::Metric metric, const drivers::match::ByteRows& query,
+                          const drivers::match::ByteRows& train, int k, const MatchTwinOptions& options = {});
 
 }  // namespace covis::sim

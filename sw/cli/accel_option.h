@@ -16,7 +16,9 @@
 //   covis::drivers::AccelOptions accel = covis::cli::AccelOptionsFrom(args);
 // A kernel API with its own backend enum takes the name KernelBackendName gives:
 //   orb:   covis::ParseOrbBackend(covis::cli::KernelBackendName(accel, "sw"))
-//   match: covis::match::ParseBackend(covis::cli::KernelBackendName(accel, covis::cli::SoftwareSearchFrom(args)))
+// The matcher takes accel::AccelOptions itself (covis::match::MatcherOptions):
+//   options.accel = covis::cli::AccelFrom(args);
+//   options.search = covis::match::ParseSoftwareSearch(covis::cli::SoftwareSearchFrom(args));
 // Those APIs cannot see drivers/ (sw/ does not link it); their accelerated engines read the timeout, reset line
 // and board paths from drivers::DefaultAccelOptions(), which AccelOptionsFrom installs.
 

@@ -95,11 +95,6 @@ class BfEngine final : public KnnEngine {
 
   std::string Name() const override { return "bf"; }
 
-  bool Supports(Metric metric, int dims, int k) const override {
-    const int max_dims = metric == Metric::kHamming ? kMaxHammingBytes : kMaxL2Dims;
-    return dims >= 1 && dims <= max_dims && k >= 1 && k <= kMaxK;
-  }
-
   void SetTrain(Metric metric, const DescriptorView& train) override {
     if (train.rows > 0) CheckDims(metric, train.dims, "train descriptors");
     metric_ = metric;

@@ -1,7 +1,7 @@
 #pragma once
 
-// Plain data shared by the golden model, the software engines and the hardware harnesses (sim/match, drivers):
-// no OpenCV and no covis library needed, so an HLS C-simulation or a Verilator twin can include it alone.
+// Plain data of the golden model, the software engines and covis::Matcher: no OpenCV and no covis library
+// needed. The IP's own records (drivers/match/match_records.h) mirror them; the accelerated engine converts.
 
 #include <cstddef>
 #include <cstdint>
@@ -9,7 +9,8 @@
 
 namespace covis::match {
 
-// Largest k the golden model, the engines and the hardware support.
+// Largest k the golden model, the engines and covis::Matcher support: the matcher IP's (regs/match_regs.h kMaxK,
+// which sw/match/match_accel_engine.cc holds it equal to).
 inline constexpr int kMaxK = 4;
 // Train index of a k-NN slot that has no neighbour (the train set has fewer than k rows).
 inline constexpr int32_t kNoNeighbour = -1;
@@ -64,8 +65,8 @@ struct KnnResult {
 
 // Inserts candidate (train, distance) into the sorted list best[0..k-1] exactly as cv::BFMatcher does:
 // a candidate enters only if strictly closer than the current k-th, and goes behind every equal distance. Since
-// train indices arrive in ascending order, ties end up ordered by ascending train index. Header-only so the
-// hardware harness merges partial (tiled) results with the very same rule.
+// train indices arrive in ascending order, ties end up ordered by ascending train index. The hosts of the IP merge
+// their tiles with the same rule (drivers/match/match_records.h InsertNeighbour).
 inline void KnnInsert(KnnEntry* best, int k, int32_t train, uint32_t distance) {
   if (distance >= best[k - 1].distance) return;
   int i = k - 1;

@@ -143,8 +143,8 @@ int RunMatchCommand(const std::vector<std::string>& argv) {
   match::MatcherOptions options;
   // --accel picks the accelerator (auto|board|sim) or none (off -> the --search software engine, bf or flann);
   // --backend auto|board|sim|bf|flann is the alias the issue texts use.
-  const drivers::AccelOptions accel = cli::AccelOptionsFrom(args);
-  options.backend = match::ParseBackend(cli::KernelBackendName(accel, cli::SoftwareSearchFrom(args)));
+  options.accel = cli::AccelFrom(args);
+  options.search = match::ParseSoftwareSearch(cli::SoftwareSearchFrom(args));
   options.quantize.scale = args.GetDouble("--scale", options.quantize.scale);
   options.flann.checks = args.GetInt("--checks", options.flann.checks);
   options.flann.kdtree_trees = args.GetInt("--trees", options.flann.kdtree_trees);
@@ -169,11 +169,11 @@ int RunMatchCommand(const std::vector<std::string>& argv) {
   options.Check();
 
   const auto t0 = std::chrono::steady_clock::now();
-  auto forward = match::Matcher::Create(options);
-  forward->add(std::vector<cv::Mat>{train.descriptors});
-  forward->train();
+  auto matcher = match::Matcher::Create(options);
+  matcher->add(std::vector<cv::Mat>{train.descriptors});
+  matcher->train();
   std::vector<std::vector<cv::DMatch>> knn;
-  forward->knnMatch(query.descriptors, knn, k);
+  matcher->knnMatch(query.descriptors, knn, k);
   const auto t1 = std::chrono::steady_clock::now();
 
   std::vector<cv::DMatch> kept;
@@ -187,9 +187,11 @@ int RunMatchCommand(const std::vector<std::string>& argv) {
       }
     }
     if (cross_check) {
-      auto backward = match::Matcher::Create(options);
+      // The backward search on the same matcher: one engine, one accelerator for both directions.
+      matcher->clear();
+      matcher->add(std::vector<cv::Mat>{query.descriptors});
       std::vector<std::vector<cv::DMatch>> back;
-      backward->knnMatch(train.descriptors, query.descriptors, back, 1);
+      matcher->knnMatch(train.descriptors, back, 1);
       std::vector<std::vector<cv::DMatch>> best(knn.size());
       for (const cv::DMatch& m : kept) best[m.queryIdx] = {m};
       kept = match::CrossCheck(best, back);
@@ -201,7 +203,7 @@ int RunMatchCommand(const std::vector<std::string>& argv) {
   std::cout << "query " << query_path << ": " << query.descriptors.rows << " descriptors; train " << train_path << ": "
             << train.descriptors.rows << " descriptors (" << cv::typeToString(query.descriptors.type()) << " x "
             << query.descriptors.cols << ")\n"
-            << "backend " << forward->ActiveBackend() << ", k " << k << ": " << total << " neighbours in " << ms
+            << "backend " << matcher->ActiveBackend() << ", k " << k << ": " << total << " neighbours in " << ms
             << " ms (host wall time, train + search)\n";
   if (filtered) {
     std::cout << "kept " << kept.size() << " matches" << (has_ratio ? " (ratio " + std::to_string(ratio) + ")" : "")

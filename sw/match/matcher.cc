@@ -2,31 +2,26 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iostream>
 
+#include "sw/accel/accelerator.h"
 #include "sw/core/error.h"
-#include "sw/match/engine_registry.h"
 #include "sw/match/knn_golden.h"
 
 namespace covis::match {
 
-std::string BackendName(MatcherBackend backend) {
-  switch (backend) {
-    case MatcherBackend::kAuto: return "auto";
-    case MatcherBackend::kBoard: return "board";
-    case MatcherBackend::kSim: return "sim";
-    case MatcherBackend::kBf: return "bf";
-    case MatcherBackend::kFlann: return "flann";
-  }
-  return "?";
+const char* SoftwareSearchName(SoftwareSearch search) {
+  return search == SoftwareSearch::kFlann ? "flann" : "bf";
 }
 
-MatcherBackend ParseBackend(const std::string& name) {
-  for (MatcherBackend b : {MatcherBackend::kAuto, MatcherBackend::kBoard, MatcherBackend::kSim, MatcherBackend::kBf,
-                           MatcherBackend::kFlann}) {
-    if (BackendName(b) == name) return b;
-  }
-  throw InputError("unknown matcher backend '" + name + "' (choose auto, board, sim, bf or flann)");
+SoftwareSearch ParseSoftwareSearch(const std::string& name) {
+  if (name == "bf") return SoftwareSearch::kBf;
+  if (name == "flann") return SoftwareSearch::kFlann;
+  throw InputError("unknown software search '" + name + "' (choose bf or flann)");
+}
+
+std::string BackendName(const MatcherOptions& options) {
+  if (options.accel.backend == accel::Backend::kOff) return SoftwareSearchName(options.search);
+  return accel::BackendName(options.accel.backend);
 }
 
 void FlannOptions::Check() const {
@@ -54,18 +49,41 @@ void MatcherOptions::Check() const {
   if (max_k < 1 || max_k > kMaxK) {
     throw InputError("MatcherOptions.max_k must be in 1.." + std::to_string(kMaxK) + ", got " + std::to_string(max_k));
   }
+  accel.Check();
   quantize.Check();
   flann.Check();
   bf.Check();
 }
 
-Matcher::Matcher(const MatcherOptions& options) : options_(options) { options_.Check(); }
+Matcher::Matcher(const MatcherOptions& options, std::shared_ptr<accel::Accelerator> accelerator)
+    : options_(options), accelerator_(std::move(accelerator)) {
+  options_.Check();
+  if (options_.RunsFlann()) return;
+  if (options_.accel.backend == accel::Backend::kOff) {
+    accelerator_.reset();
+  } else if (!accelerator_) {
+    accelerator_ = accel::Accelerator::Create(options_.accel);
+  }
+  engine_ = KnnEngine::Create(options_, accelerator_);
+}
 
-cv::Ptr<Matcher> Matcher::Create(const MatcherOptions& options) { return cv::makePtr<Matcher>(options); }
+Matcher::Matcher(const MatcherOptions& options, std::unique_ptr<KnnEngine> engine)
+    : options_(options), engine_(std::move(engine)) {
+  options_.Check();
+  if (!engine_) throw InputError("covis::Matcher: no engine given");
+  if (options_.RunsFlann()) throw InputError("covis::Matcher: FLANN searches without an engine; set accel or search bf");
+}
+
+cv::Ptr<Matcher> Matcher::Create(const MatcherOptions& options, std::shared_ptr<accel::Accelerator> accelerator) {
+  return cv::makePtr<Matcher>(options, std::move(accelerator));
+}
+
+cv::Ptr<Matcher> Matcher::Create(const MatcherOptions& options, std::unique_ptr<KnnEngine> engine) {
+  return cv::Ptr<Matcher>(new Matcher(options, std::move(engine)));
+}
 
 void Matcher::Invalidate() {
   trained_ = false;
-  engine_.reset();
   flann_.release();
   active_.clear();
 }
@@ -81,7 +99,7 @@ void Matcher::clear() {
 }
 
 cv::Ptr<cv::DescriptorMatcher> Matcher::clone(bool emptyTrainData) const {
-  auto copy = cv::makePtr<Matcher>(options_);
+  auto copy = cv::makePtr<Matcher>(options_, accelerator_);
   if (!emptyTrainData) {
     for (const cv::Mat& m : trainDescCollection) copy->trainDescCollection.push_back(m.clone());
   }
@@ -100,40 +118,6 @@ cv::Mat Matcher::ToEngineDescriptors(const cv::Mat& descriptors, const char* wha
   if (descriptors.type() == CV_32FC1) return QuantizeU8(descriptors, options_.quantize);
   throw InputError(std::string(what) + ": L2 matching needs CV_32FC1 or CV_8UC1 descriptors, got " +
                    cv::typeToString(descriptors.type()));
-}
-
-void Matcher::SelectEngine(Metric metric, int dims) {
-  const MatcherBackend b = options_.backend;
-  auto make_external = [&](const std::string& name) -> std::unique_ptr<KnnEngine> {
-    KnnEngineFactory factory = FindKnnEngine(name);
-    if (!factory) return nullptr;
-    std::unique_ptr<KnnEngine> e = factory();
-    if (e && !e->Supports(metric, dims, options_.max_k)) return nullptr;
-    return e;
-  };
-  if (b == MatcherBackend::kBoard || b == MatcherBackend::kSim) {
-    const std::string name = BackendName(b);
-    std::unique_ptr<KnnEngine> e = make_external(name);  // a factory's DeviceError propagates: the user asked for it
-    if (!e) {
-      throw InputError("matcher backend '" + name + "': accelerator not available (no '" + name +
-                       "' engine in this build, or it does not support " +
-                       (metric == Metric::kHamming ? "Hamming" : "squared L2") + " on " + std::to_string(dims) +
-                       (metric == Metric::kHamming ? " bytes" : " dims") + " with k up to " +
-                       std::to_string(options_.max_k) + ")");
-    }
-    engine_ = std::move(e);
-    return;
-  }
-  if (b == MatcherBackend::kAuto) {
-    try {
-      engine_ = make_external("board");
-    } catch (const DeviceError& e) {
-      std::cerr << "covis matcher: board not usable (" << e.what() << "), using the software engine\n";
-      engine_.reset();
-    }
-    if (engine_) return;
-  }
-  engine_ = CreateBfEngine(options_.bf);
 }
 
 void Matcher::train() {
@@ -164,7 +148,7 @@ void Matcher::train() {
   }
   cv::Mat all;
   if (!parts.empty()) cv::vconcat(parts, all);
-  if (options_.backend == MatcherBackend::kFlann) {
+  if (options_.RunsFlann()) {
     if (!all.empty()) {
       cv::Ptr<cv::flann::IndexParams> index;
       if (options_.norm == cv::NORM_HAMMING) {
@@ -173,7 +157,7 @@ void Matcher::train() {
                                                        options_.flann.lsh_multi_probe_level);
       } else {
         if (all.type() != CV_32FC1) {
-          throw InputError("matcher backend 'flann' with an L2 norm needs CV_32FC1 descriptors, got " +
+          throw InputError("matcher search 'flann' with an L2 norm needs CV_32FC1 descriptors, got " +
                            cv::typeToString(all.type()));
         }
         index = cv::makePtr<cv::flann::KDTreeIndexParams>(options_.flann.kdtree_trees);
@@ -188,16 +172,14 @@ void Matcher::train() {
   }
   cv::Mat engine_train = all.empty() ? all : ToEngineDescriptors(all, "train descriptors");
   const Metric metric = options_.norm == cv::NORM_HAMMING ? Metric::kHamming : Metric::kSquaredL2U8;
-  const int dims = engine_train.empty() ? 1 : engine_train.cols;
-  SelectEngine(metric, dims);
   engine_->SetTrain(metric, ViewOf(engine_train, "train descriptors"));
   active_ = engine_->Name();
   trained_ = true;
 }
 
 KnnResult Matcher::KnnSearch(const cv::Mat& query, int k) {
-  if (options_.backend == MatcherBackend::kFlann) {
-    throw InputError("Matcher::KnnSearch: the flann backend has no exact integer k-NN; use knnMatch");
+  if (options_.RunsFlann()) {
+    throw InputError("Matcher::KnnSearch: FLANN has no exact integer k-NN; use knnMatch");
   }
   if (k < 1 || k > options_.max_k) {
     throw InputError("matcher: k must be in 1.." + std::to_string(options_.max_k) + ", got " + std::to_string(k));
@@ -211,22 +193,10 @@ KnnResult Matcher::KnnSearch(const cv::Mat& query, int k) {
   cv::Mat q = query.empty() ? cv::Mat() : ToEngineDescriptors(query, "query descriptors");
   DescriptorView view = ViewOf(q, "query descriptors");
   last_run_ = AccelRunStats{};
-  auto search = [&] {
-    KnnResult r = engine_->Search(view, k);
-    last_run_ = engine_->LastRunStats();
-    return r;
-  };
-  if (options_.backend != MatcherBackend::kAuto) return search();
-  try {
-    return search();
-  } catch (const DeviceError& e) {
-    if (engine_->Name() == "bf") throw;
-    std::cerr << "covis matcher: " << engine_->Name() << " failed (" << e.what() << "), using the software engine\n";
-    Invalidate();
-    options_.backend = MatcherBackend::kBf;  // stay on software for this matcher's lifetime
-    train();
-    return search();
-  }
+  KnnResult result = engine_->Search(view, k);
+  last_run_ = engine_->LastRunStats();
+  active_ = engine_->Name();
+  return result;
 }
 
 void Matcher::Localise(cv::DMatch& m) const {
@@ -249,7 +219,7 @@ void Matcher::knnMatchImpl(cv::InputArray queryDescriptors, std::vector<std::vec
   matches.clear();
   train();
   last_run_ = AccelRunStats{};
-  if (options_.backend == MatcherBackend::kFlann) {
+  if (options_.RunsFlann()) {
     if (k < 1 || k > options_.max_k) {
       throw InputError("matcher: k must be in 1.." + std::to_string(options_.max_k) + ", got " + std::to_string(k));
     }

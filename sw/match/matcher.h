@@ -10,6 +10,7 @@
 
 #include <opencv2/features2d.hpp>
 
+#include "sw/accel/accel_options.h"
 #include "sw/core/accel_stats.h"
 #include "sw/match/bf_engine.h"
 #include "sw/match/knn_engine.h"
@@ -18,12 +19,11 @@
 
 namespace covis::match {
 
-// auto: the board when its engine is registered, reachable and supports the request, otherwise bf (never sim:
-// the twin is a verification tool, orders of magnitude slower than software).
-enum class MatcherBackend { kAuto, kBoard, kSim, kBf, kFlann };
+// The software search: bf = exact SIMD brute force, equal to the fabric bit for bit; flann = approximate.
+enum class SoftwareSearch { kBf, kFlann };
 
-std::string BackendName(MatcherBackend backend);
-MatcherBackend ParseBackend(const std::string& name);  // throws covis::InputError listing the choices
+const char* SoftwareSearchName(SoftwareSearch search);     // "bf", "flann"
+SoftwareSearch ParseSoftwareSearch(const std::string& name);  // throws covis::InputError listing the choices
 
 struct FlannOptions {
   // LSH (binary descriptors); OpenCV's defaults are 12 / 20 / 2.
@@ -39,7 +39,12 @@ struct FlannOptions {
 };
 
 struct MatcherOptions {
-  MatcherBackend backend = MatcherBackend::kAuto;
+  // Where the exact search runs (sw/accel/accel_options.h): auto = the board's matcher when present, board, sim =
+  // its twin; the exact software engine (bf) answers whenever the fabric does not. off = `search` in software.
+  accel::AccelOptions accel;
+  // The software search with accel off. With an accelerator the search is exact (bf behind it): a FLANN answer
+  // could not equal the fabric's.
+  SoftwareSearch search = SoftwareSearch::kBf;
   // cv::NORM_HAMMING for CV_8U binary descriptors; cv::NORM_L2SQR or cv::NORM_L2 for CV_32F descriptors (quantised
   // per `quantize` for the exact engines) or CV_8U vectors (searched as they are).
   int norm = cv::NORM_HAMMING;
@@ -49,12 +54,25 @@ struct MatcherOptions {
   BfEngineOptions bf;
 
   void Check() const;  // throws covis::InputError naming the bad field
+  // FLANN searches (accel off, search flann): no exact engine, no integer distances.
+  bool RunsFlann() const { return accel.backend == accel::Backend::kOff && search == SoftwareSearch::kFlann; }
 };
+
+// How logs and reports name the choice: "auto", "board", "sim", or with accel off "bf" / "flann".
+std::string BackendName(const MatcherOptions& options);
 
 class Matcher : public cv::DescriptorMatcher {
  public:
-  explicit Matcher(const MatcherOptions& options = {});
-  static cv::Ptr<Matcher> Create(const MatcherOptions& options = {});
+  // The engine (KnnEngine::Create) is made here and serves every train() and search of this Matcher. With an
+  // accelerator, on `accelerator` (shared with the pipeline's other kernels and with clones of this Matcher), or
+  // on one made from options.accel when it is empty. InputError for invalid options.
+  explicit Matcher(const MatcherOptions& options = {}, std::shared_ptr<accel::Accelerator> accelerator = {});
+  // On an engine of the caller's (options.RunsFlann() must be false). clone() makes its copy's engine from the
+  // options.
+  Matcher(const MatcherOptions& options, std::unique_ptr<KnnEngine> engine);
+  static cv::Ptr<Matcher> Create(const MatcherOptions& options = {},
+                                 std::shared_ptr<accel::Accelerator> accelerator = {});
+  static cv::Ptr<Matcher> Create(const MatcherOptions& options, std::unique_ptr<KnnEngine> engine);
 
   bool isMaskSupported() const override { return false; }
   void add(cv::InputArrayOfArrays descriptors) override;
@@ -63,15 +81,18 @@ class Matcher : public cv::DescriptorMatcher {
   cv::Ptr<cv::DescriptorMatcher> clone(bool emptyTrainData = false) const override;
 
   // The exact integer k-NN against the trained set (Hamming, or squared L2 on quantised values), for callers that
-  // need the raw distances. Not available with the flann backend (throws covis::InputError).
+  // need the raw distances. Not available with FLANN (throws covis::InputError).
   KnnResult KnnSearch(const cv::Mat& query, int k);
 
-  // Backend actually searching after train(): "board", "sim", "bf" or "flann" (auto resolved).
+  // Backend actually searching after train() and after each search: "board", "sim", "bf" (also once the
+  // accelerator fell back) or "flann".
   std::string ActiveBackend() const { return active_; }
   // What the last knnMatch / match / KnnSearch cost (backend, fabric cycles of the twin, clock). After a flann or
   // bf search, or before any search, backend is "software" and no cycles are counted.
   const AccelRunStats& last_run() const { return last_run_; }
   const MatcherOptions& options() const { return options_; }
+  // The accelerator the engine runs on (empty in software).
+  const std::shared_ptr<accel::Accelerator>& accelerator() const { return accelerator_; }
 
  protected:
   void knnMatchImpl(cv::InputArray queryDescriptors, std::vector<std::vector<cv::DMatch>>& matches, int k,
@@ -82,11 +103,11 @@ class Matcher : public cv::DescriptorMatcher {
  private:
   cv::Mat ToEngineDescriptors(const cv::Mat& descriptors, const char* what) const;
   void Invalidate();
-  void SelectEngine(Metric metric, int dims);
   // Converts a global train row into (imgIdx, trainIdx) of the add()ed collection.
   void Localise(cv::DMatch& m) const;
 
   MatcherOptions options_;
+  std::shared_ptr<accel::Accelerator> accelerator_;
   bool trained_ = false;
   int train_type_ = -1;
   int train_cols_ = 0;

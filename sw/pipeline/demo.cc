@@ -11,8 +11,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "sw/accel/accelerator.h"
 #include "sw/core/error.h"
-#include "sw/pipeline/cosim_matcher.h"
+#include "sw/cosim/cosim_matcher.h"
 #include "sw/pipeline/cosim_orb.h"
 #include "sw/sfm/front_end.h"
 #include "sw/synth/synth_sequence.h"
@@ -50,7 +51,12 @@ OrbOptions OrbFrom(const sfm::FrontEndOptions& fo) {
 
 match::MatcherOptions MatcherFrom(const drivers::AccelOptions& accel) {
   match::MatcherOptions o;
-  o.backend = accel.backend == drivers::AccelBackend::kBoard ? match::MatcherBackend::kBoard : match::MatcherBackend::kSim;
+  o.accel.backend = accel.backend == drivers::AccelBackend::kBoard ? accel::Backend::kBoard : accel::Backend::kSim;
+  o.accel.board = accel.board;
+  o.accel.sim = accel.sim;
+  o.accel.reset_line = accel.reset_line;
+  o.accel.timeout = accel.timeout;
+  o.accel.log = accel.log;
   o.norm = cv::NORM_HAMMING;
   return o;
 }
@@ -64,7 +70,7 @@ void Accumulate(CosimTotals* sum, const CosimTotals& part) {
 
 // Frame 0 against a later frame through the same checked hardware, ratio test, drawn side by side.
 void DrawMatchPicture(const fs::path& sequence, int frames, const DemoOptions& options, const sfm::FrontEndOptions& fo,
-                      DemoReport* report) {
+                      const std::shared_ptr<accel::Accelerator>& matcher_accelerator, DemoReport* report) {
   const int later = std::max(1, std::min(frames - 1, frames / 10));  // about the baseline a keyframe spans
   char a[32], b[32];
   std::snprintf(a, sizeof(a), "gray/%06d.png", 0);
@@ -80,7 +86,7 @@ void DrawMatchPicture(const fs::path& sequence, int frames, const DemoOptions& o
     CosimOrb orb(OrbFrom(fo), options.accel, options.detector);
     orb.detectAndCompute(first, cv::noArray(), k1, d1);
     orb.detectAndCompute(second, cv::noArray(), k2, d2);
-    CosimMatcher matcher(MatcherFrom(options.accel));
+    CosimMatcher matcher(MatcherFrom(options.accel), matcher_accelerator);
     matcher.add(std::vector<cv::Mat>{d1});
     matcher.knnMatch(d2, knn, 2);
     orb_totals = orb.totals();
@@ -168,6 +174,9 @@ DemoReport RunDemo(const DemoOptions& options) {
   // Every front end the pipeline asks for (it may build more than one), kept to read their totals afterwards.
   std::vector<cv::Ptr<CosimOrb>> orbs;
   std::vector<cv::Ptr<CosimMatcher>> matchers;
+  // One matcher accelerator (one twin) for every checked matcher of the run.
+  const std::shared_ptr<accel::Accelerator> matcher_accelerator =
+      report.cosimulated ? accel::Accelerator::Create(MatcherFrom(options.accel).accel) : nullptr;
   if (report.cosimulated) {
     // The accelerated path; RunSfm also runs the software path beside it (its column of the per-stage table and a
     // pose-by-pose comparison of the two).
@@ -175,10 +184,10 @@ DemoReport RunDemo(const DemoOptions& options) {
         options.accel.backend == drivers::AccelBackend::kBoard ? sfm::FrontEndBackend::kBoard : sfm::FrontEndBackend::kSim;
     const drivers::AccelOptions accel = options.accel;
     const DetectorHardware detector = options.detector;
-    run.vo.front_end_factory = [&orbs, &matchers, accel, detector](const sfm::FrontEndOptions& fo) {
+    run.vo.front_end_factory = [&orbs, &matchers, accel, detector, matcher_accelerator](const sfm::FrontEndOptions& fo) {
       sfm::FrontEnd fe;
       auto orb = orbs.emplace_back(cv::makePtr<CosimOrb>(OrbFrom(fo), accel, detector));
-      auto matcher = matchers.emplace_back(cv::makePtr<CosimMatcher>(MatcherFrom(accel)));
+      auto matcher = matchers.emplace_back(cv::makePtr<CosimMatcher>(MatcherFrom(accel), matcher_accelerator));
       fe.detector = orb;
       fe.matcher = matcher;
       fe.detector_name = "covis::Orb, cosim [" + orb->hardware() + "]";
@@ -209,7 +218,7 @@ DemoReport RunDemo(const DemoOptions& options) {
 
   // 3. The match picture and the summary.
   if (options.progress) std::cerr << "[3/3] match picture and summary\n";
-  DrawMatchPicture(sequence, options.frames, options, run.vo.front_end, &report);
+  DrawMatchPicture(sequence, options.frames, options, run.vo.front_end, matcher_accelerator, &report);
   report.total_seconds = Since(t0);
   std::ofstream(options.out / "demo.md") << FormatDemoSummary(report);
   return report;

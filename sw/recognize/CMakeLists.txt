@@ -19,7 +19,7 @@ target_link_libraries(covis_recognize
           OpenMP::OpenMP_CXX)
 covis_target_defaults(covis_recognize)
 
-# "exact" search through covis::Matcher (sw/match is added before this folder).
+# "exact" and "accel" searches through covis::Matcher (sw/match is added before this folder).
 if(TARGET covis_match)
   target_sources(covis_recognize PRIVATE matcher_search.cc)
   target_link_libraries(covis_recognize PUBLIC covis_match)
@@ -28,6 +28,3 @@ endif()
 
 target_sources(covis PRIVATE recognize_command.cc)
 target_link_libraries(covis PRIVATE covis_recognize)
-
-# The "accel" search is covis::Matcher with its sim / board engine, which the executable gets from drivers/match
-# (the engine registration is compiled into it there); nothing to attach here.

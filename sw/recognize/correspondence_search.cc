@@ -65,7 +65,7 @@ CorrespondenceSearchRegistration::CorrespondenceSearchRegistration(const std::st
 std::unique_ptr<CorrespondenceSearch> CreateExactMatcherSearch() {
   throw InputError("correspondence search 'exact' needs covis::Matcher (sw/match), which this build does not have");
 }
-std::unique_ptr<CorrespondenceSearch> CreateAcceleratedMatcherSearch(const std::string&) {
+std::unique_ptr<CorrespondenceSearch> CreateAcceleratedMatcherSearch(const accel::AccelOptions&) {
   throw InputError("correspondence search 'accel' needs covis::Matcher (sw/match), which this build does not have");
 }
 #endif
@@ -80,12 +80,20 @@ std::vector<std::string> CorrespondenceSearchBackends() {
   return names;
 }
 
-std::unique_ptr<CorrespondenceSearch> CreateCorrespondenceSearch(const std::string& backend) {
+std::unique_ptr<CorrespondenceSearch> CreateCorrespondenceSearch(const std::string& backend,
+                                                                 const accel::AccelOptions& accel) {
   if (backend == "flann") return CreateFlannSearch();
 #ifdef COVIS_RECOGNIZE_HAVE_MATCHER
   if (backend == "exact") return CreateExactMatcherSearch();
-  if (backend == "accel") return CreateAcceleratedMatcherSearch("sim");
-  if (backend.rfind("accel:", 0) == 0) return CreateAcceleratedMatcherSearch(backend.substr(6));
+  if (backend == "accel" || backend.rfind("accel:", 0) == 0) {
+    const std::string on = backend == "accel" ? "sim" : backend.substr(6);
+    if (on != "sim" && on != "board" && on != "auto") {
+      throw InputError("accelerated correspondence search '" + on + "': expected sim, board or auto");
+    }
+    accel::AccelOptions o = accel;
+    o.backend = accel::ParseBackend(on);
+    return CreateAcceleratedMatcherSearch(o);
+  }
 #endif
   if (auto it = Registry().find(backend); it != Registry().end()) return it->second();
   std::string names;

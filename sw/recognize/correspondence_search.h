@@ -8,6 +8,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "sw/accel/accel_options.h"
 #include "sw/core/accel_stats.h"
 
 namespace covis {
@@ -47,10 +48,10 @@ std::unique_ptr<CorrespondenceSearch> CreateFlannSearch();
 // covis_match.
 std::unique_ptr<CorrespondenceSearch> CreateExactMatcherSearch();
 
-// covis::Matcher with backend "sim" (twin), "board" or "auto" (board when present, else exact software). The
-// Matcher finds its sim / board engines in its engine registry (drivers/match registers them in the executables
-// that link it); without them the first search throws. InputError for another name or a build without sw/match.
-std::unique_ptr<CorrespondenceSearch> CreateAcceleratedMatcherSearch(const std::string& backend);
+// covis::Matcher on the matcher accelerator `accel` selects: sim (twin), board or auto (board when present, else
+// exact software); one accelerator for every search of the returned object. A sim or board search that fell back
+// to software throws DeviceError. InputError for accel off or a build without sw/match.
+std::unique_ptr<CorrespondenceSearch> CreateAcceleratedMatcherSearch(const accel::AccelOptions& accel);
 
 // Further backends that live outside covis_recognize register a factory under their name; register from a source
 // compiled into the executable itself, so the linker keeps it. A factory throws DeviceError when its device is not
@@ -61,8 +62,10 @@ struct CorrespondenceSearchRegistration {
 };
 
 // Backend by name ("flann", "exact", "accel", "accel:sim|board|auto", or a registered one); throws InputError
-// listing the backends this build has for an unknown or unavailable one.
-std::unique_ptr<CorrespondenceSearch> CreateCorrespondenceSearch(const std::string& backend);
+// listing the backends this build has for an unknown or unavailable one. The accel searches run on the backend
+// their name says ("accel" = sim) with the other settings of `accel` (timeout, reset line, board paths, twin).
+std::unique_ptr<CorrespondenceSearch> CreateCorrespondenceSearch(const std::string& backend,
+                                                                 const accel::AccelOptions& accel = {});
 
 // Names CreateCorrespondenceSearch accepts in this build.
 std::vector<std::string> CorrespondenceSearchBackends();

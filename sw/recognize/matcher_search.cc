@@ -4,6 +4,7 @@
 // row; the accelerated search reports the fabric cycles the Matcher read from the twin.
 #include <opencv2/core.hpp>
 
+#include "sw/accel/accelerator.h"
 #include "sw/core/error.h"
 #include "sw/match/matcher.h"
 #include "sw/recognize/correspondence_search.h"
@@ -11,29 +12,37 @@
 namespace covis {
 namespace {
 
+match::MatcherOptions ShotMatcherOptions(const accel::AccelOptions& accel) {
+  match::MatcherOptions o;
+  o.accel = accel;
+  o.search = match::SoftwareSearch::kBf;
+  o.norm = cv::NORM_L2SQR;
+  o.max_k = 1;
+  return o;
+}
+
 class MatcherSearch final : public CorrespondenceSearch {
  public:
-  explicit MatcherSearch(match::MatcherBackend backend) : backend_(backend) {}
+  // One matcher, and so one accelerator, for every Nearest() of this search.
+  explicit MatcherSearch(const accel::AccelOptions& accel) : matcher_(ShotMatcherOptions(accel)) {}
+
   std::string Name() const override {
-    return backend_ == match::MatcherBackend::kBf ? "exact" : "accel:" + match::BackendName(backend_);
+    return software() ? "exact" : "accel:" + match::BackendName(matcher_.options());
   }
 
   std::vector<DescriptorMatch> Nearest(const cv::Mat& model, const cv::Mat& scene) override {
     std::vector<DescriptorMatch> out;
     last_run_ = AccelRunStats{};
     if (model.rows == 0 || scene.rows == 0) return out;
-    match::MatcherOptions o;
-    o.backend = backend_;
-    o.norm = cv::NORM_L2SQR;
-    o.max_k = 1;
-    match::Matcher matcher(o);
-    matcher.add(std::vector<cv::Mat>{model});
-    matcher.train();
+    matcher_.clear();
+    matcher_.add(std::vector<cv::Mat>{model});
+    matcher_.train();
     std::vector<std::vector<cv::DMatch>> knn;
-    matcher.knnMatch(scene, knn, 1);
-    last_run_ = matcher.last_run();
-    if (backend_ != match::MatcherBackend::kBf && backend_ != match::MatcherBackend::kAuto && !last_run_.ran_on_fabric()) {
-      throw DeviceError("correspondence search: the " + match::BackendName(backend_) + " matcher ran on '" +
+    matcher_.knnMatch(scene, knn, 1);
+    last_run_ = matcher_.last_run();
+    const accel::Backend backend = matcher_.options().accel.backend;
+    if ((backend == accel::Backend::kSim || backend == accel::Backend::kBoard) && !last_run_.ran_on_fabric()) {
+      throw DeviceError("correspondence search: the " + match::BackendName(matcher_.options()) + " matcher ran on '" +
                         last_run_.backend + "'");
     }
     out.reserve(knn.size());
@@ -53,21 +62,25 @@ class MatcherSearch final : public CorrespondenceSearch {
   std::optional<AccelRunStats> LastRun() const override { return last_run_; }
 
  private:
-  match::MatcherBackend backend_;
+  bool software() const { return matcher_.options().accel.backend == accel::Backend::kOff; }
+
+  match::Matcher matcher_;
   AccelRunStats last_run_;
 };
 
 }  // namespace
 
 std::unique_ptr<CorrespondenceSearch> CreateExactMatcherSearch() {
-  return std::make_unique<MatcherSearch>(match::MatcherBackend::kBf);
+  accel::AccelOptions off;
+  off.backend = accel::Backend::kOff;
+  return std::make_unique<MatcherSearch>(off);
 }
 
-std::unique_ptr<CorrespondenceSearch> CreateAcceleratedMatcherSearch(const std::string& backend) {
-  if (backend != "sim" && backend != "board" && backend != "auto") {
-    throw InputError("accelerated correspondence search '" + backend + "': expected sim, board or auto");
+std::unique_ptr<CorrespondenceSearch> CreateAcceleratedMatcherSearch(const accel::AccelOptions& accel) {
+  if (accel.backend == accel::Backend::kOff) {
+    throw InputError("accelerated correspondence search: expected --accel sim, board or auto, got off");
   }
-  return std::make_unique<MatcherSearch>(match::ParseBackend(backend));
+  return std::make_unique<MatcherSearch>(accel);
 }
 
 }  // namespace covis

@@ -58,16 +58,16 @@ std::string SearchFrom(const cli::Args& args) {
     if (args.Has("--search") && search != wanted) throw InputError("--backend " + backend + " contradicts --search " + search);
     search = wanted;
   }
-  const drivers::AccelOptions accel = cli::AccelOptionsFrom(args);  // also installs the engines' timeout / twin settings
+  const accel::AccelOptions accel = cli::AccelFrom(args);
   if (!args.Has("--accel") && !args.Has("--backend")) return search == "accel" ? "accel:sim" : search;
-  if (accel.backend == drivers::AccelBackend::kOff) {
+  if (accel.backend == accel::Backend::kOff) {
     if (search == "accel") throw InputError("--search accel contradicts --accel off");
     return search;
   }
   if (args.Has("--search") && search != "accel") {
-    throw InputError(std::string("--accel ") + drivers::AccelBackendName(accel.backend) + " contradicts --search " + search);
+    throw InputError(std::string("--accel ") + accel::BackendName(accel.backend) + " contradicts --search " + search);
   }
-  return std::string("accel:") + drivers::AccelBackendName(accel.backend);
+  return std::string("accel:") + accel::BackendName(accel.backend);
 }
 
 RecognizerOptions ParsePipeline(const cli::Args& args) {
@@ -153,7 +153,9 @@ int RunRecognize(const std::vector<std::string>& argv) {
   RefuseOverwrite(out, args.Flag("--force"));
   RefuseOverwrite(json, args.Flag("--force"));
   const Cloud model = LoadCloud(model_file), scene = LoadCloud(scene_file);
-  const RecognitionResult r = Recognize(model, scene, o);
+  // The accel search with the board / twin settings of the command line (--accel-timeout-ms, --uio-root, ...).
+  const std::unique_ptr<CorrespondenceSearch> search = CreateCorrespondenceSearch(o.search, cli::AccelFrom(args));
+  const RecognitionResult r = Recognize(model, scene, o, search.get());
   std::cout << Summary(r);
   if (!out.empty()) {
     SaveRecognitionPly(out, model, scene, r);
@@ -206,7 +208,6 @@ int RunBenchRecognize(const std::vector<std::string>& argv) {
   } else {
     for (const auto& b : CorrespondenceSearchBackends())
       if (b == "flann" || b == "exact" || b == "accel") paths.push_back(b);
-    cli::AccelOptionsFrom(args);  // the twin's settings for the Matcher's sim engine
   }
   if (paths.empty() || paths[0] != "flann") paths.insert(paths.begin(), "flann");  // the reference column
   const fs::path out = args.Get("--out", "");
@@ -220,8 +221,9 @@ int RunBenchRecognize(const std::vector<std::string>& argv) {
   std::ostringstream extra;
   extra << "  \"model\": \"" << model_file.string() << "\", \"scene\": \"" << scene_file.string() << "\", \"runs\": " << runs << ", \"accel_runs\": " << accel_runs
         << ", \"threads\": " << o.model.threads << ",\n  \"results\": {";
+  const accel::AccelOptions accel = cli::AccelFrom(args);  // the board / twin settings of the accel path
   for (std::size_t p = 0; p < paths.size(); ++p) {
-    std::unique_ptr<CorrespondenceSearch> search = CreateCorrespondenceSearch(paths[p]);
+    std::unique_ptr<CorrespondenceSearch> search = CreateCorrespondenceSearch(paths[p], accel);
     std::vector<std::vector<double>> stage_runs;
     RecognitionResult last;
     const bool accelerated = paths[p].rfind("accel", 0) == 0;

@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "sw/accel/accelerator.h"
 #include "sw/core/error.h"
 #include "sw/match/matcher.h"
 #include "sw/orb/orb.h"
@@ -51,14 +52,14 @@ OrbBackendKind OrbKind(FrontEndBackend b) {
   return OrbBackendKind::kSw;
 }
 
-match::MatcherBackend MatcherKind(FrontEndBackend b) {
+accel::Backend AccelKind(FrontEndBackend b) {
   switch (b) {
-    case FrontEndBackend::kOff: return match::MatcherBackend::kBf;
-    case FrontEndBackend::kAuto: return match::MatcherBackend::kAuto;
-    case FrontEndBackend::kSim: return match::MatcherBackend::kSim;
-    case FrontEndBackend::kBoard: return match::MatcherBackend::kBoard;
+    case FrontEndBackend::kOff: return accel::Backend::kOff;
+    case FrontEndBackend::kAuto: return accel::Backend::kAuto;
+    case FrontEndBackend::kSim: return accel::Backend::kSim;
+    case FrontEndBackend::kBoard: return accel::Backend::kBoard;
   }
-  return match::MatcherBackend::kBf;
+  return accel::Backend::kOff;
 }
 
 cv::Ptr<Orb> MakeOrb(const FrontEndOptions& o, OrbBackendKind kind) {
@@ -71,9 +72,16 @@ cv::Ptr<Orb> MakeOrb(const FrontEndOptions& o, OrbBackendKind kind) {
   return Orb::create(orb);
 }
 
-cv::Ptr<match::Matcher> MakeMatcher(match::MatcherBackend kind) {
+cv::Ptr<match::Matcher> MakeMatcher(const std::shared_ptr<accel::Accelerator>& accelerator) {
   match::MatcherOptions m;
-  m.backend = kind;
+  m.accel = accelerator->options();
+  m.norm = cv::NORM_HAMMING;
+  return match::Matcher::Create(m, accelerator);
+}
+
+cv::Ptr<match::Matcher> MakeSoftwareMatcher() {
+  match::MatcherOptions m;
+  m.accel.backend = accel::Backend::kOff;
   m.norm = cv::NORM_HAMMING;
   return match::Matcher::Create(m);
 }
@@ -96,6 +104,10 @@ void ProbeMatcher(match::Matcher& matcher, int k) {
 FrontEnd CreateFrontEnd(const FrontEndOptions& options) {
   options.Check();
   FrontEnd fe;
+  // One accelerator for the front end's kernels: on the board they share its DMA memory.
+  accel::AccelOptions accel_options = options.accel;
+  accel_options.backend = AccelKind(options.backend);
+  const std::shared_ptr<accel::Accelerator> accelerator = accel::Accelerator::Create(accel_options);
   const bool wants_accel = options.backend == FrontEndBackend::kSim || options.backend == FrontEndBackend::kBoard;
   cv::Ptr<Orb> orb;
   try {
@@ -114,28 +126,17 @@ FrontEnd CreateFrontEnd(const FrontEndOptions& options) {
     fe.detector_note = "ORB accelerator not available (backend " + orb_backend + ")";
   }
 
-  cv::Ptr<match::Matcher> matcher = MakeMatcher(MatcherKind(options.backend));
+  cv::Ptr<match::Matcher> matcher = MakeMatcher(accelerator);
   if (options.backend != FrontEndBackend::kOff) {
-    try {
-      ProbeMatcher(*matcher, options.knn);
-      // auto without a board resolves to the software engine: name it so, so the run counts as software.
-      if (matcher->ActiveBackend() == "bf") matcher = MakeMatcher(match::MatcherBackend::kBf);
-    } catch (const DeviceError& e) {
-      fe.matcher_note = e.what();
-      matcher = MakeMatcher(match::MatcherBackend::kBf);
-    } catch (const InputError& e) {  // "accelerator not available" in this build
-      fe.matcher_note = e.what();
-      matcher = MakeMatcher(match::MatcherBackend::kBf);
-    }
+    ProbeMatcher(*matcher, options.knn);
+    // No matcher on the fabric (auto without a board, a board without it, a fault): the run counts as software.
+    if (matcher->ActiveBackend() == "bf") matcher = MakeSoftwareMatcher();
   }
   fe.matcher = matcher;
-  fe.matcher_name = "covis::Matcher(" + match::BackendName(matcher->options().backend) + ")";
-  if (fe.matcher_note.empty() && wants_accel && matcher->options().backend == match::MatcherBackend::kBf) {
-    fe.matcher_note = "matcher accelerator not available";
-  }
-  if (matcher->options().backend != match::MatcherBackend::kBf) {
-    fe.matcher_run = [matcher] { return matcher->last_run(); };
-  }
+  fe.matcher_name = "covis::Matcher(" + match::BackendName(matcher->options()) + ")";
+  const bool software_matcher = matcher->options().accel.backend == accel::Backend::kOff;
+  if (wants_accel && software_matcher) fe.matcher_note = "matcher accelerator not available";
+  if (!software_matcher) fe.matcher_run = [matcher] { return matcher->last_run(); };
   return fe;
 }
 

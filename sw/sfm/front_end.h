@@ -6,6 +6,7 @@
 
 #include <opencv2/features2d.hpp>
 
+#include "sw/accel/accel_options.h"
 #include "sw/core/accel_stats.h"
 
 namespace covis::sfm {
@@ -23,6 +24,8 @@ const char* BackendName(FrontEndBackend backend);
 
 struct FrontEndOptions {
   FrontEndBackend backend = FrontEndBackend::kOff;
+  // The accelerators' settings (timeout, reset line, board paths, twin); `backend` says where the kernels run.
+  accel::AccelOptions accel;
   int num_features = 2000;      // the figure the anchors measured cv::ORB with on KITTI
   float scale_factor = 1.2f;    // cv::ORB defaults: 8 levels, 1.2, FAST threshold 20, 31 px patch (all covis::Orb takes)
   int levels = 8;

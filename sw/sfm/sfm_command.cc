@@ -39,6 +39,7 @@ RunOptions Parse(const cli::Args& args) {
   o.data = args.Require("--data");
   o.calibration = args.Get("--calib", "");
   o.vo.front_end.backend = FromAccel(cli::AccelOptionsFrom(args).backend);
+  o.vo.front_end.accel = cli::AccelFrom(args);  // the board / twin settings of the front end's matcher
   o.compare_software = !args.Flag("--no-software-path");
   o.max_frames = args.GetInt("--frames", 0);
   o.vo.front_end.num_features = args.GetInt("--features", o.vo.front_end.num_features);

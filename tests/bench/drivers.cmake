@@ -2,5 +2,5 @@
 if(TARGET covis_match_driver AND TARGET covis_fast_driver AND TARGET covis_recognize)
   covis_add_benchmark(pl_twin_bench
     SOURCES drivers/pl_twin_bench.cc ../cosim/match/shot_descriptors.cc ../unit/match/real_descriptors.cc
-    LIBS covis_fast_driver covis_match_driver covis_recognize)
+    LIBS covis_fast_driver covis_match covis_recognize)
 endif()

@@ -6,9 +6,7 @@ if(TARGET covis_fast_regs AND EXISTS ${PROJECT_SOURCE_DIR}/hw/top/rtl/pl_fast_to
 endif()
 if(TARGET covis_match_driver AND EXISTS ${PROJECT_SOURCE_DIR}/hw/top/rtl/pl_match_top.sv)
   covis_add_gtest(match_driver_test SOURCES pl/match_driver_test.cc ../unit/match/real_descriptors.cc
-                  LIBS covis_match_driver LABELS cosim TIMEOUT 600)
-  covis_add_gtest(match_accelerator_test
-                  SOURCES pl/match_accelerator_test.cc ../unit/match/real_descriptors.cc
-                          ${PROJECT_SOURCE_DIR}/drivers/match/match_engine_registration.cc
-                  LIBS covis_match_driver covis_match LABELS cosim TIMEOUT 300)
+                  LIBS covis_match LABELS cosim TIMEOUT 600)
+  covis_add_gtest(match_accelerator_test SOURCES pl/match_accelerator_test.cc ../unit/match/real_descriptors.cc
+                  LIBS covis_match LABELS cosim TIMEOUT 300)
 endif()

@@ -1,17 +1,15 @@
-# SfM with the front-end kernels in the PL twin (--accel sim) against the software path: covis::Matcher's "sim"
-# engine from drivers/match and covis::Orb's accelerated backend from drivers/orb (covis_orb_accel). Both twins are
-# needed: without one of them the accelerated path is not the one issue 6 measures.
-if(TARGET covis_match_driver AND TARGET covis_orb_accel AND
-   EXISTS ${PROJECT_SOURCE_DIR}/drivers/match/match_engine_registration.cc)
+# SfM with the front-end kernels in the PL twin (--accel sim) against the software path: covis::Matcher's
+# accelerated engine on the matcher driver (covis_match) and covis::Orb's accelerated backend from drivers/orb
+# (covis_orb_accel). Both twins are needed: without one of them the accelerated path is not the one the table measures.
+if(TARGET covis_match_driver AND TARGET covis_orb_accel)
   add_library(covis_sfm_accel_compare STATIC sfm/sfm_accel_compare.cc)
   target_link_libraries(covis_sfm_accel_compare PUBLIC covis_sfm GTest::gtest)
   covis_target_defaults(covis_sfm_accel_compare)
-  set(_sfm_accel_sources ${PROJECT_SOURCE_DIR}/drivers/match/match_engine_registration.cc)
-  set(_sfm_accel_libs covis_sfm_accel_compare covis_sfm covis_match_driver covis_orb_accel)
+  set(_sfm_accel_libs covis_sfm_accel_compare covis_sfm covis_orb_accel)
   # A generated 6-frame sequence and the first 10 KITTI frames: about a minute of host CPU (twin + both paths).
-  covis_add_gtest(sfm_accel_test SOURCES sfm/sfm_accel_test.cc ${_sfm_accel_sources}
+  covis_add_gtest(sfm_accel_test SOURCES sfm/sfm_accel_test.cc
                   LIBS ${_sfm_accel_libs} covis_synth LABELS cosim TIMEOUT 900)
   # The whole of kitti07-mini: tens of minutes.
-  covis_add_gtest(sfm_accel_kitti_test SOURCES sfm/sfm_accel_kitti_test.cc ${_sfm_accel_sources}
+  covis_add_gtest(sfm_accel_kitti_test SOURCES sfm/sfm_accel_kitti_test.cc
                   LIBS ${_sfm_accel_libs} LABELS slow TIMEOUT 7200)
 endif()

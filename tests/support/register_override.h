@@ -27,9 +27,9 @@ class RegisterOverride : public drivers::Device {
   uint32_t offset_, value_;
 };
 
-class RegisterOverridePlatform : public drivers::SimPlatform {
+class RegisterOverridePlatform : public sim::SimPlatform {
  public:
-  RegisterOverridePlatform(const drivers::SimOptions& options, std::string device, uint32_t offset, uint32_t value)
+  RegisterOverridePlatform(const sim::SimOptions& options, std::string device, uint32_t offset, uint32_t value)
       : SimPlatform(options), device_(std::move(device)), offset_(offset), value_(value) {}
   std::unique_ptr<drivers::Device> Open(const std::string& name) override {
     auto d = SimPlatform::Open(name);

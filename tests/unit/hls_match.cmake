@@ -1,7 +1,7 @@
-# HLS C-simulation of the matcher kernel (hls/match) against the golden model (sw/match).
+# HLS C-simulation of the matcher kernel (hls/match, run by sim/match/match_csim) against the golden model (sw/match).
 covis_add_gtest(hls_match_test
   SOURCES hls_match/match_accel_test.cc match/real_descriptors.cc
-  LIBS covis_hls_match covis_match
+  LIBS covis_match_csim covis_match
   LABELS unit)
 
 # The Vitis-style C-simulation testbench (hls/match/match_accel_tb.cc, csim_design in hls/match/script.tcl).

@@ -7,9 +7,10 @@
 #include <benchmark/benchmark.h>
 
 #include "drivers/fast/accelerated_fast.h"
-#include "drivers/match/accelerated_match.h"
+#include "sw/accel/accelerator.h"
 #include "sw/core/data_dir.h"
 #include "sw/match/knn_golden.h"
+#include "sw/match/match_accel_engine.h"
 #include "tests/cosim/match/shot_descriptors.h"
 #include "tests/support/test_data.h"
 #include "tests/unit/match/real_descriptors.h"
@@ -65,19 +66,27 @@ BENCHMARK(BM_FastTopKitti)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 DescriptorView View(const cv::Mat& m) { return DescriptorView{m.data, m.rows, m.cols, m.step[0]}; }
 
+covis::accel::AccelOptions MatchSim() {
+  covis::accel::AccelOptions o;
+  o.backend = covis::accel::Backend::kSim;
+  o.timeout = std::chrono::milliseconds(500);  // fabric time
+  o.log = false;
+  return o;
+}
+
 // One SetTrain + Search per iteration: the train set is streamed (not kept on chip), as a pipeline that matches
 // every new frame against the last one does.
 void RunMatch(benchmark::State& state, Metric metric, const cv::Mat& q, const cv::Mat& t, int k) {
   if (q.empty() || t.empty()) return state.SkipWithError("real data not found");
-  covis::drivers::AcceleratedMatch accel(Sim("match"));
+  covis::match::MatchAccelEngine accel(covis::accel::Accelerator::Create(MatchSim()));
   const auto expected = covis::match::GoldenKnn(metric, View(q), View(t), k);
   covis::drivers::MatchRunStats s;
   for (auto _ : state) {
     accel.SetTrain(metric, View(t));
-    if (!(accel.Search(View(q), k) == expected) || accel.last_backend() != "sim") {
-      return state.SkipWithError(("twin != golden or fallback: " + accel.last_fallback_reason()).c_str());
+    if (!(accel.Search(View(q), k) == expected) || accel.fallback().last_backend() != "sim") {
+      return state.SkipWithError(("twin != golden or fallback: " + accel.fallback().last_reason()).c_str());
     }
-    s = accel.last_run();
+    s = accel.last_driver_run();
   }
   Report(state, s.cycles, s.clock_hz, s.wall_seconds);
   state.counters["ip_cycles"] = static_cast<double>(s.core_cycles);

@@ -23,6 +23,7 @@
 #include "sw/recognize/shot_features.h"
 #ifdef COVIS_MATCH_BENCH_TWIN
 #include "sim/match/match_twin.h"
+#include "sw/match/match_accel_engine.h"
 #endif
 
 namespace covis::match {
@@ -145,7 +146,8 @@ void BM_OrbFlannLsh(benchmark::State& state) {
   const Pair& p = OrbPair(static_cast<int>(state.range(0)));
   if (!p.ok) return state.SkipWithError("real data missing");
   MatcherOptions o;
-  o.backend = MatcherBackend::kFlann;
+  o.accel.backend = accel::Backend::kOff;
+  o.search = SoftwareSearch::kFlann;
   o.flann.lsh_table_number = static_cast<int>(state.range(1));
   o.flann.lsh_key_size = static_cast<int>(state.range(2));
   o.flann.lsh_multi_probe_level = static_cast<int>(state.range(3));
@@ -164,7 +166,7 @@ void BM_ShotBf(benchmark::State& state) {
   const Pair& p = ShotPair();
   if (!p.ok) return state.SkipWithError("real data missing");
   MatcherOptions o;
-  o.backend = MatcherBackend::kBf;
+  o.accel.backend = accel::Backend::kOff;
   o.norm = cv::NORM_L2SQR;
   std::vector<std::vector<cv::DMatch>> m;
   for (auto _ : state) {  // quantisation of both sets included
@@ -192,7 +194,8 @@ void BM_ShotFlannKdTree(benchmark::State& state) {
   const Pair& p = ShotPair();
   if (!p.ok) return state.SkipWithError("real data missing");
   MatcherOptions o;
-  o.backend = MatcherBackend::kFlann;
+  o.accel.backend = accel::Backend::kOff;
+  o.search = SoftwareSearch::kFlann;
   o.norm = cv::NORM_L2SQR;
   o.flann.kdtree_trees = static_cast<int>(state.range(0));
   o.flann.checks = static_cast<int>(state.range(1));
@@ -227,8 +230,8 @@ void BM_ShotQuantisedRecall(benchmark::State& state) {
 void FabricRun(benchmark::State& state, Metric metric, const cv::Mat& q, const cv::Mat& t, int k) {
   sim::MatchTwin twin;
   sim::MatchTwinRun run;
-  for (auto _ : state) run = twin.Run(metric, ViewOf(q, "q"), ViewOf(t, "t"), k);
-  if (!(run.result == GoldenKnn(metric, q, t, k))) return state.SkipWithError("twin result != golden");
+  for (auto _ : state) run = twin.Run(ToRecords(metric), ToRecords(ViewOf(q, "q")), ToRecords(ViewOf(t, "t")), k);
+  if (!(FromRecords(run.result) == GoldenKnn(metric, q, t, k))) return state.SkipWithError("twin result != golden");
   state.counters["cycles"] = static_cast<double>(run.stats.cycles);
   state.counters["fabric_ms"] = 1e3 * run.stats.FabricSeconds(150e6);
   state.counters["tiles"] = run.stats.runs;

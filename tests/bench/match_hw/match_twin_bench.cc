@@ -6,6 +6,7 @@
 
 #include "sim/match/match_twin.h"
 #include "sw/match/knn_golden.h"
+#include "sw/match/match_accel_engine.h"
 #include "tests/cosim/match/shot_descriptors.h"
 #include "tests/unit/match/real_descriptors.h"
 
@@ -28,10 +29,13 @@ void Run(benchmark::State& state, Metric metric, const cv::Mat& q, const cv::Mat
   covis::sim::MatchTwin twin;
   covis::sim::MatchTwinStats stats;
   for (auto _ : state) {
-    const covis::sim::MatchTwinRun run =
-        twin.Run(metric, covis::match::ViewOf(q, "q"), covis::match::ViewOf(t, "t"), k);
+    const covis::sim::MatchTwinRun run = twin.Run(covis::match::ToRecords(metric),
+                                                  covis::match::ToRecords(covis::match::ViewOf(q, "q")),
+                                                  covis::match::ToRecords(covis::match::ViewOf(t, "t")), k);
     stats = run.stats;
-    if (!(run.result == covis::match::GoldenKnn(metric, q, t, k))) state.SkipWithError("twin != golden");
+    if (!(covis::match::FromRecords(run.result) == covis::match::GoldenKnn(metric, q, t, k))) {
+      state.SkipWithError("twin != golden");
+    }
   }
   Report(state, stats, static_cast<double>(q.rows) * t.rows);
 }

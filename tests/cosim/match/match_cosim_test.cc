@@ -6,11 +6,12 @@
 
 #include <gtest/gtest.h>
 
-#include "hls/match/match_csim.h"
 #include "regs/match_regs.h"
+#include "sim/match/match_csim.h"
 #include "sw/core/data_dir.h"
 #include "sw/core/error.h"
 #include "sw/match/knn_golden.h"
+#include "sw/match/match_accel_engine.h"
 #include "sw/match/quantize.h"
 #include "sw/recognize/shot_features.h"
 #include "tests/cosim/match/shot_descriptors.h"
@@ -20,10 +21,37 @@
 namespace covis::sim {
 namespace {
 
+using match::FromRecords;
 using match::GoldenKnn;
 using match::KnnResult;
 using match::Metric;
+using match::ToRecords;
 using match::ViewOf;
+
+// The twin's and the C-simulation's searches in the matcher's types.
+struct TwinSearch {
+  KnnResult result;
+  MatchTwinStats stats;
+};
+TwinSearch OnTwin(MatchTwin& twin, Metric metric, const cv::Mat& query, const cv::Mat& train, int k) {
+  MatchTwinRun run = twin.Run(ToRecords(metric), ToRecords(ViewOf(query, "q")), ToRecords(ViewOf(train, "t")), k);
+  return {FromRecords(run.result), run.stats};
+}
+TwinSearch RunOnce(Metric metric, const cv::Mat& query, const cv::Mat& train, int k, const MatchTwinOptions& options) {
+  MatchTwinRun run =
+      RunMatchTwin(ToRecords(metric), ToRecords(ViewOf(query, "q")), ToRecords(ViewOf(train, "t")), k, options);
+  return {FromRecords(run.result), run.stats};
+}
+KnnResult Csim(Metric metric, const cv::Mat& query, const cv::Mat& train, int k, int* runs = nullptr) {
+  const CsimRun run = RunMatchCsim(ToRecords(metric), ToRecords(ViewOf(query, "q")), ToRecords(ViewOf(train, "t")), k);
+  if (runs) *runs = run.runs;
+  return FromRecords(run.result);
+}
+std::vector<uint64_t> Beats(const cv::Mat& rows) {
+  std::vector<uint64_t> beats;
+  drivers::match::PackRows(ToRecords(ViewOf(rows, "rows")), drivers::match::Metric::kHamming, 0, rows.rows, &beats);
+  return beats;
+}
 
 MatchTwinOptions Pressured(uint64_t seed) {
   MatchTwinOptions o;
@@ -45,9 +73,9 @@ TEST(MatchCosim, SyntheticHammingEveryKWithBackPressure) {
   MatchTwin twin(Pressured(7));
   for (int k = 1; k <= 4; ++k) {
     const KnnResult golden = GoldenKnn(Metric::kHamming, q, t, k);
-    const MatchTwinRun run = twin.Run(Metric::kHamming, ViewOf(q, "q"), ViewOf(t, "t"), k);
+    const TwinSearch run = OnTwin(twin, Metric::kHamming, q, t, k);
     EXPECT_EQ(run.result, golden) << "k = " << k;
-    EXPECT_EQ(run.result, match::hw::RunMatchCsim(Metric::kHamming, ViewOf(q, "q"), ViewOf(t, "t"), k).result);
+    EXPECT_EQ(run.result, Csim(Metric::kHamming, q, t, k));
   }
 }
 
@@ -55,14 +83,12 @@ TEST(MatchCosim, SyntheticL2TiledAndShortRows) {
   MatchTwin twin(Pressured(8));
   // 400 SHOT-sized rows do not fit the 372 the on-chip memory holds: two tiles, merged on the host.
   const cv::Mat q = test::RandomDescriptors(40, 352, 3, 3), t = test::RandomDescriptors(400, 352, 3, 4);
-  const MatchTwinRun run = twin.Run(Metric::kSquaredL2U8, ViewOf(q, "q"), ViewOf(t, "t"), 3);
+  const TwinSearch run = OnTwin(twin, Metric::kSquaredL2U8, q, t, 3);
   EXPECT_EQ(run.stats.runs, 2);
   EXPECT_EQ(run.result, GoldenKnn(Metric::kSquaredL2U8, q, t, 3));
   for (int dims : {1, 12, 255}) {
     const cv::Mat a = test::RandomDescriptors(33, dims, 256, 5 + dims), b = test::RandomDescriptors(9, dims, 256, dims);
-    EXPECT_EQ(twin.Run(Metric::kSquaredL2U8, ViewOf(a, "a"), ViewOf(b, "b"), 4).result,
-              GoldenKnn(Metric::kSquaredL2U8, a, b, 4))
-        << dims;
+    EXPECT_EQ(OnTwin(twin, Metric::kSquaredL2U8, a, b, 4).result, GoldenKnn(Metric::kSquaredL2U8, a, b, 4)) << dims;
   }
 }
 
@@ -71,7 +97,7 @@ TEST(MatchCosim, ForcedSmallTilesMergeExactly) {
   o.max_tile_rows = 37;
   MatchTwin twin(o);
   const cv::Mat q = test::RandomDescriptors(40, 32, 2, 11), t = test::RandomDescriptors(150, 32, 2, 12);
-  const MatchTwinRun run = twin.Run(Metric::kHamming, ViewOf(q, "q"), ViewOf(t, "t"), 2);
+  const TwinSearch run = OnTwin(twin, Metric::kHamming, q, t, 2);
   EXPECT_EQ(run.stats.runs, 5);
   EXPECT_EQ(run.result, GoldenKnn(Metric::kHamming, q, t, 2));
 }
@@ -94,7 +120,7 @@ TEST(MatchCosim, ErrorBitsEndTheRunWithoutTouchingTheStreams) {
     EXPECT_EQ(raw.consumed, 0u);
     EXPECT_TRUE(raw.out.empty());
     // Same verdict from the HLS kernel.
-    EXPECT_EQ(match::hw::RunMatchCsimRaw(c.n_train, c.n_query, c.k, c.metric, c.dims, 0, c.flags, src).status,
+    EXPECT_EQ(RunMatchCsimRaw(c.n_train, c.n_query, c.k, c.metric, c.dims, 0, c.flags, src).status,
               c.flags ? 0x40u : c.status);
   }
 }
@@ -102,9 +128,8 @@ TEST(MatchCosim, ErrorBitsEndTheRunWithoutTouchingTheStreams) {
 TEST(MatchCosim, KeepTrainSearchesTheOnChipSetAgain) {
   MatchTwin twin;
   const cv::Mat q = test::RandomDescriptors(20, 32, 256, 21), t = test::RandomDescriptors(50, 32, 256, 22);
-  std::vector<uint64_t> src, queries;
-  match::hw::PackRows(ViewOf(t, "t"), Metric::kHamming, 0, t.rows, &src);
-  match::hw::PackRows(ViewOf(q, "q"), Metric::kHamming, 0, q.rows, &queries);
+  std::vector<uint64_t> src = Beats(t);
+  const std::vector<uint64_t> queries = Beats(q);
   src.insert(src.end(), queries.begin(), queries.end());
   const MatchTwin::RawRun first = twin.RunRaw(50, 20, 2, 0, 32, 0, 0, src, 100000);
   const MatchTwin::RawRun again = twin.RunRaw(0, 20, 2, 0, 32, 0, 1, queries, 100000);
@@ -117,9 +142,9 @@ TEST(MatchCosim, KeepTrainSearchesTheOnChipSetAgain) {
 TEST(MatchCosim, MisplacedTlastIsFlagged) {
   MatchTwin twin;
   const cv::Mat q = test::RandomDescriptors(3, 32, 256, 31), t = test::RandomDescriptors(5, 32, 256, 32);
-  std::vector<uint64_t> src;
-  match::hw::PackRows(ViewOf(t, "t"), Metric::kHamming, 0, t.rows, &src);
-  match::hw::PackRows(ViewOf(q, "q"), Metric::kHamming, 0, q.rows, &src);
+  std::vector<uint64_t> src = Beats(t);
+  const std::vector<uint64_t> queries = Beats(q);
+  src.insert(src.end(), queries.begin(), queries.end());
   const MatchTwin::RawRun raw = twin.RunRaw(5, 2, 1, 0, 32, 0, 0, src, 100000);
   EXPECT_EQ(raw.status, 0x80u);
   EXPECT_EQ(raw.consumed, src.size() - 4);
@@ -140,10 +165,8 @@ TEST(MatchCosim, RealOrbGoldenEqualsCsimEqualsRtl) {
   uint64_t seed = 100;
   for (const test::DescriptorPair& p : pairs) {
     const KnnResult golden = GoldenKnn(Metric::kHamming, p.query, p.train, 2);
-    const KnnResult csim =
-        match::hw::RunMatchCsim(Metric::kHamming, ViewOf(p.query, "q"), ViewOf(p.train, "t"), 2).result;
-    const MatchTwinRun rtl = RunMatchTwin(Metric::kHamming, ViewOf(p.query, "q"), ViewOf(p.train, "t"), 2,
-                                          Pressured(seed++));
+    const KnnResult csim = Csim(Metric::kHamming, p.query, p.train, 2);
+    const TwinSearch rtl = RunOnce(Metric::kHamming, p.query, p.train, 2, Pressured(seed++));
     EXPECT_EQ(csim, golden) << p.name;
     EXPECT_EQ(rtl.result, golden) << p.name;
   }
@@ -156,11 +179,11 @@ TEST(MatchCosim, RealShotSubsetGoldenEqualsCsimEqualsRtl) {
   // slow test below.
   const cv::Mat scene = shot.scene.rowRange(0, std::min(96, shot.scene.rows));
   const KnnResult golden = GoldenKnn(Metric::kSquaredL2U8, scene, shot.model, 1);
-  const match::hw::CsimRun csim =
-      match::hw::RunMatchCsim(Metric::kSquaredL2U8, ViewOf(scene, "scene"), ViewOf(shot.model, "model"), 1);
-  const MatchTwinRun rtl =
-      RunMatchTwin(Metric::kSquaredL2U8, ViewOf(scene, "scene"), ViewOf(shot.model, "model"), 1, Pressured(5));
-  EXPECT_EQ(csim.result, golden);
+  int csim_runs = 0;
+  const KnnResult csim = Csim(Metric::kSquaredL2U8, scene, shot.model, 1, &csim_runs);
+  const TwinSearch rtl = RunOnce(Metric::kSquaredL2U8, scene, shot.model, 1, Pressured(5));
+  EXPECT_EQ(csim, golden);
+  EXPECT_EQ(csim_runs, 2);
   EXPECT_EQ(rtl.result, golden);
   EXPECT_EQ(rtl.stats.runs, 2);
 }

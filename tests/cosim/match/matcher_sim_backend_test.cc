@@ -1,5 +1,5 @@
-// covis::Matcher with backend "sim": the matcher driver on the PL twin behind cv::DescriptorMatcher, registered by
-// drivers/match/match_engine_registration.cc (compiled into this test as into the covis executable).
+// covis::Matcher with --accel sim: the matcher driver on the PL twin behind cv::DescriptorMatcher, through the
+// Matcher's accelerated engine (sw/match/match_accel_engine.h).
 #include <gtest/gtest.h>
 #include <opencv2/features2d.hpp>
 
@@ -16,7 +16,7 @@ TEST(MatcherSimBackend, KnnMatchEqualsBfMatcherOnRealOrb) {
   COVIS_REQUIRE_DATA(pairs);
   const test::DescriptorPair& p = pairs.front();  // graf1-graf2
   MatcherOptions options;
-  options.backend = MatcherBackend::kSim;
+  options.accel.backend = accel::Backend::kSim;
   cv::Ptr<Matcher> sim = Matcher::Create(options);
   sim->add(std::vector<cv::Mat>{p.train});
   sim->train();

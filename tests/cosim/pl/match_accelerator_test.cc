@@ -1,45 +1,46 @@
-// The matcher accelerator that covis::Matcher's registered "sim" engines share (drivers/match/match_accelerator.h):
-// one twin and one log line for any number of train() calls, bit-exact results on every one, a new accelerator
-// when the installed options change, and a fault that moves every engine sharing it to software with one warning.
+// The matcher on one accelerator shared by several engines (sw/accel/accelerator.h): one twin for any number of
+// Matchers and train() calls, bit-exact results on every one, train sets that never mix up on the one IP, other
+// options that give a twin of their own, and a fault that moves every engine sharing it to software with one
+// warning.
 #include <gtest/gtest.h>
 
 #include <opencv2/features2d.hpp>
 
-#include "drivers/accel/accel.h"
-#include "drivers/match/match_accelerator.h"
+#include "sim/device/sim_platform.h"
+#include "sw/accel/accelerator.h"
+#include "sw/match/knn_golden.h"
+#include "sw/match/match_accel_engine.h"
 #include "sw/match/matcher.h"
 #include "tests/unit/match/real_descriptors.h"
 
-namespace covis::drivers {
+namespace covis::match {
 namespace {
 
 using namespace std::chrono_literals;
 
-AccelOptions Sim(bool log) {
-  AccelOptions o;
-  o.backend = AccelBackend::kSim;
-  o.sim.twin.top = "match";
+accel::AccelOptions Sim(bool log) {
+  accel::AccelOptions o;
+  o.backend = accel::Backend::kSim;
   o.sim.twin.ddr.size_bytes = 16 << 20;
   o.timeout = 1ms;  // fabric time; 300 x 400 Hamming 2-NN needs about 0.03 ms at 150 MHz
   o.log = log;
   return o;
 }
 
-// What the registered factory passes to ProcessMatchAccelerator for these installed defaults.
-AccelOptions AsRegistered(AccelOptions o) {
-  o.backend = AccelBackend::kSim;
-  o.sim.twin.top = "match";
-  return o;
+cv::Ptr<Matcher> SimMatcher(const std::shared_ptr<accel::Accelerator>& accelerator) {
+  MatcherOptions m;
+  m.accel = accelerator->options();
+  return Matcher::Create(m, accelerator);
 }
 
-cv::Ptr<match::Matcher> SimMatcher() {
-  match::MatcherOptions m;
-  m.backend = match::MatcherBackend::kSim;
-  return match::Matcher::Create(m);
+sim::SimPlatform& TwinOf(const accel::Accelerator& accelerator) {
+  return dynamic_cast<sim::SimPlatform&>(*accelerator.OpenedPlatform(MatcherSite()));
 }
+
+DescriptorView View(const cv::Mat& m) { return DescriptorView{m.data, m.rows, m.cols, m.step[0]}; }
 
 // k-NN through the Matcher against cv::BFMatcher, which is the contract of covis::Matcher.
-void ExpectBfResult(match::Matcher& matcher, const cv::Mat& query, const cv::Mat& train) {
+void ExpectBfResult(Matcher& matcher, const cv::Mat& query, const cv::Mat& train) {
   matcher.clear();
   matcher.add(std::vector<cv::Mat>{train});
   std::vector<std::vector<cv::DMatch>> got, want;
@@ -55,12 +56,12 @@ void ExpectBfResult(match::Matcher& matcher, const cv::Mat& query, const cv::Mat
   }
 }
 
-TEST(MatchAccelerator, RegisteredEnginesShareOneTwinAndLogOnce) {
-  SetDefaultAccelOptions(Sim(true));
-  const int made_before = ProcessMatchAcceleratorsMade();
-  cv::Ptr<match::Matcher> a = SimMatcher(), b = SimMatcher();
+TEST(MatchAccelerator, MatchersOnOneAcceleratorShareOneTwinAndLogOnceEach) {
+  const auto accelerator = accel::Accelerator::Create(Sim(true));
+  cv::Ptr<Matcher> a = SimMatcher(accelerator), b = SimMatcher(accelerator);
   testing::internal::CaptureStderr();
-  // Each clear/add/knnMatch is a train(): a new engine from the registry every time.
+  // Each clear/add/knnMatch is a train() of the Matcher's one engine.
+  const sim::SimPlatform* twin = nullptr;
   for (unsigned i = 0; i < 4; ++i) {
     const cv::Mat q = test::RandomDescriptors(300, 32, 256, 10 + i), t = test::RandomDescriptors(400, 32, 256, 20 + i);
     ExpectBfResult(*a, q, t);
@@ -68,51 +69,80 @@ TEST(MatchAccelerator, RegisteredEnginesShareOneTwinAndLogOnce) {
     ExpectBfResult(*b, t, q);
     EXPECT_EQ(b->last_run().backend, "sim");
     EXPECT_GT(b->last_run().fabric_cycles, 0u);
+    if (!twin) twin = &TwinOf(*accelerator);
+    EXPECT_EQ(&TwinOf(*accelerator), twin) << "eight train() calls must not build a second twin";
   }
   const std::string log = testing::internal::GetCapturedStderr();
-  const int made = ProcessMatchAcceleratorsMade() - made_before;
-  EXPECT_LE(made, 1) << "eight train() calls must not build more than one twin";
-  // The line comes with the accelerator's first search: once if this test made it, never if an earlier one did.
+  // One line per engine, with its first search.
   const std::string line = "matcher ran on the sim accelerator";
   const size_t first = log.find(line);
-  EXPECT_EQ(first != std::string::npos, made == 1) << log;
-  if (first != std::string::npos) {
-    EXPECT_EQ(log.find(line, first + 1), std::string::npos) << log;
-  }
-  SetDefaultAccelOptions(AccelOptions{});
+  ASSERT_NE(first, std::string::npos) << log;
+  const size_t second = log.find(line, first + 1);
+  ASSERT_NE(second, std::string::npos) << log;
+  EXPECT_EQ(log.find(line, second + 1), std::string::npos) << log;
+  EXPECT_EQ(accelerator->FaultCount("matcher"), 0);
 }
 
-TEST(MatchAccelerator, OtherInstalledOptionsGiveANewAccelerator) {
-  SetDefaultAccelOptions(Sim(false));
-  const std::shared_ptr<MatchAccelerator> first = ProcessMatchAccelerator(AsRegistered(DefaultAccelOptions()));
-  EXPECT_EQ(ProcessMatchAccelerator(AsRegistered(DefaultAccelOptions())), first);
-  AccelOptions stalls = Sim(false);
+// Two engines on one platform drive the same IP: one's search replaces the train set the other left on chip, and
+// neither may search the other's.
+TEST(MatchAccelerator, TwoEnginesOnOneAcceleratorShareOnePlatformAndOneFaultState) {
+  const auto accelerator = accel::Accelerator::Create(Sim(false));
+  MatchAccelEngine a(accelerator), b(accelerator);
+  const cv::Mat q = test::RandomDescriptors(50, 32, 256, 1);
+  const cv::Mat ta = test::RandomDescriptors(80, 32, 256, 2), tb = test::RandomDescriptors(80, 32, 256, 3);
+  a.SetTrain(Metric::kHamming, View(ta));
+  b.SetTrain(Metric::kHamming, View(tb));
+  EXPECT_EQ(a.Search(View(q), 2), GoldenKnn(Metric::kHamming, q, ta, 2));
+  EXPECT_EQ(a.Search(View(q), 2), GoldenKnn(Metric::kHamming, q, ta, 2));
+  EXPECT_EQ(a.last_driver_run().train_uploads, 0);  // its own train set was still on chip
+  EXPECT_EQ(b.Search(View(q), 2), GoldenKnn(Metric::kHamming, q, tb, 2));
+  EXPECT_EQ(b.last_driver_run().train_uploads, 1);
+  EXPECT_EQ(a.Search(View(q), 2), GoldenKnn(Metric::kHamming, q, ta, 2));
+  EXPECT_EQ(a.last_driver_run().train_uploads, 1) << "b's train set replaced a's on chip";
+  EXPECT_EQ(a.fallback().last_backend(), "sim");
+  EXPECT_EQ(b.fallback().last_backend(), "sim");
+  EXPECT_EQ(accelerator->OpenedPlatform(MatcherSite()), &TwinOf(*accelerator));
+
+  // A fault of one is the fault of both.
+  TwinOf(*accelerator).twin().ddr().faults().hang_reads = true;
+  EXPECT_EQ(a.Search(View(q), 2), GoldenKnn(Metric::kHamming, q, ta, 2));
+  EXPECT_EQ(a.fallback().last_backend(), "software");
+  EXPECT_TRUE(accelerator->Faulted("matcher"));
+  const uint64_t cycles = TwinOf(*accelerator).Counters()->cycles;
+  EXPECT_EQ(b.Search(View(q), 2), GoldenKnn(Metric::kHamming, q, tb, 2));
+  EXPECT_EQ(b.fallback().last_backend(), "software");
+  EXPECT_EQ(b.fallback().software_reason(), "accelerator failed");
+  EXPECT_EQ(TwinOf(*accelerator).Counters()->cycles, cycles) << "b must not touch the faulted fabric";
+  EXPECT_EQ(accelerator->FaultCount("matcher"), 1);
+}
+
+TEST(MatchAccelerator, OtherOptionsGiveAnAcceleratorOfTheirOwn) {
+  const auto plain = accel::Accelerator::Create(Sim(false));
+  accel::AccelOptions stalls = Sim(false);
   stalls.sim.twin.ddr.SetAllStalls(0.3, 7);  // a different twin: back-pressure on the HP port
-  SetDefaultAccelOptions(stalls);
-  const int made = ProcessMatchAcceleratorsMade();
-  cv::Ptr<match::Matcher> m = SimMatcher();
-  ExpectBfResult(*m, test::RandomDescriptors(100, 32, 4, 1), test::RandomDescriptors(150, 32, 4, 2));
+  const auto pressured = accel::Accelerator::Create(stalls);
+  cv::Ptr<Matcher> m = SimMatcher(plain), n = SimMatcher(pressured);
+  const cv::Mat q = test::RandomDescriptors(100, 32, 4, 1), t = test::RandomDescriptors(150, 32, 4, 2);
+  ExpectBfResult(*m, q, t);
+  ExpectBfResult(*n, q, t);
   EXPECT_EQ(m->last_run().backend, "sim");
-  EXPECT_EQ(ProcessMatchAcceleratorsMade(), made + 1);
-  const std::shared_ptr<MatchAccelerator> second = ProcessMatchAccelerator(AsRegistered(DefaultAccelOptions()));
-  EXPECT_NE(second, first);
-  EXPECT_EQ(second->options().sim.twin.ddr.stall_r, 0.3);
-  EXPECT_EQ(first->Name(), "sim");  // whoever still holds the old one can use it
-  SetDefaultAccelOptions(AccelOptions{});
+  EXPECT_EQ(n->last_run().backend, "sim");
+  EXPECT_NE(&TwinOf(*plain), &TwinOf(*pressured));
+  EXPECT_EQ(n->accelerator()->options().sim.twin.ddr.stall_r, 0.3);
+  EXPECT_GT(n->last_run().fabric_cycles, m->last_run().fabric_cycles);  // the stalls cost clocks
 }
 
 TEST(MatchAccelerator, AFaultMovesEverySharingEngineToSoftwareWithOneWarning) {
-  SetDefaultAccelOptions(Sim(true));
-  const std::shared_ptr<MatchAccelerator> shared = ProcessMatchAccelerator(AsRegistered(DefaultAccelOptions()));
-  ASSERT_EQ(shared->Name(), "sim") << shared->fault();
-  cv::Ptr<match::Matcher> a = SimMatcher(), b = SimMatcher();
+  const auto accelerator = accel::Accelerator::Create(Sim(true));
+  cv::Ptr<Matcher> a = SimMatcher(accelerator), b = SimMatcher(accelerator);
   const cv::Mat q = test::RandomDescriptors(200, 32, 256, 3), t = test::RandomDescriptors(300, 32, 256, 4);
+  testing::internal::CaptureStderr();
   ExpectBfResult(*a, q, t);
   ASSERT_EQ(a->last_run().backend, "sim");
-  dynamic_cast<SimPlatform&>(*shared->platform()).twin().ddr().faults().hang_reads = true;
-  testing::internal::CaptureStderr();
+  TwinOf(*accelerator).twin().ddr().faults().hang_reads = true;
   ExpectBfResult(*a, q, t);  // times out in the twin, answers from software
   EXPECT_EQ(a->last_run().backend, "software");
+  EXPECT_EQ(a->ActiveBackend(), "bf");
   ExpectBfResult(*b, t, q);  // another Matcher: software straight away, no second warning
   EXPECT_EQ(b->last_run().backend, "software");
   const std::string log = testing::internal::GetCapturedStderr();
@@ -121,13 +151,13 @@ TEST(MatchAccelerator, AFaultMovesEverySharingEngineToSoftwareWithOneWarning) {
   ASSERT_NE(first, std::string::npos) << log;
   EXPECT_NE(log.find("did not complete within", first), std::string::npos) << log;
   EXPECT_EQ(log.find(warning, first + 1), std::string::npos) << log;
-  EXPECT_EQ(log.find("matcher ran in software"), std::string::npos) << log;
-  EXPECT_EQ(shared->Name(), "software");
-  EXPECT_FALSE(shared->fault().empty());
-  // The faulted accelerator stays the process's one for these options: no new twin behind the user's back.
-  EXPECT_EQ(ProcessMatchAccelerator(AsRegistered(DefaultAccelOptions())), shared);
-  SetDefaultAccelOptions(AccelOptions{});
+  EXPECT_NE(log.find("matcher ran in software (accelerator failed)"), std::string::npos) << log;
+  EXPECT_EQ(accelerator->FaultCount("matcher"), 1);
+  // A new Matcher on the faulted accelerator does not try the fabric again.
+  cv::Ptr<Matcher> c = SimMatcher(accelerator);
+  ExpectBfResult(*c, q, t);
+  EXPECT_EQ(c->last_run().backend, "software");
 }
 
 }  // namespace
-}  // namespace covis::drivers
+}  // namespace covis::match

@@ -1,16 +1,21 @@
-// The matcher driver on the twin of the PL (match_accel + 64-bit stream DMA + DDR model): k-NN identical to the
-// golden model on real ORB descriptors (tiling, query chunks, keep_train, ties), and every fault ends in a timeout
-// or a reported error with the address, a reset and an identical software result.
+// The matcher driver on the twin of the PL (match_accel + 64-bit stream DMA + DDR model), through covis::Matcher's
+// accelerated engine: k-NN identical to the golden model on real ORB descriptors (tiling, query chunks,
+// keep_train, ties), and every fault ends in a timeout or a reported error with the address, a reset and an
+// identical software result.
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <functional>
 
-#include "drivers/match/accelerated_match.h"
+#include "drivers/device/hex.h"
 #include "drivers/match/match_driver.h"
 #include "regs/match_regs.h"
+#include "sim/device/sim_platform.h"
+#include "sw/accel/accelerator.h"
 #include "sw/core/data_dir.h"
 #include "sw/core/error.h"
 #include "sw/match/knn_golden.h"
+#include "sw/match/match_accel_engine.h"
 #include "tests/support/register_override.h"
 #include "tests/support/test_data.h"
 #include "tests/unit/match/real_descriptors.h"
@@ -19,13 +24,16 @@ namespace covis::drivers {
 namespace {
 
 using namespace std::chrono_literals;
-using match::DescriptorView;
-using match::KnnResult;
-using match::Metric;
+using covis::match::DescriptorView;
+using covis::match::KnnResult;
+using covis::match::MatchAccelEngine;
+using covis::match::Metric;
+using sim::SimOptions;
+using sim::SimPlatform;
 
-AccelOptions Sim() {
-  AccelOptions o;
-  o.backend = AccelBackend::kSim;
+accel::AccelOptions Sim() {
+  accel::AccelOptions o;
+  o.backend = accel::Backend::kSim;
   o.sim.twin.top = "match";
   o.sim.twin.ddr.size_bytes = 16 << 20;
   o.timeout = 20ms;  // fabric time: 1000x1000 Hamming 2-NN needs about 0.3 ms at 150 MHz
@@ -33,26 +41,39 @@ AccelOptions Sim() {
   return o;
 }
 
+// The accelerated engine on an accelerator of its own, and the twin it opened.
+struct Engine {
+  explicit Engine(const accel::AccelOptions& options = Sim(), const MatchDriverOptions& driver = {})
+      : accelerator(accel::Accelerator::Create(options)), engine(accelerator, {}, driver) {}
+  SimPlatform& twin() {
+    Platform* p = accelerator->OpenedPlatform(covis::match::MatcherSite());
+    if (!p) throw std::logic_error("the twin is opened by the first SetTrain");
+    return dynamic_cast<SimPlatform&>(*p);
+  }
+  const std::string& backend() const { return engine.fallback().last_backend(); }
+  const std::string& reason() const { return engine.fallback().last_reason(); }
+
+  std::shared_ptr<accel::Accelerator> accelerator;
+  MatchAccelEngine engine;
+};
+
 DescriptorView View(const cv::Mat& m) {
   return DescriptorView{m.data, m.rows, m.cols, m.step[0]};
 }
 
-SimPlatform& Twin(AcceleratedMatch& m) { return dynamic_cast<SimPlatform&>(*m.platform()); }
-
 KnnResult Golden(Metric metric, const cv::Mat& query, const cv::Mat& train, int k) {
-  return match::GoldenKnn(metric, View(query), View(train), k);
+  return covis::match::GoldenKnn(metric, View(query), View(train), k);
 }
 
-KnnResult Accelerated(AcceleratedMatch& m, Metric metric, const cv::Mat& query, const cv::Mat& train, int k) {
-  m.SetTrain(metric, View(train));
-  return m.Search(View(query), k);
+KnnResult Accelerated(Engine& e, Metric metric, const cv::Mat& query, const cv::Mat& train, int k) {
+  e.engine.SetTrain(metric, View(train));
+  return e.engine.Search(View(query), k);
 }
 
 TEST(MatchDriver, RealOrbEqualsTheGoldenModel) {
   const auto& pairs = test::RealOrbPairs();
   COVIS_REQUIRE_DATA(pairs);
-  AcceleratedMatch accel(Sim());
-  ASSERT_EQ(accel.Name(), "sim") << accel.last_fallback_reason();
+  Engine accel;
   // graf1 against graf2..4 and the first KITTI pair: k = 4 (all ranks), then k = 2 from the same train set.
   std::vector<size_t> picks = {0, 1, 2};
   for (size_t i = 0; i < pairs.size(); ++i) {
@@ -64,13 +85,14 @@ TEST(MatchDriver, RealOrbEqualsTheGoldenModel) {
   for (size_t i : picks) {
     const test::DescriptorPair& p = pairs[i];
     EXPECT_EQ(Accelerated(accel, Metric::kHamming, p.query, p.train, 4), test::GoldenK4(i)) << p.name;
-    ASSERT_EQ(accel.last_backend(), "sim") << accel.last_fallback_reason();
-    EXPECT_EQ(accel.Search(View(p.query), 2), test::Prefix(test::GoldenK4(i), 2)) << p.name;
-    const MatchRunStats s = accel.last_run();
+    ASSERT_EQ(accel.engine.Name(), "sim") << accel.reason();
+    ASSERT_EQ(accel.backend(), "sim") << accel.reason();
+    EXPECT_EQ(accel.engine.Search(View(p.query), 2), test::Prefix(test::GoldenK4(i), 2)) << p.name;
+    const MatchRunStats s = accel.engine.last_driver_run();
     EXPECT_EQ(s.runs, 1) << p.name;
     EXPECT_EQ(s.train_uploads, 0) << p.name << ": the second search must reuse the train set on chip";
     EXPECT_GT(s.cycles, s.core_cycles);  // register traffic and the DMA's start-up are on top of the IP's count
-    const AccelRunStats r = accel.LastRunStats();
+    const AccelRunStats r = accel.engine.LastRunStats();
     EXPECT_EQ(r.backend, "sim");
     EXPECT_EQ(r.fabric_cycles, s.cycles);
     EXPECT_EQ(r.clock_hz, 150e6);
@@ -90,78 +112,86 @@ TEST(MatchDriver, TilesQueryChunksAndTiesMergeExactly) {
     // Train tiles of 300 rows: four runs merged in train order.
     MatchDriverOptions d;
     d.max_tile_rows = 300;
-    AcceleratedMatch accel(Sim(), d);
+    Engine accel(Sim(), d);
     EXPECT_EQ(Accelerated(accel, Metric::kHamming, p.query, p.train, 4), test::GoldenK4(0));
-    EXPECT_EQ(accel.last_backend(), "sim") << accel.last_fallback_reason();
-    EXPECT_EQ(accel.last_run().runs, (p.train.rows + 299) / 300);
-    EXPECT_EQ(accel.last_run().train_uploads, accel.last_run().runs);
+    EXPECT_EQ(accel.backend(), "sim") << accel.reason();
+    EXPECT_EQ(accel.engine.last_driver_run().runs, (p.train.rows + 299) / 300);
+    EXPECT_EQ(accel.engine.last_driver_run().train_uploads, accel.engine.last_driver_run().runs);
   }
   {
     // A 13-bit DMA length register (8191 bytes): tiles of at most 1022 rows less the queries' room, queries in
     // chunks; later chunks of a tile search the train set kept on chip.
-    AccelOptions o = Sim();
+    accel::AccelOptions o = Sim();
     o.sim.twin.dma_length_bits = 13;
-    AcceleratedMatch accel(o);
+    Engine accel(o);
     EXPECT_EQ(Accelerated(accel, Metric::kHamming, p.query, p.train, 3), test::Prefix(test::GoldenK4(0), 3));
-    EXPECT_EQ(accel.last_backend(), "sim") << accel.last_fallback_reason();
-    EXPECT_GT(accel.last_run().runs, accel.last_run().train_uploads);
-    EXPECT_GT(accel.last_run().train_uploads, 1);
+    EXPECT_EQ(accel.backend(), "sim") << accel.reason();
+    EXPECT_GT(accel.engine.last_driver_run().runs, accel.engine.last_driver_run().train_uploads);
+    EXPECT_GT(accel.engine.last_driver_run().train_uploads, 1);
   }
   {
     // Few values per byte: many equal distances, ties across tile borders, and fewer train rows than k.
     MatchDriverOptions d;
     d.max_tile_rows = 7;
-    AcceleratedMatch accel(Sim(), d);
+    Engine accel(Sim(), d);
     const cv::Mat q = test::RandomDescriptors(70, 32, 2, 1), t = test::RandomDescriptors(40, 32, 2, 2);
     EXPECT_EQ(Accelerated(accel, Metric::kHamming, q, t, 4), Golden(Metric::kHamming, q, t, 4));
     const cv::Mat t3 = test::RandomDescriptors(3, 32, 4, 3);
     EXPECT_EQ(Accelerated(accel, Metric::kHamming, q, t3, 4), Golden(Metric::kHamming, q, t3, 4));
     const cv::Mat q_short = test::RandomDescriptors(50, 17, 4, 4), t_short = test::RandomDescriptors(90, 17, 4, 5);
     EXPECT_EQ(Accelerated(accel, Metric::kHamming, q_short, t_short, 2), Golden(Metric::kHamming, q_short, t_short, 2));
-    EXPECT_EQ(accel.last_backend(), "sim") << accel.last_fallback_reason();
+    EXPECT_EQ(accel.backend(), "sim") << accel.reason();
   }
 }
 
 TEST(MatchDriver, SquaredL2OnBytesEqualsTheGoldenModel) {
-  AcceleratedMatch accel(Sim());
+  Engine accel;
   // SHOT352-sized rows (44 beats each), and a short odd size.
   for (int dims : {352, 13}) {
     const cv::Mat q = test::RandomDescriptors(40, dims, 256, 10 + dims), t = test::RandomDescriptors(300, dims, 256, 20 + dims);
     EXPECT_EQ(Accelerated(accel, Metric::kSquaredL2U8, q, t, 2), Golden(Metric::kSquaredL2U8, q, t, 2)) << dims;
-    EXPECT_EQ(accel.last_backend(), "sim") << accel.last_fallback_reason();
+    EXPECT_EQ(accel.backend(), "sim") << accel.reason();
   }
 }
 
 TEST(MatchDriver, EmptySetsAndBadRequests) {
-  AcceleratedMatch accel(Sim());
+  Engine accel;
   const cv::Mat q = test::RandomDescriptors(5, 32, 256, 1);
-  const uint64_t before = Twin(accel).Counters()->cycles;
-  EXPECT_EQ(Accelerated(accel, Metric::kHamming, q, cv::Mat(0, 32, CV_8UC1), 2), KnnResult(2, 5));
-  EXPECT_EQ(Twin(accel).Counters()->cycles, before);  // nothing to ask the IP
-  accel.SetTrain(Metric::kHamming, View(q));
-  EXPECT_THROW(accel.Search(View(q), 5), InputError);
-  EXPECT_THROW(accel.Search(View(test::RandomDescriptors(5, 16, 256, 2)), 1), InputError);
-  EXPECT_THROW(accel.SetTrain(Metric::kHamming, View(test::RandomDescriptors(5, 64, 256, 3))), InputError);
-  EXPECT_FALSE(accel.Supports(Metric::kSquaredL2U8, 353, 1));
-  EXPECT_TRUE(accel.Supports(Metric::kSquaredL2U8, 352, 4));
-  EXPECT_EQ(accel.Name(), "sim");  // bad requests are not device faults
+  EXPECT_EQ(Accelerated(accel, Metric::kHamming, q, q, 2), Golden(Metric::kHamming, q, q, 2));  // opens the driver
+  accel.engine.SetTrain(Metric::kHamming, View(cv::Mat(0, 32, CV_8UC1)));
+  const uint64_t before = accel.twin().Counters()->cycles;
+  EXPECT_EQ(accel.engine.Search(View(q), 2), KnnResult(2, 5));
+  EXPECT_EQ(accel.twin().Counters()->cycles, before);  // nothing to ask the IP
+  accel.engine.SetTrain(Metric::kHamming, View(cv::Mat()));
+  EXPECT_EQ(accel.engine.Search(View(cv::Mat()), 2), KnnResult(2, 0));  // no sizes at all: nothing to refuse
+  accel.engine.SetTrain(Metric::kHamming, View(q));
+  EXPECT_THROW(accel.engine.Search(View(q), 5), InputError);
+  EXPECT_THROW(accel.engine.Search(View(test::RandomDescriptors(5, 16, 256, 2)), 1), InputError);
+  // 64-byte binary descriptors are fine for the software engine, not for the IP (1..32 bytes).
+  accel.engine.SetTrain(Metric::kHamming, View(test::RandomDescriptors(5, 64, 256, 3)));
+  EXPECT_THROW(accel.engine.Search(View(test::RandomDescriptors(2, 64, 256, 4)), 1), InputError);
+  EXPECT_NE(match::RequestError(match::Metric::kSquaredL2, 353, 1), "");
+  EXPECT_EQ(match::RequestError(match::Metric::kSquaredL2, 352, 4), "");
+  EXPECT_NE(match::RequestError(match::Metric::kHamming, 32, 5), "");
+  EXPECT_EQ(accel.engine.Name(), "sim");  // bad requests are not device faults
+  EXPECT_FALSE(accel.accelerator->Faulted("matcher"));
 }
 
 // Runs one fault: the first search after `inject` must fall back with `reason_part` in the reason and give the
 // golden result; later searches stay in software.
 void ExpectFallback(const std::function<void(SimPlatform&)>& inject, const std::string& reason_part,
-                    AccelOptions options = Sim()) {
+                    accel::AccelOptions options = Sim()) {
   options.timeout = 1ms;  // 200 x 300 Hamming needs about 3,000 cycles = 0.02 ms
   options.log = true;     // the warning is part of the contract: checked below
-  AcceleratedMatch accel(options);
+  Engine accel(options);
   const cv::Mat q = test::RandomDescriptors(200, 32, 256, 5), t = test::RandomDescriptors(300, 32, 256, 6);
   testing::internal::CaptureStderr();
   ASSERT_EQ(Accelerated(accel, Metric::kHamming, q, t, 2), Golden(Metric::kHamming, q, t, 2));
-  ASSERT_EQ(accel.last_backend(), "sim") << accel.last_fallback_reason();
+  ASSERT_EQ(accel.backend(), "sim") << accel.reason();
   const std::string announce = testing::internal::GetCapturedStderr();
   EXPECT_NE(announce.find("matcher ran on the sim accelerator"), std::string::npos) << announce;
-  inject(Twin(accel));
-  const uint64_t before = Twin(accel).Counters()->cycles;
+  inject(accel.twin());
+  const uint64_t before = accel.twin().Counters()->cycles;
   testing::internal::CaptureStderr();
   EXPECT_EQ(Accelerated(accel, Metric::kHamming, q, t, 2), Golden(Metric::kHamming, q, t, 2));
   const std::string warning = testing::internal::GetCapturedStderr();
@@ -169,20 +199,14 @@ void ExpectFallback(const std::function<void(SimPlatform&)>& inject, const std::
   // wait, a few waits at most), not in a process hang.
   EXPECT_NE(warning.find("warning: matcher accelerator failed"), std::string::npos) << warning;
   EXPECT_NE(warning.find("PL reset (sim)"), std::string::npos) << warning;
-  EXPECT_LT(Twin(accel).Counters()->cycles - before, 1'000'000u);
-  EXPECT_EQ(accel.last_backend(), "software");
-  EXPECT_EQ(accel.Name(), "software");
-  EXPECT_EQ(accel.LastRunStats().backend, "software");
-  EXPECT_EQ(accel.LastRunStats().fabric_cycles, 0u);
-  EXPECT_NE(accel.last_fallback_reason().find(reason_part), std::string::npos) << accel.last_fallback_reason();
-  EXPECT_EQ(accel.Search(View(q), 3), Golden(Metric::kHamming, q, t, 3));
-  EXPECT_EQ(accel.last_backend(), "software");
-}
-
-std::string Hex(uint64_t v) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "0x%08llx", static_cast<unsigned long long>(v));
-  return text;
+  EXPECT_LT(accel.twin().Counters()->cycles - before, 1'000'000u);
+  EXPECT_EQ(accel.backend(), "software");
+  EXPECT_EQ(accel.engine.Name(), "bf");
+  EXPECT_EQ(accel.engine.LastRunStats().backend, "software");
+  EXPECT_EQ(accel.engine.LastRunStats().fabric_cycles, 0u);
+  EXPECT_NE(accel.reason().find(reason_part), std::string::npos) << accel.reason();
+  EXPECT_EQ(accel.engine.Search(View(q), 3), Golden(Metric::kHamming, q, t, 3));
+  EXPECT_EQ(accel.backend(), "software");
 }
 
 TEST(MatchDriver, DdrThatStopsAnsweringHangsTheIpAndTimesOut) {
@@ -262,16 +286,19 @@ TEST(MatchDriver, DecodeErrorOfAMisplacedDeviceNamesTheAddress) {
 }
 
 TEST(MatchDriver, TransfersTheDmaCannotDoAreRefusedBeforeHardware) {
-  AccelOptions o = Sim();
+  accel::AccelOptions o = Sim();
   o.sim.twin.dma_length_bits = 9;  // 511 bytes: not one 352-byte SHOT row plus one query
-  AcceleratedMatch accel(o);
+  Engine accel(o);
   const cv::Mat q = test::RandomDescriptors(4, 352, 256, 1), t = test::RandomDescriptors(6, 352, 256, 2);
-  const uint64_t before = Twin(accel).Counters()->cycles;
-  EXPECT_EQ(Accelerated(accel, Metric::kSquaredL2U8, q, t, 1), Golden(Metric::kSquaredL2U8, q, t, 1));
-  EXPECT_EQ(accel.last_backend(), "software");
-  EXPECT_NE(accel.last_fallback_reason().find("9-bit length register"), std::string::npos) << accel.last_fallback_reason();
+  accel.engine.SetTrain(Metric::kSquaredL2U8, View(t));
+  // The driver is opened on the first search: start counting after it, at a search the driver refuses.
+  accel.engine.Search(View(cv::Mat(0, 352, CV_8UC1)), 1);
+  const uint64_t before = accel.twin().Counters()->cycles;
+  EXPECT_EQ(accel.engine.Search(View(q), 1), Golden(Metric::kSquaredL2U8, q, t, 1));
+  EXPECT_EQ(accel.backend(), "software");
+  EXPECT_NE(accel.reason().find("9-bit length register"), std::string::npos) << accel.reason();
   // Nothing ran on the fabric for the refused call except the reset that follows a fault.
-  EXPECT_LE(Twin(accel).Counters()->cycles - before, 16u);
+  EXPECT_LE(accel.twin().Counters()->cycles - before, 16u);
 }
 
 // A platform whose match_accel answers another ID or version: the driver must refuse it (tests/support/register_override.h).
@@ -303,14 +330,15 @@ TEST(MatchDriver, IdOrVersionMismatchIsRefused) {
 }
 
 TEST(MatchDriver, ATwinWithoutTheMatcherFallsBack) {
-  AccelOptions o = Sim();
+  accel::AccelOptions o = Sim();
   o.sim.twin.top = "loopback";
-  AcceleratedMatch accel(o);
-  EXPECT_EQ(accel.Name(), "software");
+  Engine accel(o);
   const cv::Mat q = test::RandomDescriptors(20, 32, 256, 1), t = test::RandomDescriptors(30, 32, 256, 2);
   EXPECT_EQ(Accelerated(accel, Metric::kHamming, q, t, 2), Golden(Metric::kHamming, q, t, 2));
-  EXPECT_EQ(accel.last_backend(), "software");
-  EXPECT_EQ(accel.LastRunStats().backend, "software");
+  EXPECT_EQ(accel.backend(), "software");
+  EXPECT_EQ(accel.engine.Name(), "bf");
+  EXPECT_EQ(accel.engine.LastRunStats().backend, "software");
+  EXPECT_NE(accel.reason().find("match_accel"), std::string::npos) << accel.reason();
 }
 
 }  // namespace

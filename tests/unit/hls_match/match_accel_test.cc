@@ -4,17 +4,39 @@
 
 #include <gtest/gtest.h>
 
-#include "hls/match/match_csim.h"
+#include "sim/match/match_csim.h"
 #include "sw/core/error.h"
 #include "sw/match/knn_golden.h"
+#include "sw/match/match_accel_engine.h"
 #include "tests/unit/match/real_descriptors.h"
 
-namespace covis::match::hw {
+namespace covis::match {
 namespace {
+
+using drivers::match::PackRows;
+using drivers::match::UnpackNeighbour;
+using sim::CsimRaw;
+using sim::RunMatchCsimRaw;
+
+constexpr uint32_t kMetricHamming = static_cast<uint32_t>(drivers::match::Metric::kHamming);
+constexpr uint32_t kMetricSquaredL2 = static_cast<uint32_t>(drivers::match::Metric::kSquaredL2);
 
 cv::Mat Random(int rows, int cols, int levels, unsigned seed) {
   return test::RandomDescriptors(rows, cols, levels, seed);
 }
+
+// The C-simulation of the whole search, in the matcher's types.
+struct CsimRun {
+  KnnResult result;
+  int runs = 0;
+};
+CsimRun RunMatchCsim(Metric metric, const DescriptorView& query, const DescriptorView& train, int k,
+                     int max_tile_rows = 0) {
+  const sim::CsimRun run = sim::RunMatchCsim(ToRecords(metric), ToRecords(query), ToRecords(train), k, max_tile_rows);
+  return {FromRecords(run.result), run.runs};
+}
+
+drivers::match::Neighbour Record(const KnnEntry& e) { return {e.train, e.distance}; }
 
 TEST(MatchAccelCsim, HammingEqualsGoldenForEveryK) {
   // Two levels per byte: distances collide often, so the tie rule is exercised.
@@ -75,8 +97,8 @@ TEST(MatchAccelCsim, FewerTrainRowsThanKGiveNoNeighbourSlots) {
 TEST(MatchAccelCsim, StreamSideChannelsAndKeepTrain) {
   const cv::Mat q = Random(40, 32, 256, 11), t = Random(20, 32, 256, 12);
   std::vector<uint64_t> src;
-  PackRows(ViewOf(t, "t"), Metric::kHamming, 0, t.rows, &src);
-  PackRows(ViewOf(q, "q"), Metric::kHamming, 0, q.rows, &src);
+  PackRows(ToRecords(ViewOf(t, "t")), drivers::match::Metric::kHamming, 0, t.rows, &src);
+  PackRows(ToRecords(ViewOf(q, "q")), drivers::match::Metric::kHamming, 0, q.rows, &src);
   const CsimRaw raw = RunMatchCsimRaw(20, 40, 2, kMetricHamming, 32, 1000, 0, src);
   ASSERT_EQ(raw.status, 0u);
   ASSERT_EQ(raw.out.size(), 80u);
@@ -84,13 +106,13 @@ TEST(MatchAccelCsim, StreamSideChannelsAndKeepTrain) {
   for (size_t i = 0; i < raw.out.size(); ++i) {
     KnnEntry e = golden.entries[i];
     e.train += 1000;  // train_base
-    EXPECT_EQ(UnpackResult(raw.out[i]), e) << i;
+    EXPECT_EQ(UnpackNeighbour(raw.out[i]), Record(e)) << i;
     EXPECT_EQ(raw.out_user[i], i % 2 == 0) << i;
     EXPECT_EQ(raw.out_last[i], i + 1 == raw.out.size()) << i;
   }
   // keep_train: queries only, the train set of the previous call is searched again.
   std::vector<uint64_t> queries;
-  PackRows(ViewOf(q, "q"), Metric::kHamming, 0, q.rows, &queries);
+  PackRows(ToRecords(ViewOf(q, "q")), drivers::match::Metric::kHamming, 0, q.rows, &queries);
   const CsimRaw again = RunMatchCsimRaw(0, 40, 2, kMetricHamming, 32, 1000, 1, queries);
   EXPECT_EQ(again.status, 0u);
   EXPECT_EQ(again.out, raw.out);
@@ -121,14 +143,14 @@ TEST(MatchAccelCsim, BadParametersSetStatusAndTouchNoStream) {
 TEST(MatchAccelCsim, MisplacedTlastIsFlaggedAndTheDataStillUsed) {
   const cv::Mat q = Random(3, 32, 256, 13), t = Random(5, 32, 256, 14);
   std::vector<uint64_t> src;
-  PackRows(ViewOf(t, "t"), Metric::kHamming, 0, t.rows, &src);
-  PackRows(ViewOf(q, "q"), Metric::kHamming, 0, q.rows, &src);
+  PackRows(ToRecords(ViewOf(t, "t")), drivers::match::Metric::kHamming, 0, t.rows, &src);
+  PackRows(ToRecords(ViewOf(q, "q")), drivers::match::Metric::kHamming, 0, q.rows, &src);
   // One query too few announced: the last beat with TLAST is left over, and the last counted one lacks TLAST.
   const CsimRaw raw = RunMatchCsimRaw(5, 2, 1, kMetricHamming, 32, 0, 0, src);
   EXPECT_EQ(raw.status, 0x80u);
   EXPECT_EQ(raw.left_in_src, 4u);
   ASSERT_EQ(raw.out.size(), 2u);
-  EXPECT_EQ(UnpackResult(raw.out[1]), GoldenKnn(Metric::kHamming, q, t, 1).At(1, 0));
+  EXPECT_EQ(UnpackNeighbour(raw.out[1]), Record(GoldenKnn(Metric::kHamming, q, t, 1).At(1, 0)));
 }
 
 TEST(MatchAccelCsim, HostWrapperRefusesWhatTheKernelCannotTake) {
@@ -140,4 +162,4 @@ TEST(MatchAccelCsim, HostWrapperRefusesWhatTheKernelCannotTake) {
 }
 
 }  // namespace
-}  // namespace covis::match::hw
+}  // namespace covis::match

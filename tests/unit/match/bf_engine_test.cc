@@ -75,9 +75,11 @@ TEST(BfEngine, EmptyAndSmallSets) {
 
 TEST(BfEngine, RejectsBadInput) {
   auto engine = CreateBfEngine();
-  EXPECT_FALSE(engine->Supports(Metric::kHamming, 65, 1));
-  EXPECT_FALSE(engine->Supports(Metric::kSquaredL2U8, 352, 5));
-  EXPECT_TRUE(engine->Supports(Metric::kSquaredL2U8, 352, 4));
+  EXPECT_THROW(engine->SetTrain(Metric::kHamming, ViewOf(test::RandomDescriptors(2, 65, 256, 1), "train")), InputError);
+  const cv::Mat shot = test::RandomDescriptors(3, kMaxL2Dims, 256, 2);
+  engine->SetTrain(Metric::kSquaredL2U8, ViewOf(shot, "train"));
+  EXPECT_THROW(engine->Search(ViewOf(shot, "query"), kMaxK + 1), InputError);
+  EXPECT_EQ(engine->Search(ViewOf(shot, "query"), kMaxK), GoldenKnn(Metric::kSquaredL2U8, shot, shot, kMaxK));
   const cv::Mat desc = test::RandomDescriptors(4, 32, 256, 9);
   engine->SetTrain(Metric::kHamming, ViewOf(desc, "train"));
   EXPECT_THROW(engine->Search(ViewOf(test::RandomDescriptors(2, 16, 256, 1), "query"), 1), InputError);

@@ -1,11 +1,14 @@
 #include "sw/match/matcher.h"
 
+#include <filesystem>
+#include <random>
+
 #include <gtest/gtest.h>
 #include <opencv2/features2d.hpp>
 
+#include "sw/accel/accelerator.h"
 #include "sw/core/data_dir.h"
 #include "sw/core/error.h"
-#include "sw/match/engine_registry.h"
 #include "sw/match/knn_golden.h"
 #include "tests/support/test_data.h"
 #include "tests/unit/match/real_descriptors.h"
@@ -28,19 +31,49 @@ void ExpectSameKnn(const Knn& expected, const Knn& actual, const std::string& wh
   }
 }
 
-MatcherOptions Options(MatcherBackend backend, int norm = cv::NORM_HAMMING) {
+// A board root without any UIO device: auto finds no matcher there, board is absent.
+class NoBoard {
+ public:
+  NoBoard() {
+    root_ = std::filesystem::temp_directory_path() / ("covis_no_board_" + std::to_string(std::random_device{}()));
+    std::filesystem::create_directories(root_ / "sys" / "class" / "uio");
+    std::filesystem::create_directories(root_ / "dev");
+  }
+  ~NoBoard() { std::filesystem::remove_all(root_); }
+  accel::AccelOptions Accel(accel::Backend backend) const {
+    accel::AccelOptions a;
+    a.backend = backend;
+    a.board.sysfs_root = (root_ / "sys").string();
+    a.board.dev_root = (root_ / "dev").string();
+    return a;
+  }
+
+ private:
+  std::filesystem::path root_;
+};
+
+MatcherOptions Software(SoftwareSearch search, int norm = cv::NORM_HAMMING) {
   MatcherOptions o;
-  o.backend = backend;
+  o.accel.backend = accel::Backend::kOff;
+  o.search = search;
   o.norm = norm;
+  return o;
+}
+
+MatcherOptions OnBoard(const NoBoard& board, accel::Backend backend) {
+  MatcherOptions o;
+  o.accel = board.Accel(backend);
+  o.accel.log = false;
   return o;
 }
 
 TEST(Matcher, DropInForBfMatcherThroughTheOpenCvInterface) {
   const auto& pairs = test::RealOrbPairs();
   COVIS_REQUIRE_DATA(pairs);
-  for (MatcherBackend backend : {MatcherBackend::kAuto, MatcherBackend::kBf}) {
+  const NoBoard board;
+  for (const MatcherOptions& options : {OnBoard(board, accel::Backend::kAuto), Software(SoftwareSearch::kBf)}) {
     // Used only through the base class, as existing OpenCV code would.
-    cv::Ptr<cv::DescriptorMatcher> ours = Matcher::Create(Options(backend));
+    cv::Ptr<cv::DescriptorMatcher> ours = Matcher::Create(options);
     cv::Ptr<cv::DescriptorMatcher> theirs = cv::BFMatcher::create(cv::NORM_HAMMING);
     for (size_t i = 0; i < pairs.size(); i += 6) {
       const auto& p = pairs[i];
@@ -72,42 +105,57 @@ TEST(Matcher, DropInForBfMatcherThroughTheOpenCvInterface) {
 }
 
 TEST(Matcher, AutoResolvesToSoftwareWithoutAccelerator) {
-  if (FindKnnEngine("board")) GTEST_SKIP() << "a board engine is registered in this binary";
-  auto m = Matcher::Create(Options(MatcherBackend::kAuto));
+  const NoBoard board;
+  MatcherOptions o = OnBoard(board, accel::Backend::kAuto);
+  o.accel.log = true;  // the one line that says so is part of the contract
+  auto m = Matcher::Create(o);
   m->add(std::vector<cv::Mat>{test::RandomDescriptors(10, 32, 256, 1)});
   m->train();
   EXPECT_EQ(m->ActiveBackend(), "bf");
   Knn got;
+  testing::internal::CaptureStderr();
   m->knnMatch(test::RandomDescriptors(5, 32, 256, 2), got, 2);
+  m->knnMatch(test::RandomDescriptors(5, 32, 256, 3), got, 2);
+  const std::string log = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(log, "covis: matcher ran in software (no UIO device 'match_accel' under " + o.accel.board.sysfs_root +
+                     "/class/uio)\n");
   EXPECT_EQ(m->last_run().backend, "software");
   EXPECT_FALSE(m->last_run().ran_on_fabric());
   EXPECT_EQ(m->last_run().fabric_cycles, 0u);
+  EXPECT_EQ(BackendName(m->options()), "auto");
 }
 
-TEST(Matcher, UnavailableAcceleratorIsAClearError) {
-  for (MatcherBackend backend : {MatcherBackend::kSim, MatcherBackend::kBoard}) {
-    if (FindKnnEngine(BackendName(backend))) continue;
-    auto m = Matcher::Create(Options(backend));
-    m->add(std::vector<cv::Mat>{test::RandomDescriptors(10, 32, 256, 1)});
-    try {
-      m->train();
-      FAIL() << BackendName(backend) << " trained without an engine";
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find("not available"), std::string::npos) << e.what();
-    }
-  }
+TEST(Matcher, BoardAskedForAndAbsentWarnsAndRunsInSoftware) {
+  const NoBoard board;
+  MatcherOptions o = OnBoard(board, accel::Backend::kBoard);
+  o.accel.log = true;
+  const cv::Mat query = test::RandomDescriptors(20, 32, 256, 2), train = test::RandomDescriptors(30, 32, 256, 3);
+  auto m = Matcher::Create(o);
+  m->add(std::vector<cv::Mat>{train});
+  testing::internal::CaptureStderr();
+  m->train();
+  Knn got;
+  m->knnMatch(query, got, 2);
+  const std::string log = testing::internal::GetCapturedStderr();
+  ExpectSameKnn(ToDMatches(GoldenKnn(Metric::kHamming, query, train, 2)), got, "board absent");
+  EXPECT_NE(log.find("warning: matcher accelerator failed: --accel board: no UIO device 'match_accel'"),
+            std::string::npos)
+      << log;
+  EXPECT_NE(log.find("the matcher runs in software from now on"), std::string::npos) << log;
+  EXPECT_EQ(m->ActiveBackend(), "bf");
+  EXPECT_EQ(m->last_run().backend, "software");
+  EXPECT_TRUE(m->accelerator()->Faulted("matcher"));
 }
 
-// A registered engine is used when asked for by name, and a failing one makes auto fall back.
+// The engine a Matcher is given serves it; a device fault inside it surfaces (the fallback to software is the
+// accelerated engine's, not the Matcher's).
 class FakeEngine final : public KnnEngine {
  public:
   explicit FakeEngine(bool fail) : fail_(fail) {}
   std::string Name() const override { return "board"; }
-  bool Supports(Metric metric, int dims, int k) const override {
-    return metric == Metric::kHamming && dims == 32 && k <= 2;
-  }
   void SetTrain(Metric metric, const DescriptorView& train) override {
     metric_ = metric;
+    ++trains_;
     train_ = cv::Mat(train.rows, train.dims, CV_8UC1, const_cast<uint8_t*>(train.data), train.stride).clone();
   }
   KnnResult Search(const DescriptorView& query, int k) override {
@@ -122,46 +170,56 @@ class FakeEngine final : public KnnEngine {
     s.clock_hz = 150e6;
     return s;
   }
+  int trains() const { return trains_; }
 
  private:
   bool fail_;
   uint64_t searches_ = 0;
+  int trains_ = 0;
   Metric metric_ = Metric::kHamming;
   cv::Mat train_;
 };
 
-TEST(Matcher, RegisteredEngineAndFallback) {
+TEST(Matcher, EngineOfTheCallerServesEveryTrainAndReportsItsRuns) {
   const cv::Mat query = test::RandomDescriptors(20, 32, 256, 2);
   const cv::Mat train = test::RandomDescriptors(30, 32, 256, 3);
   const Knn expected = ToDMatches(GoldenKnn(Metric::kHamming, query, train, 2));
-  for (bool fail : {false, true}) {
-    RegisterKnnEngine("board", [fail] { return std::make_unique<FakeEngine>(fail); });
-    MatcherOptions o = Options(MatcherBackend::kAuto);
-    o.max_k = 2;
-    auto m = Matcher::Create(o);
+  auto owned = std::make_unique<FakeEngine>(false);
+  FakeEngine* engine = owned.get();
+  auto m = Matcher::Create(Software(SoftwareSearch::kBf), std::move(owned));
+  for (int round = 1; round <= 2; ++round) {
+    m->clear();
     m->add(std::vector<cv::Mat>{train});
     m->train();
     EXPECT_EQ(m->ActiveBackend(), "board");
     Knn got;
-    m->knnMatch(query, got, 2);  // the failing board falls back to bf inside
-    ExpectSameKnn(expected, got, fail ? "fallback" : "board");
-    EXPECT_EQ(m->ActiveBackend(), fail ? "bf" : "board");
-    // last_run() reports the engine that produced the result: the board's counters, or software after a fallback.
-    EXPECT_EQ(m->last_run().backend, fail ? "software" : "board");
-    EXPECT_EQ(m->last_run().fabric_cycles, fail ? 0u : 1000u);
-    EXPECT_EQ(m->last_run().ran_on_fabric(), !fail);
-    if (fail) {
-      auto direct = Matcher::Create(Options(MatcherBackend::kBoard));  // explicit board: the error surfaces
-      direct->add(std::vector<cv::Mat>{train});
-      MatcherOptions o2 = Options(MatcherBackend::kBoard);
-      o2.max_k = 2;
-      auto strict = Matcher::Create(o2);
-      strict->add(std::vector<cv::Mat>{train});
-      EXPECT_THROW(strict->knnMatch(query, got, 2), DeviceError);
-      EXPECT_THROW(direct->train(), InputError);  // max_k 4 exceeds what this board supports
-    }
+    m->knnMatch(query, got, 2);
+    ExpectSameKnn(expected, got, "round " + std::to_string(round));
+    EXPECT_EQ(m->last_run().backend, "board");
+    EXPECT_EQ(m->last_run().fabric_cycles, 1000u * round);
+    EXPECT_TRUE(m->last_run().ran_on_fabric());
+    EXPECT_EQ(engine->trains(), round);  // the same engine every time
   }
-  RegisterKnnEngine("board", nullptr);
+  auto failing = Matcher::Create(Software(SoftwareSearch::kBf), std::make_unique<FakeEngine>(true));
+  failing->add(std::vector<cv::Mat>{train});
+  Knn got;
+  EXPECT_THROW(failing->knnMatch(query, got, 2), DeviceError);
+  EXPECT_THROW(Matcher(Software(SoftwareSearch::kBf), std::unique_ptr<KnnEngine>()), InputError);
+  EXPECT_THROW(Matcher(Software(SoftwareSearch::kFlann), std::make_unique<FakeEngine>(false)), InputError);
+}
+
+TEST(Matcher, OneAcceleratorForTheMatcherAndItsClones) {
+  const NoBoard board;
+  auto m = Matcher::Create(OnBoard(board, accel::Backend::kAuto));
+  ASSERT_TRUE(m->accelerator());
+  m->add(std::vector<cv::Mat>{test::RandomDescriptors(10, 32, 256, 1)});
+  auto copy = m->clone();
+  EXPECT_EQ(dynamic_cast<Matcher&>(*copy).accelerator(), m->accelerator());
+  const auto shared = accel::Accelerator::Create(board.Accel(accel::Backend::kAuto));
+  EXPECT_EQ(Matcher::Create(OnBoard(board, accel::Backend::kAuto), shared)->accelerator(), shared);
+  // Software: no accelerator, even when one is offered.
+  EXPECT_FALSE(Matcher::Create(Software(SoftwareSearch::kBf), shared)->accelerator());
+  EXPECT_FALSE(Matcher::Create(Software(SoftwareSearch::kFlann))->accelerator());
 }
 
 TEST(Matcher, MultipleTrainImagesGiveImageIndices) {
@@ -170,7 +228,7 @@ TEST(Matcher, MultipleTrainImagesGiveImageIndices) {
   const cv::Mat b = test::RandomDescriptors(9, 32, 256, 6);
   cv::Mat all;
   cv::vconcat(a, b, all);
-  auto m = Matcher::Create(Options(MatcherBackend::kBf));
+  auto m = Matcher::Create(Software(SoftwareSearch::kBf));
   m->add(std::vector<cv::Mat>{a, b});
   Knn got;
   m->knnMatch(query, got, 4);
@@ -190,7 +248,7 @@ TEST(Matcher, FloatDescriptorsAreQuantisedAndReportedInFloatUnits) {
   cv::Mat query(40, 352, CV_32FC1), train(60, 352, CV_32FC1);
   cv::randu(query, 0.0f, 0.2f);
   cv::randu(train, 0.0f, 0.2f);
-  MatcherOptions o = Options(MatcherBackend::kBf, cv::NORM_L2SQR);
+  MatcherOptions o = Software(SoftwareSearch::kBf, cv::NORM_L2SQR);
   auto m = Matcher::Create(o);
   Knn got;
   m->knnMatch(query, train, got, 2);
@@ -219,7 +277,7 @@ TEST(Matcher, FlannBackendGivesPlausibleMatches) {
   const auto& pairs = test::RealOrbPairs();
   COVIS_REQUIRE_DATA(pairs);
   const auto& p = pairs.front();
-  auto m = Matcher::Create(Options(MatcherBackend::kFlann));
+  auto m = Matcher::Create(Software(SoftwareSearch::kFlann));
   Knn got;
   m->knnMatch(p.query, p.train, got, 2);
   ASSERT_EQ(got.size(), static_cast<size_t>(p.query.rows));
@@ -241,7 +299,7 @@ TEST(Matcher, FlannBackendGivesPlausibleMatches) {
   cv::Mat fq(30, 16, CV_32FC1), ft(50, 16, CV_32FC1);
   cv::randu(fq, 0.0f, 1.0f);
   cv::randu(ft, 0.0f, 1.0f);
-  MatcherOptions o = Options(MatcherBackend::kFlann, cv::NORM_L2SQR);
+  MatcherOptions o = Software(SoftwareSearch::kFlann, cv::NORM_L2SQR);
   o.flann.checks = -1;  // unlimited checks on one tree: the kd-tree search is exact
   o.flann.kdtree_trees = 1;
   auto kd = Matcher::Create(o);
@@ -254,7 +312,7 @@ TEST(Matcher, FlannBackendGivesPlausibleMatches) {
 }
 
 TEST(Matcher, ClearErrorsForBadUse) {
-  auto m = Matcher::Create(Options(MatcherBackend::kBf));
+  auto m = Matcher::Create(Software(SoftwareSearch::kBf));
   const cv::Mat desc = test::RandomDescriptors(5, 32, 256, 7);
   Knn got;
   std::vector<std::vector<cv::DMatch>> radius;
@@ -270,8 +328,12 @@ TEST(Matcher, ClearErrorsForBadUse) {
   bad = MatcherOptions{};
   bad.max_k = 0;
   EXPECT_THROW(Matcher::Create(bad), InputError);
-  EXPECT_THROW(ParseBackend("gpu"), InputError);
-  EXPECT_EQ(ParseBackend("flann"), MatcherBackend::kFlann);
+  bad = MatcherOptions{};
+  bad.accel.timeout = std::chrono::microseconds(0);
+  EXPECT_THROW(Matcher::Create(bad), InputError);
+  EXPECT_THROW(ParseSoftwareSearch("gpu"), InputError);
+  EXPECT_EQ(ParseSoftwareSearch("flann"), SoftwareSearch::kFlann);
+  EXPECT_EQ(BackendName(Software(SoftwareSearch::kFlann)), "flann");
   // Empty sets follow cv::BFMatcher: no train or no query gives an empty result.
   m->knnMatch(desc, got, 2);
   EXPECT_TRUE(got.empty());

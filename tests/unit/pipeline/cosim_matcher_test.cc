@@ -1,6 +1,6 @@
-// CosimMatcher against a "board" engine registered by this test: the exact bf engine behind a fake device that can
-// be told to corrupt one result or to claim it ran in software, so the check is shown to catch both.
-#include "sw/pipeline/cosim_matcher.h"
+// CosimMatcher against a "board" engine of this test: the exact bf engine behind a fake device that can be told to
+// corrupt one result or to claim it ran in software, so the check is shown to catch both.
+#include "sw/cosim/cosim_matcher.h"
 
 #include <random>
 
@@ -8,7 +8,6 @@
 
 #include "sw/core/error.h"
 #include "sw/match/bf_engine.h"
-#include "sw/match/engine_registry.h"
 
 namespace covis::pipeline {
 namespace {
@@ -21,7 +20,6 @@ struct FakeBoard {
 class FakeBoardEngine final : public match::KnnEngine {
  public:
   std::string Name() const override { return "board"; }
-  bool Supports(match::Metric m, int d, int k) const override { return inner_->Supports(m, d, k); }
   void SetTrain(match::Metric m, const match::DescriptorView& t) override { inner_->SetTrain(m, t); }
   match::KnnResult Search(const match::DescriptorView& q, int k) override {
     match::KnnResult r = inner_->Search(q, k);
@@ -40,8 +38,6 @@ class FakeBoardEngine final : public match::KnnEngine {
   std::unique_ptr<match::KnnEngine> inner_ = match::CreateBfEngine();
 };
 
-COVIS_REGISTER_KNN_ENGINE("board", [] { return std::make_unique<FakeBoardEngine>(); });
-
 cv::Mat RandomDescriptors(int rows, uint32_t seed) {
   cv::Mat m(rows, 32, CV_8UC1);
   std::mt19937 rng(seed);
@@ -52,13 +48,20 @@ cv::Mat RandomDescriptors(int rows, uint32_t seed) {
 
 match::MatcherOptions BoardOptions() {
   match::MatcherOptions o;
-  o.backend = match::MatcherBackend::kBoard;
+  o.accel.backend = accel::Backend::kBoard;
   return o;
+}
+
+// The checked side: a Matcher on the fake board.
+CosimMatcher OnFakeBoard() {
+  return CosimMatcher(BoardOptions(), [] {
+    return match::Matcher::Create(BoardOptions(), std::make_unique<FakeBoardEngine>());
+  });
 }
 
 TEST(CosimMatcherTest, EqualResultsPassAndAreCounted) {
   FakeBoard::corrupt = FakeBoard::claim_software = false;
-  CosimMatcher m(BoardOptions());
+  CosimMatcher m = OnFakeBoard();
   m.add(std::vector<cv::Mat>{RandomDescriptors(300, 1)});
   std::vector<std::vector<cv::DMatch>> knn;
   m.knnMatch(RandomDescriptors(120, 2), knn, 4);
@@ -78,7 +81,7 @@ TEST(CosimMatcherTest, EqualResultsPassAndAreCounted) {
 TEST(CosimMatcherTest, CorruptedHardwareResultThrows) {
   FakeBoard::corrupt = true;
   FakeBoard::claim_software = false;
-  CosimMatcher m(BoardOptions());
+  CosimMatcher m = OnFakeBoard();
   m.add(std::vector<cv::Mat>{RandomDescriptors(200, 3)});
   std::vector<std::vector<cv::DMatch>> knn;
   try {
@@ -93,7 +96,7 @@ TEST(CosimMatcherTest, CorruptedHardwareResultThrows) {
 TEST(CosimMatcherTest, SoftwareRunIsRefused) {
   FakeBoard::corrupt = false;
   FakeBoard::claim_software = true;
-  CosimMatcher m(BoardOptions());
+  CosimMatcher m = OnFakeBoard();
   m.add(std::vector<cv::Mat>{RandomDescriptors(64, 5)});
   std::vector<std::vector<cv::DMatch>> knn;
   EXPECT_THROW(m.knnMatch(RandomDescriptors(10, 6), knn, 2), CosimMismatch);
@@ -102,7 +105,9 @@ TEST(CosimMatcherTest, SoftwareRunIsRefused) {
 
 TEST(CosimMatcherTest, SoftwareBackendIsRejected) {
   match::MatcherOptions o;
-  o.backend = match::MatcherBackend::kBf;
+  o.accel.backend = accel::Backend::kOff;
+  EXPECT_THROW(CosimMatcher{o}, InputError);
+  o.accel.backend = accel::Backend::kAuto;  // may resolve to software: nothing to check then
   EXPECT_THROW(CosimMatcher{o}, InputError);
 }
 

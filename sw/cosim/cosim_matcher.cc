@@ -1,4 +1,4 @@
-#include "sw/pipeline/cosim_matcher.h"
+#include "sw/cosim/cosim_matcher.h"
 
 #include <sstream>
 
@@ -31,21 +31,38 @@ std::string CompareKnn(const std::vector<std::vector<cv::DMatch>>& hardware,
   return "";
 }
 
-CosimMatcher::CosimMatcher(const match::MatcherOptions& options) : options_(options) {
-  if (options.backend != match::MatcherBackend::kSim && options.backend != match::MatcherBackend::kBoard) {
-    throw InputError("cosim matcher: backend " + match::BackendName(options.backend) +
+namespace {
+
+const match::MatcherOptions& HardwareOptions(const match::MatcherOptions& options) {
+  if (options.accel.backend != accel::Backend::kSim && options.accel.backend != accel::Backend::kBoard) {
+    throw InputError("cosim matcher: backend " + match::BackendName(options) +
                      " is not hardware; use sim (the twin) or board");
   }
-  options_.Check();
-  hardware_ = match::Matcher::Create(options_);
+  options.Check();
+  return options;
+}
+
+CosimMatcher::HardwareMatcher OnAccelerator(const match::MatcherOptions& options,
+                                            std::shared_ptr<accel::Accelerator> accelerator) {
+  if (!accelerator) accelerator = accel::Accelerator::Create(HardwareOptions(options).accel);
+  return [options, accelerator] { return match::Matcher::Create(options, accelerator); };
+}
+
+}  // namespace
+
+CosimMatcher::CosimMatcher(const match::MatcherOptions& options, std::shared_ptr<accel::Accelerator> accelerator)
+    : CosimMatcher(options, OnAccelerator(options, std::move(accelerator))) {}
+
+CosimMatcher::CosimMatcher(const match::MatcherOptions& options, HardwareMatcher hardware)
+    : options_(HardwareOptions(options)), make_hardware_(std::move(hardware)) {
+  hardware_ = make_hardware_();
   match::MatcherOptions golden = options_;
-  golden.backend = match::MatcherBackend::kBf;
+  golden.accel.backend = accel::Backend::kOff;
+  golden.search = match::SoftwareSearch::kBf;
   golden_ = match::Matcher::Create(golden);
 }
 
-std::string CosimMatcher::hardware() const {
-  return "matcher accelerator (" + match::BackendName(options_.backend) + ")";
-}
+std::string CosimMatcher::hardware() const { return "matcher accelerator (" + match::BackendName(options_) + ")"; }
 
 void CosimMatcher::add(cv::InputArrayOfArrays descriptors) {
   cv::DescriptorMatcher::add(descriptors);  // keeps empty() and getTrainDescriptors() meaningful
@@ -65,7 +82,7 @@ void CosimMatcher::train() {
 }
 
 cv::Ptr<cv::DescriptorMatcher> CosimMatcher::clone(bool emptyTrainData) const {
-  auto copy = cv::makePtr<CosimMatcher>(options_);
+  auto copy = cv::makePtr<CosimMatcher>(options_, make_hardware_);
   if (!emptyTrainData) {
     for (const cv::Mat& m : trainDescCollection) copy->add(std::vector<cv::Mat>{m.clone()});
   }
@@ -77,7 +94,7 @@ void CosimMatcher::knnMatchImpl(cv::InputArray queryDescriptors, std::vector<std
   std::vector<std::vector<cv::DMatch>> golden;
   hardware_->knnMatch(queryDescriptors, matches, k, masks, compactResult);
   const AccelRunStats& run = hardware_->last_run();
-  const std::string want = match::BackendName(options_.backend);
+  const std::string want = match::BackendName(options_);
   if (run.backend != want) {
     throw CosimMismatch("cosim matcher: the search ran on '" + run.backend + "', not " + want);
   }

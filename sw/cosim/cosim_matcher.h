@@ -1,14 +1,17 @@
 #pragma once
-// A descriptor matcher whose every k-NN result from the accelerated covis::Matcher backend (twin or board) is
+// A descriptor matcher whose every k-NN result from covis::Matcher on the matcher accelerator (twin or board) is
 // compared with the exact software engine (bf, the golden model) before it is returned: train index, image index
 // and distance of every neighbour, in order. A difference throws CosimMismatch; a search that did not run on the
 // requested hardware is refused too. Unmasked knnMatch only (as covis::Matcher).
 
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <opencv2/features2d.hpp>
 
+#include "sw/accel/accelerator.h"
 #include "sw/core/accel_stats.h"
 #include "sw/match/matcher.h"
 #include "sw/pipeline/cosim_check.h"
@@ -22,8 +25,15 @@ std::string CompareKnn(const std::vector<std::vector<cv::DMatch>>& hardware,
 
 class CosimMatcher : public cv::DescriptorMatcher {
  public:
-  // options.backend: sim or board (InputError otherwise); the golden side uses the same options with bf.
-  explicit CosimMatcher(const match::MatcherOptions& options);
+  // Makes the Matcher whose results are checked (each clone asks for its own).
+  using HardwareMatcher = std::function<cv::Ptr<match::Matcher>()>;
+
+  // options.accel.backend: sim or board (InputError otherwise). The hardware side runs on `accelerator` (shared
+  // with the pipeline's other kernels and with clones; one made from options.accel when empty); the golden side
+  // uses the same options in software with bf.
+  explicit CosimMatcher(const match::MatcherOptions& options, std::shared_ptr<accel::Accelerator> accelerator = {});
+  // The hardware side from `hardware` instead, which must report runs on options.accel.backend (tests).
+  CosimMatcher(const match::MatcherOptions& options, HardwareMatcher hardware);
 
   bool isMaskSupported() const override { return false; }
   void add(cv::InputArrayOfArrays descriptors) override;
@@ -43,6 +53,7 @@ class CosimMatcher : public cv::DescriptorMatcher {
 
  private:
   match::MatcherOptions options_;
+  HardwareMatcher make_hardware_;
   cv::Ptr<match::Matcher> hardware_, golden_;
   CosimTotals totals_;
 };

@@ -1,13 +1,15 @@
-#include "hls/match/match_csim.h"
+#include "sim/match/match_csim.h"
 
 #include <algorithm>
 #include <stdexcept>
 #include <string>
 
+#include "drivers/device/errors.h"
 #include "hls/match/match_accel.h"
-#include "sw/core/error.h"
 
-namespace covis::match::hw {
+namespace covis::sim {
+
+namespace records = drivers::match;
 
 CsimRaw RunMatchCsimRaw(uint32_t n_train, uint32_t n_query, uint32_t k, uint32_t metric, uint32_t dims,
                         uint32_t train_base, uint32_t flags, const std::vector<uint64_t>& src) {
@@ -33,48 +35,45 @@ CsimRaw RunMatchCsimRaw(uint32_t n_train, uint32_t n_query, uint32_t k, uint32_t
   return raw;
 }
 
-CsimRun RunMatchCsim(Metric metric, const DescriptorView& query, const DescriptorView& train, int k,
+CsimRun RunMatchCsim(records::Metric metric, const records::ByteRows& query, const records::ByteRows& train, int k,
                      int max_tile_rows) {
-  if (k < 1 || k > kMaxK) throw InputError("match C-sim: k must be 1.." + std::to_string(kMaxK) + ", got " + std::to_string(k));
   if (query.rows > 0 && train.rows > 0 && query.dims != train.dims) {
     throw InputError("match C-sim: query descriptors have " + std::to_string(query.dims) + " bytes, train " +
                      std::to_string(train.dims));
   }
   const int dims = train.rows > 0 ? train.dims : query.dims;
-  const int max_dims = metric == Metric::kHamming ? kHammingMaxBytes : kMaxL2Dims;
-  if (query.rows > 0 && (dims < 1 || dims > max_dims)) {
-    throw InputError("match C-sim: " + std::to_string(dims) + "-byte descriptors; the kernel takes 1.." +
-                     std::to_string(max_dims) + " for this metric");
+  // k is checked always, the size only when there are queries to search with it.
+  if (const std::string refused = records::RequestError(metric, query.rows > 0 ? dims : 1, k); !refused.empty()) {
+    throw InputError("match C-sim: " + refused);
   }
   CsimRun run;
-  run.result = KnnResult(k, query.rows);
+  run.result = records::NeighbourLists(k, query.rows);
   if (query.rows == 0 || train.rows == 0) return run;
 
-  int tile_rows = TileRows(metric, dims, kMatchTrainWords);
+  int tile_rows = records::TileRows(metric, dims, kMatchTrainWords);
   if (max_tile_rows > 0) tile_rows = std::min(tile_rows, max_tile_rows);
-  const uint32_t metric_reg = metric == Metric::kHamming ? kMetricHamming : kMetricSquaredL2;
   std::vector<uint64_t> src;
   for (int first = 0, tile = 0; first < train.rows; first += tile_rows, ++tile) {
     const int n = std::min(tile_rows, train.rows - first);
     src.clear();
-    PackRows(train, metric, first, n, &src);
-    PackRows(query, metric, 0, query.rows, &src);
+    records::PackRows(train, metric, first, n, &src);
+    records::PackRows(query, metric, 0, query.rows, &src);
     const CsimRaw raw = RunMatchCsimRaw(static_cast<uint32_t>(n), static_cast<uint32_t>(query.rows),
-                                        static_cast<uint32_t>(k), metric_reg, static_cast<uint32_t>(dims),
-                                        static_cast<uint32_t>(first), 0, src);
+                                        static_cast<uint32_t>(k), static_cast<uint32_t>(metric),
+                                        static_cast<uint32_t>(dims), static_cast<uint32_t>(first), 0, src);
     if (raw.status != 0) throw std::runtime_error("match C-sim: status " + std::to_string(raw.status));
     if (raw.out.size() != static_cast<size_t>(query.rows) * k || raw.left_in_src != 0) {
       throw std::runtime_error("match C-sim: " + std::to_string(raw.out.size()) + " result beats, " +
                                std::to_string(raw.left_in_src) + " input beats left");
     }
-    KnnResult part(k, query.rows);
-    for (size_t i = 0; i < raw.out.size(); ++i) part.entries[i] = UnpackResult(raw.out[i]);
+    records::NeighbourLists part(k, query.rows);
+    for (size_t i = 0; i < raw.out.size(); ++i) part.entries[i] = records::UnpackNeighbour(raw.out[i]);
     if (tile == 0) run.result = part;
-    else MergeTile(part, &run.result);
+    else records::MergeTile(part, &run.result);
     ++run.runs;
     run.iterations += raw.cycles;
   }
   return run;
 }
 
-}  // namespace covis::match::hw
+}  // namespace covis::sim

@@ -45,4 +45,5 @@ int RunMatchCosimCommand(const std::vector<std::string>& argv) {
 }  // namespace
 }  // namespace covis::cosim
 
-COVIS_COSIM_KERNEL("match", "matcher: golden == HLS == RTL on real ORB and SHOT352 descriptors", covis::cosim::RunMatchCosimCommand);
+COVIS_COSIM_KERNEL("match", "matcher: golden == HLS == RTL on real ORB and SHOT352 descriptors",
+                   covis::cosim::RunMatchCosimCommand);

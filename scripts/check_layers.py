@@ -76,7 +76,18 @@ RULES = [
 ]
 
 
+def accel_engine_rule(path):
+    """sw/<k>/<k>_accel_engine.*: the kernel's engine on its driver, drivers/<k>/ (and the seam, sw/accel/)."""
+    parts = path.split("/")
+    if len(parts) == 3 and parts[0] == "sw" and parts[2].startswith(parts[1] + "_accel_engine."):
+        return ("sw/", "drivers/" + parts[1] + "/"), any_angle
+    return None
+
+
 def rule_for(path):
+    engine = accel_engine_rule(path)
+    if engine:
+        return engine
     for pattern, quoted, angle in RULES:
         if fnmatch.fnmatch(path, pattern):
             return (quoted(path) if callable(quoted) else quoted), angle

@@ -7,19 +7,22 @@ covis_target_defaults(covis_cli_args)
 
 # The --accel option shared by every command that runs a kernel (accel_option.h).
 add_library(covis_cli_accel STATIC accel_option.cc)
-target_link_libraries(covis_cli_accel PUBLIC covis_cli_args covis_accel covis_accel_legacy)
+target_link_libraries(covis_cli_accel PUBLIC covis_cli_args covis_accel)
 covis_target_defaults(covis_cli_accel)
 
 add_executable(covis main.cc
   commands/demo_command.cc
   commands/eval_command.cc
   commands/fast_command.cc
+  commands/info_command.cc
+  commands/match_command.cc
   commands/orb_command.cc
+  commands/recognize_command.cc
   commands/sfm_command.cc
   commands/synth_command.cc
 )
-target_link_libraries(covis PRIVATE covis_cli_args covis_cli_accel covis_eval covis_fast_detector covis_orb covis_pipeline
-                      covis_sfm covis_synth)
+target_link_libraries(covis PRIVATE covis_cli_args covis_cli_accel covis_eval covis_fast_detector covis_match covis_orb
+                      covis_pipeline covis_recognize covis_sfm covis_synth)
 covis_target_defaults(covis)
 
 # The commands that exist to drive the twin: `covis cosim <kernel>` and the FAST-only check `covis demo-fast`.
@@ -27,6 +30,7 @@ if(COVIS_WITH_TWIN)
   target_sources(covis PRIVATE
     commands/cosim_command.cc
     commands/cosim_fast_command.cc
+    commands/cosim_match_command.cc
     commands/cosim_orb_command.cc
     commands/demo_fast_command.cc
   )

@@ -59,20 +59,6 @@ accel::AccelOptions AccelFrom(const Args& args) {
   return o;
 }
 
-drivers::AccelOptions AccelOptionsFrom(const Args& args) {
-  const accel::AccelOptions a = AccelFrom(args);
-  drivers::AccelOptions o;
-  o.backend = drivers::ParseAccelBackend(accel::BackendName(a.backend));
-  o.board = a.board;
-  o.sim = a.sim;
-  o.reset_line = a.reset_line;
-  o.timeout = a.timeout;
-  o.log = a.log;
-  o.Check();
-  drivers::SetDefaultAccelOptions(o);
-  return o;
-}
-
 std::string SoftwareSearchFrom(const Args& args) {
   const std::string search = args.GetChoice("--search", {"bf", "flann"}, "bf");
   const std::string backend = args.Get("--backend", "");
@@ -88,11 +74,6 @@ std::string SoftwareSearchFrom(const Args& args) {
 std::string KernelBackendName(const accel::AccelOptions& options, const std::string& software_name) {
   if (options.backend == accel::Backend::kOff) return software_name;
   return accel::BackendName(options.backend);
-}
-
-std::string KernelBackendName(const drivers::AccelOptions& accel, const std::string& software_name) {
-  if (accel.backend == drivers::AccelBackend::kOff) return software_name;
-  return drivers::AccelBackendName(accel.backend);
 }
 
 const char* AccelUsage() {

@@ -13,17 +13,13 @@
 //
 // Usage in a subcommand:
 //   covis::cli::Args args(argv, covis::cli::WithAccelOptions({"--image"}), {});
-//   orb_options.accel = covis::cli::AccelFrom(args);           // a kernel whose options carry accel::AccelOptions
-//   covis::drivers::AccelOptions accel = covis::cli::AccelOptionsFrom(args);
-// A kernel API with its own backend enum takes the name KernelBackendName gives:
-//   match: covis::match::ParseBackend(covis::cli::KernelBackendName(accel, covis::cli::SoftwareSearchFrom(args)))
-// Those APIs cannot see drivers/ (sw/ does not link it); their accelerated engines read the timeout, reset line
-// and board paths from drivers::DefaultAccelOptions(), which AccelOptionsFrom installs.
+//   options.accel = covis::cli::AccelFrom(args);   // FastDetectorOptions, OrbOptions, MatcherOptions
+//   options.search = covis::match::ParseSoftwareSearch(covis::cli::SoftwareSearchFrom(args));  // the matcher
+// A pipeline running several kernels makes one accel::Accelerator from those options and hands it to each.
 
 #include <set>
 #include <string>
 
-#include "drivers/accel/accel.h"
 #include "sw/accel/accel_options.h"
 #include "sw/cli/args.h"
 
@@ -38,16 +34,11 @@ std::set<std::string> WithSearchOption(std::set<std::string> options);
 // The parsed options. InputError naming the option on a bad value, and when --accel and --backend disagree.
 accel::AccelOptions AccelFrom(const Args& args);
 
-// The same as the driver layer's older options, also installed as drivers::SetDefaultAccelOptions(). InputError naming the option on a bad
-// value, and when --accel and --backend disagree.
-drivers::AccelOptions AccelOptionsFrom(const Args& args);
-
 // "bf" (default) or "flann", from --search or --backend bf|flann; InputError when they disagree.
 std::string SoftwareSearchFrom(const Args& args);
 
 // "auto", "board", "sim", or `software_name` for off.
 std::string KernelBackendName(const accel::AccelOptions& options, const std::string& software_name);
-std::string KernelBackendName(const drivers::AccelOptions& accel, const std::string& software_name);
 
 // The lines for a subcommand's --help.
 const char* AccelUsage();

@@ -11,8 +11,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "sw/accel/accelerator.h"
 #include "sw/core/error.h"
-#include "sw/pipeline/cosim_matcher.h"
+#include "sw/cosim/cosim_matcher.h"
 #include "sw/pipeline/cosim_orb.h"
 #include "sw/sfm/front_end.h"
 #include "sw/synth/synth_sequence.h"
@@ -50,7 +51,8 @@ OrbOptions OrbFrom(const sfm::FrontEndOptions& fo) {
 
 match::MatcherOptions MatcherFrom(const accel::AccelOptions& accel) {
   match::MatcherOptions o;
-  o.backend = accel.backend == accel::Backend::kBoard ? match::MatcherBackend::kBoard : match::MatcherBackend::kSim;
+  o.accel = accel;
+  o.accel.backend = accel.backend == accel::Backend::kBoard ? accel::Backend::kBoard : accel::Backend::kSim;
   o.norm = cv::NORM_HAMMING;
   return o;
 }
@@ -64,7 +66,8 @@ void Accumulate(CosimTotals* sum, const CosimTotals& part) {
 
 // Frame 0 against a later frame through the same checked hardware, ratio test, drawn side by side.
 void DrawMatchPicture(const fs::path& sequence, int frames, const DemoOptions& options, const sfm::FrontEndOptions& fo,
-                      const std::shared_ptr<accel::Accelerator>& accelerator, DemoReport* report) {
+                      const std::shared_ptr<accel::Accelerator>& accelerator,
+                      const std::shared_ptr<accel::Accelerator>& matcher_accelerator, DemoReport* report) {
   const int later = std::max(1, std::min(frames - 1, frames / 10));  // about the baseline a keyframe spans
   char a[32], b[32];
   std::snprintf(a, sizeof(a), "gray/%06d.png", 0);
@@ -80,7 +83,7 @@ void DrawMatchPicture(const fs::path& sequence, int frames, const DemoOptions& o
     CosimOrb orb(OrbFrom(fo), accelerator, options.detector);
     orb.detectAndCompute(first, cv::noArray(), k1, d1);
     orb.detectAndCompute(second, cv::noArray(), k2, d2);
-    CosimMatcher matcher(MatcherFrom(options.accel));
+    CosimMatcher matcher(MatcherFrom(options.accel), matcher_accelerator);
     matcher.add(std::vector<cv::Mat>{d1});
     matcher.knnMatch(d2, knn, 2);
     orb_totals = orb.totals();
@@ -171,6 +174,9 @@ DemoReport RunDemo(const DemoOptions& options) {
   // Every front end the pipeline asks for (it may build more than one), kept to read their totals afterwards.
   std::vector<cv::Ptr<CosimOrb>> orbs;
   std::vector<cv::Ptr<CosimMatcher>> matchers;
+  // One matcher accelerator (one twin) for every checked matcher of the run.
+  const std::shared_ptr<accel::Accelerator> matcher_accelerator =
+      report.cosimulated ? accel::Accelerator::Create(MatcherFrom(options.accel).accel) : nullptr;
   if (report.cosimulated) {
     // The accelerated path; RunSfm also runs the software path beside it (its column of the per-stage table and a
     // pose-by-pose comparison of the two).
@@ -178,10 +184,11 @@ DemoReport RunDemo(const DemoOptions& options) {
         options.accel.backend == accel::Backend::kBoard ? sfm::FrontEndBackend::kBoard : sfm::FrontEndBackend::kSim;
     const accel::AccelOptions accel = options.accel;
     const DetectorHardware detector = options.detector;
-    run.vo.front_end_factory = [&orbs, &matchers, accel, accelerator, detector](const sfm::FrontEndOptions& fo) {
+    run.vo.front_end_factory = [&orbs, &matchers, accel, accelerator, detector,
+                                matcher_accelerator](const sfm::FrontEndOptions& fo) {
       sfm::FrontEnd fe;
       auto orb = orbs.emplace_back(cv::makePtr<CosimOrb>(OrbFrom(fo), accelerator, detector));
-      auto matcher = matchers.emplace_back(cv::makePtr<CosimMatcher>(MatcherFrom(accel)));
+      auto matcher = matchers.emplace_back(cv::makePtr<CosimMatcher>(MatcherFrom(accel), matcher_accelerator));
       fe.accelerator = accelerator;
       fe.detector = orb;
       fe.matcher = matcher;
@@ -213,7 +220,7 @@ DemoReport RunDemo(const DemoOptions& options) {
 
   // 3. The match picture and the summary.
   if (options.progress) std::cerr << "[3/3] match picture and summary\n";
-  DrawMatchPicture(sequence, options.frames, options, run.vo.front_end, accelerator, &report);
+  DrawMatchPicture(sequence, options.frames, options, run.vo.front_end, accelerator, matcher_accelerator, &report);
   report.total_seconds = Since(t0);
   std::ofstream(options.out / "demo.md") << FormatDemoSummary(report);
   return report;

@@ -70,7 +70,6 @@ int Run(const std::vector<std::string>& argv) {
   const bool accel_given = args.Has("--accel") || args.Has("--backend");
   const accel::Backend fallback = o.accel.backend;
   o.accel = cli::AccelFrom(args);
-  cli::AccelOptionsFrom(args);  // the matcher's engines still read their settings from the driver layer's defaults
   if (!accel_given) o.accel.backend = fallback;  // the demo's default is the twin, not auto
   o.progress = !args.Flag("--quiet");
   o.detector = ParseDetectorHardware(args.Get("--detector", "auto"));

@@ -24,12 +24,12 @@ constexpr const char* kOptionsHelp =
     "  --no-reinit           stop after a loss instead of re-initialising a new map segment\n"
     "  --no-software-path    with an accelerated --accel: do not also run the software path\n";
 
-FrontEndBackend FromAccel(drivers::AccelBackend b) {
+FrontEndBackend FromAccel(accel::Backend b) {
   switch (b) {
-    case drivers::AccelBackend::kAuto: return FrontEndBackend::kAuto;
-    case drivers::AccelBackend::kBoard: return FrontEndBackend::kBoard;
-    case drivers::AccelBackend::kSim: return FrontEndBackend::kSim;
-    case drivers::AccelBackend::kOff: return FrontEndBackend::kOff;
+    case accel::Backend::kAuto: return FrontEndBackend::kAuto;
+    case accel::Backend::kBoard: return FrontEndBackend::kBoard;
+    case accel::Backend::kSim: return FrontEndBackend::kSim;
+    case accel::Backend::kOff: return FrontEndBackend::kOff;
   }
   return FrontEndBackend::kOff;
 }
@@ -38,8 +38,8 @@ RunOptions Parse(const cli::Args& args) {
   RunOptions o;
   o.data = args.Require("--data");
   o.calibration = args.Get("--calib", "");
-  o.vo.front_end.backend = FromAccel(cli::AccelOptionsFrom(args).backend);
   o.vo.front_end.accel = cli::AccelFrom(args);
+  o.vo.front_end.backend = FromAccel(o.vo.front_end.accel.backend);  // the board / twin settings of the front end's matcher
   o.compare_software = !args.Flag("--no-software-path");
   o.max_frames = args.GetInt("--frames", 0);
   o.vo.front_end.num_features = args.GetInt("--features", o.vo.front_end.num_features);

@@ -7,30 +7,30 @@
 namespace covis::cli {
 namespace {
 
-using drivers::AccelBackend;
+using accel::Backend;
 
 Args Parse(const std::vector<std::string>& argv) {
   return Args(argv, WithSearchOption(WithAccelOptions({"--image"})), {});
 }
 
-AccelBackend BackendOf(const std::vector<std::string>& argv) { return AccelOptionsFrom(Parse(argv)).backend; }
+Backend BackendOf(const std::vector<std::string>& argv) { return AccelFrom(Parse(argv)).backend; }
 
 TEST(AccelOptionTest, AccelValuesAndDefault) {
-  EXPECT_EQ(BackendOf({}), AccelBackend::kAuto);
-  EXPECT_EQ(BackendOf({"--accel", "board"}), AccelBackend::kBoard);
-  EXPECT_EQ(BackendOf({"--accel=sim"}), AccelBackend::kSim);
-  EXPECT_EQ(BackendOf({"--accel", "off"}), AccelBackend::kOff);
+  EXPECT_EQ(BackendOf({}), Backend::kAuto);
+  EXPECT_EQ(BackendOf({"--accel", "board"}), Backend::kBoard);
+  EXPECT_EQ(BackendOf({"--accel=sim"}), Backend::kSim);
+  EXPECT_EQ(BackendOf({"--accel", "off"}), Backend::kOff);
   EXPECT_THROW(BackendOf({"--accel", "gpu"}), InputError);
 }
 
 TEST(AccelOptionTest, BackendIsAnAlias) {
-  EXPECT_EQ(BackendOf({"--backend", "sim"}), AccelBackend::kSim);
-  EXPECT_EQ(BackendOf({"--backend", "auto"}), AccelBackend::kAuto);
+  EXPECT_EQ(BackendOf({"--backend", "sim"}), Backend::kSim);
+  EXPECT_EQ(BackendOf({"--backend", "auto"}), Backend::kAuto);
   for (const char* software : {"off", "sw", "bf", "flann"}) {
-    EXPECT_EQ(BackendOf({"--backend", software}), AccelBackend::kOff) << software;
+    EXPECT_EQ(BackendOf({"--backend", software}), Backend::kOff) << software;
   }
   // Agreeing spellings are fine, disagreeing ones are an error naming both.
-  EXPECT_EQ(BackendOf({"--accel", "off", "--backend", "sw"}), AccelBackend::kOff);
+  EXPECT_EQ(BackendOf({"--accel", "off", "--backend", "sw"}), Backend::kOff);
   try {
     BackendOf({"--accel", "sim", "--backend", "bf"});
     FAIL() << "no error";
@@ -59,38 +59,38 @@ TEST(AccelOptionTest, SoftwareSearch) {
 
 TEST(AccelOptionTest, KernelBackendNames) {
   const Args off = Parse({"--backend", "flann"});
-  const drivers::AccelOptions a = AccelOptionsFrom(off);
+  const accel::AccelOptions a = AccelFrom(off);
   EXPECT_EQ(KernelBackendName(a, SoftwareSearchFrom(off)), "flann");
   EXPECT_EQ(KernelBackendName(a, "sw"), "sw");
-  EXPECT_EQ(KernelBackendName(AccelOptionsFrom(Parse({"--accel", "sim"})), "sw"), "sim");
-  EXPECT_EQ(KernelBackendName(AccelOptionsFrom(Parse({})), "bf"), "auto");
-  EXPECT_EQ(KernelBackendName(AccelOptionsFrom(Parse({"--backend", "board"})), "bf"), "board");
+  EXPECT_EQ(KernelBackendName(AccelFrom(Parse({"--accel", "sim"})), "sw"), "sim");
+  EXPECT_EQ(KernelBackendName(AccelFrom(Parse({})), "bf"), "auto");
+  EXPECT_EQ(KernelBackendName(AccelFrom(Parse({"--backend", "board"})), "bf"), "board");
 }
 
 TEST(AccelOptionTest, TimeoutRootAndResetLine) {
-  const drivers::AccelOptions o =
-      AccelOptionsFrom(Parse({"--accel-timeout-ms", "750", "--uio-root", "/tmp/fake", "--reset-gpio", "gpiochip0:54"}));
+  const accel::AccelOptions o =
+      AccelFrom(Parse({"--accel-timeout-ms", "750", "--uio-root", "/tmp/fake", "--reset-gpio", "gpiochip0:54"}));
   EXPECT_EQ(o.timeout, std::chrono::milliseconds(750));
   EXPECT_EQ(o.board.sysfs_root, "/tmp/fake/sys");
   EXPECT_EQ(o.board.dev_root, "/tmp/fake/dev");
   EXPECT_TRUE(static_cast<bool>(o.reset_line));
   EXPECT_FALSE(o.board.use_devmem);
-  EXPECT_TRUE(AccelOptionsFrom(Parse({"--uio-map", "devmem"})).board.use_devmem);
-  EXPECT_THROW(AccelOptionsFrom(Parse({"--uio-map", "mmap"})), InputError);
-  EXPECT_THROW(AccelOptionsFrom(Parse({"--accel-timeout-ms", "0"})), InputError);
-  EXPECT_THROW(AccelOptionsFrom(Parse({"--accel-timeout-ms", "ten"})), InputError);
-  EXPECT_THROW(AccelOptionsFrom(Parse({"--reset-gpio", "54"})), InputError);
-  EXPECT_THROW(AccelOptionsFrom(Parse({"--reset-gpio", "gpiochip0:x"})), InputError);
-  EXPECT_THROW(AccelOptionsFrom(Parse({"--uio-root="})), InputError);
+  EXPECT_TRUE(AccelFrom(Parse({"--uio-map", "devmem"})).board.use_devmem);
+  EXPECT_THROW(AccelFrom(Parse({"--uio-map", "mmap"})), InputError);
+  EXPECT_THROW(AccelFrom(Parse({"--accel-timeout-ms", "0"})), InputError);
+  EXPECT_THROW(AccelFrom(Parse({"--accel-timeout-ms", "ten"})), InputError);
+  EXPECT_THROW(AccelFrom(Parse({"--reset-gpio", "54"})), InputError);
+  EXPECT_THROW(AccelFrom(Parse({"--reset-gpio", "gpiochip0:x"})), InputError);
+  EXPECT_THROW(AccelFrom(Parse({"--uio-root="})), InputError);
 }
 
-TEST(AccelOptionTest, InstallsTheProcessDefault) {
-  AccelOptionsFrom(Parse({"--accel", "sim", "--accel-timeout-ms", "1234"}));
-  const drivers::AccelOptions d = drivers::DefaultAccelOptions();
-  EXPECT_EQ(d.backend, AccelBackend::kSim);
-  EXPECT_EQ(d.timeout, std::chrono::milliseconds(1234));
-  drivers::SetDefaultAccelOptions(drivers::AccelOptions{});
-  EXPECT_EQ(drivers::DefaultAccelOptions().timeout, std::chrono::milliseconds(200));
+TEST(AccelOptionTest, ParsingLeavesNoProcessDefaultBehind) {
+  const accel::AccelOptions first = AccelFrom(Parse({"--accel", "sim", "--accel-timeout-ms", "1234"}));
+  EXPECT_EQ(first.backend, Backend::kSim);
+  EXPECT_EQ(first.timeout, std::chrono::milliseconds(1234));
+  const accel::AccelOptions second = AccelFrom(Parse({}));
+  EXPECT_EQ(second.backend, Backend::kAuto);
+  EXPECT_EQ(second.timeout, std::chrono::milliseconds(200));
 }
 
 TEST(AccelOptionTest, SearchIsOnlyAcceptedWhereAsked) {

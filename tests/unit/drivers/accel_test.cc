@@ -147,7 +147,7 @@ TEST(Accel, FastDetectorOptionsAreChecked) {
 }
 
 TEST(Accel, OptionsAreChecked) {
-  AccelOptions o;
+  accel::AccelOptions o;
   o.timeout = std::chrono::microseconds(0);
   EXPECT_THROW(o.Check(), InputError);
 }

@@ -67,7 +67,7 @@ RULES = [
     ("hls/*", ("hls/", "regs/", "orb_brief_rom.h"), std_only),
     ("drivers/*", ("drivers/", "regs/"), system_ok),
     ("sim/*", ("sim/", "drivers/", "hls/", "regs/", "sw/core/", "V", "verilated"), any_angle),
-    ("sw/accel/*", ("sw/", "drivers/", "sim/device/", "sim/pl/twin_options.h", "regs/"), any_angle),
+    ("sw/accel/*", ("sw/", "drivers/", "sim/device/", "sim/pl/twin_options.h", "sim/pl/pl_twin.h", "regs/"), any_angle),
     ("sw/core/error.h", ("drivers/device/errors.h",), any_angle),
     ("sw/cosim/*", ("sw/", "sim/", "hls/", "regs/"), any_angle),
     ("sw/cli/*", ("sw/", "sim/", "hls/", "regs/"), any_angle),

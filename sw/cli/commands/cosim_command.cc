@@ -3,7 +3,7 @@
 
 #include "sw/cli/cosim_registry.h"
 #include "sw/cli/command.h"
-#include "drivers/device/errors.h"
+#include "sw/core/error.h"
 
 namespace covis::cli {
 

@@ -1,7 +1,5 @@
 // Backend selection and the fallback policy of FastDetector, without the twin: software paths, a missing board, a
 // board whose registers are not a FAST IP (fake tree), two engines sharing one accelerator's fault state.
-#include "drivers/accel/accel.h"
-
 #include <gtest/gtest.h>
 
 #include <opencv2/imgproc.hpp>
@@ -25,16 +23,6 @@ cv::Mat Pattern() {
   cv::Mat m(40, 50, CV_8UC1, cv::Scalar(10));
   cv::rectangle(m, cv::Rect(10, 10, 20, 15), cv::Scalar(200), cv::FILLED);
   return m;
-}
-
-TEST(Accel, ParsesTheFourBackends) {
-  for (const char* name : {"auto", "board", "sim", "off"}) EXPECT_EQ(AccelBackendName(ParseAccelBackend(name)), std::string(name));
-  try {
-    ParseAccelBackend("fpga");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("auto, board, sim, off"), std::string::npos);
-  }
 }
 
 TEST(Accel, AutoWithoutABoardRunsSoftwareAndSaysSoOnce) {

@@ -61,7 +61,7 @@ TEST(Accel, ExplicitBoardThatIsAbsentWarnsAndFallsBack) {
   const auto fast = Fast(o);
   EXPECT_EQ(fast->Detect(Pattern()), DetectFast9(Pattern(), FastOptions{20}));
   const std::string log = testing::internal::GetCapturedStderr();
-  EXPECT_NE(log.find("warning: FAST accelerator failed: --accel board: no UIO device 'fast_accel'"), std::string::npos)
+  EXPECT_NE(log.find("warning: FAST accelerator failed: --accel board: no UIO device named 'fast_accel'"), std::string::npos)
       << log;
   EXPECT_EQ(fast->last_run().backend, "software");
 }

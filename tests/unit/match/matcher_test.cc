@@ -138,7 +138,7 @@ TEST(Matcher, BoardAskedForAndAbsentWarnsAndRunsInSoftware) {
   m->knnMatch(query, got, 2);
   const std::string log = testing::internal::GetCapturedStderr();
   ExpectSameKnn(ToDMatches(GoldenKnn(Metric::kHamming, query, train, 2)), got, "board absent");
-  EXPECT_NE(log.find("warning: matcher accelerator failed: --accel board: no UIO device 'match_accel'"),
+  EXPECT_NE(log.find("warning: matcher accelerator failed: --accel board: no UIO device named 'match_accel'"),
             std::string::npos)
       << log;
   EXPECT_NE(log.find("the matcher runs in software from now on"), std::string::npos) << log;

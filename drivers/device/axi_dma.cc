@@ -1,18 +1,12 @@
 #include "drivers/device/axi_dma.h"
 
-#include <cstdio>
+#include <string>
+#include <utility>
 
 #include "drivers/device/errors.h"
+#include "drivers/device/hex.h"
 
 namespace covis::drivers {
-
-namespace {
-std::string Hex(uint64_t v) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "0x%08llx", static_cast<unsigned long long>(v));
-  return text;
-}
-}  // namespace
 
 void AxiDmaOptions::Check() const {
   if (length_bits < 8 || length_bits > 26) {
@@ -56,7 +50,10 @@ void AxiDma::Reset() {
   device_.Write32(dma::kMm2sCr, dma::kCrRunStop | dma::kCrErrIrqEn);
   device_.Write32(dma::kS2mmCr, dma::kCrRunStop | dma::kCrIocIrqEn | dma::kCrErrIrqEn);
   device_.Write32(dma::kS2mmSr, dma::kSrIocIrq | dma::kSrErrIrq);
+  // A transfer that outlived a timeout may have counted an interrupt since the last wait.
+  device_.DiscardInterrupts();
   device_.EnableInterrupt();
+  mm2s_busy_ = false;
 }
 
 void AxiDma::CheckTransfer(const DmaBuffer& buffer, size_t bytes, const char* what) const {
@@ -88,7 +85,17 @@ void AxiDma::StartS2mm(const DmaBuffer& buffer, size_t capacity) {
 
 void AxiDma::StartMm2s(const DmaBuffer& buffer, size_t bytes) {
   CheckTransfer(buffer, bytes, "MM2S");
+  if (mm2s_busy_) {
+    const uint32_t sr = device_.Read32(dma::kMm2sSr);
+    if (!(sr & dma::kSrIdle)) {
+      throw DeviceError("DMA " + device_.info().name + " at " + Hex(device_.info().base_address) +
+                        ": MM2S is still busy with the transfer from " + Hex(mm2s_address_) + " (status " +
+                        DescribeStatus(sr) + "); LENGTH of the transfer from " + Hex(buffer.bus_address()) +
+                        " is not written before Idle");
+    }
+  }
   mm2s_address_ = buffer.bus_address();
+  mm2s_busy_ = true;
   device_.Write32(dma::kMm2sSa, static_cast<uint32_t>(buffer.bus_address()));
   device_.Write32(dma::kMm2sLength, static_cast<uint32_t>(bytes));
 }
@@ -108,18 +115,32 @@ size_t AxiDma::WaitS2mm(std::chrono::microseconds timeout) {
   if (sr & dma::kSrErrors) {
     throw DeviceError(name + ": S2MM transfer to " + Hex(s2mm_address_) + " failed: status " + DescribeStatus(sr));
   }
-  CheckMm2sDone();
+  // An MM2S error (the twin's line carries MM2S errors too) is the reason S2MM stopped. MM2S may also still hold
+  // data the IP refused (a bad-parameter run ends at once without reading its stream): that is the driver's to
+  // judge after the IP's status, with CheckMm2sDone.
+  NoteMm2s(device_.Read32(dma::kMm2sSr));
   if (!(sr & dma::kSrIocIrq)) {
     throw DeviceError(name + ": interrupt without S2MM completion (status " + DescribeStatus(sr) + ")");
   }
   return device_.Read32(dma::kS2mmLength);
 }
 
-void AxiDma::CheckMm2sDone() {
-  const uint32_t sr = device_.Read32(dma::kMm2sSr);
+void AxiDma::NoteMm2s(uint32_t sr) {
   if (sr & dma::kSrErrors) {
-    throw DeviceError("DMA " + device_.info().name + " at " + Hex(device_.info().base_address) + ": MM2S transfer from " +
-                      Hex(mm2s_address_) + " failed: status " + DescribeStatus(sr));
+    throw DeviceError("DMA " + device_.info().name + " at " + Hex(device_.info().base_address) +
+                      ": MM2S transfer from " + Hex(mm2s_address_) + " failed: status " + DescribeStatus(sr));
+  }
+  if (sr & dma::kSrIdle) mm2s_busy_ = false;
+}
+
+void AxiDma::CheckMm2sDone() {
+  if (!mm2s_busy_) return;  // WaitS2mm saw it Idle
+  const uint32_t sr = device_.Read32(dma::kMm2sSr);
+  NoteMm2s(sr);
+  if (mm2s_busy_) {
+    throw DeviceError("DMA " + device_.info().name + " at " + Hex(device_.info().base_address) +
+                      ": MM2S transfer from " + Hex(mm2s_address_) + " has not completed (status " +
+                      DescribeStatus(sr) + ") although S2MM has");
   }
 }
 

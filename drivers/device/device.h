@@ -10,9 +10,11 @@
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace covis::drivers {
@@ -42,10 +44,29 @@ struct DmaRegion {
 
 // One accelerator (or one DMA engine) as the platform lists it.
 struct DeviceInfo {
+  DeviceInfo() = default;
+  // Name, window and location, as a platform without device-tree knowledge (a test double) gives them.
+  DeviceInfo(std::string name_, uint64_t base_address_, uint64_t window_size_, std::string location_,
+             std::vector<std::string> compatible_ = {}, std::map<std::string, uint32_t> properties_ = {})
+      : name(std::move(name_)),
+        base_address(base_address_),
+        window_size(window_size_),
+        location(std::move(location_)),
+        compatible(std::move(compatible_)),
+        properties(std::move(properties_)) {}
+
   std::string name;           // e.g. "fast_accel", "fast_dma" (the UIO name on the board)
   uint64_t base_address = 0;  // bus address of the register window (M_AXI_GP0: 0x4000_0000 + n * 0x1_0000)
   uint64_t window_size = 0;   // bytes
   std::string location;       // "/sys/class/uio/uio3" on the board, "twin slot 0" in the twin
+  // The device-tree node's compatible strings, most specific first ("covis,fast-accel-1", "generic-uio"): on the
+  // board what the overlay says (the kernel shows it under /sys/class/uio/uioN/device/of_node), in the twin what
+  // the overlay gives that slot. Empty when the platform cannot tell. It identifies an IP whose register map has
+  // no ID register (a Vitis export), see ip_identity.h.
+  std::vector<std::string> compatible;
+  // The node's vendor properties of one 32-bit cell ("covis,max-width" -> 2048): the build parameters of an IP
+  // whose register map does not report them.
+  std::map<std::string, uint32_t> properties;
 };
 
 // One accelerator's register window and interrupt line.
@@ -62,6 +83,12 @@ class Device {
   // Unmasks this device's interrupt line at the platform (UIO: write 1 to /dev/uioN). Call it after the IP's own
   // interrupt status has been acknowledged, before starting the next operation.
   virtual void EnableInterrupt() = 0;
+
+  // Drops the interrupt events that came before now, so that the next WaitInterrupt waits for a new one (UIO
+  // counts events per open file: one from before a reset, or from a run that timed out, would end the next wait
+  // at once). Call it after the IP's own interrupt status was cleared and before EnableInterrupt. The twin's line
+  // is a level that the IP's status drives, so it has no events to drop.
+  virtual void DiscardInterrupts() {}
 
   // Blocks until the interrupt line fires or `timeout` passes (board: wall time; twin: fabric time at the twin's
   // clock). Returns false on timeout; never blocks forever.

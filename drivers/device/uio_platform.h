@@ -6,11 +6,16 @@
 //    <dev_root>/uioN at offset 0 (map M sits at M * page size);
 //  * interrupts: poll() + read() of 4 bytes on <dev_root>/uioN with a timeout; writing 1 re-enables the line (after
 //    the driver acknowledged the IP's own interrupt status);
+//  * identity: the node's compatible strings and one-cell vendor properties from
+//    <sysfs_root>/class/uio/uioN/device/of_node (DeviceInfo::compatible, DeviceInfo::properties);
+//  * register accesses that the bus answers with an error (SIGBUS) are DeviceErrors naming the address;
 //  * DMA memory: <dev_root>/<udmabuf> mmapped whole, its bus address and size from
-//    <sysfs_root>/class/u-dma-buf/<udmabuf>/{phys_addr,size}, cache maintenance through sync_offset, sync_size,
-//    sync_direction and sync_for_device / sync_for_cpu.
+//    <sysfs_root>/class/u-dma-buf/<udmabuf>/{phys_addr,size}, cache maintenance with one packed command written
+//    to sync_for_device / sync_for_cpu. Allocation and syncs are thread-safe (one lock per platform's memory).
 // The roots are options so that the tests run against a fake tree of regular files in a temporary folder.
 
+#include <memory>
+#include <mutex>
 #include <string>
 
 #include "drivers/device/device.h"
@@ -44,7 +49,7 @@ class UioPlatform : public Platform {
   std::string name() const override { return "board"; }
   std::vector<DeviceInfo> List() const override;
   std::unique_ptr<Device> Open(const std::string& device_name) override;
-  // The first call maps the u-dma-buf; DeviceError naming the file when it is missing.
+  // The first call maps the u-dma-buf; DeviceError naming the file when it is missing. Safe from several threads.
   std::unique_ptr<DmaBuffer> Allocate(size_t bytes, size_t alignment) override;
   DmaRegion dma_region() const override;
   bool ResetFabric() override { return false; }
@@ -52,8 +57,10 @@ class UioPlatform : public Platform {
   struct DmaMemory;
 
  private:
-  void MapDmaMemory() const;
+  // The u-dma-buf, mapped on first use.
+  std::shared_ptr<DmaMemory> Memory() const;
   UioOptions options_;
+  mutable std::mutex memory_mutex_;
   mutable std::shared_ptr<DmaMemory> memory_;
 };
 

@@ -13,6 +13,24 @@ namespace covis::drivers {
 
 namespace regs = covis::regs::fast;
 
+std::string FastAccelCompatible() { return "covis,fast-accel-" + std::to_string(regs::kVersionMajor); }
+
+namespace {
+
+IpIdentity FastAccelIdentity() {
+  return IpIdentity{regs::kId, regs::kIdValue, "FAST", regs::kVersion, regs::kVersionMajor, FastAccelCompatible()};
+}
+
+IpIdentity FramerIdentity() {
+  return IpIdentity{framer::kId, framer::kIdValue, "video framer", framer::kVersion, framer::kVersionMajor,
+                    kVideoFramerCompatible};
+}
+
+// PG021 has no ID register: only the node can say what the slot holds.
+IpIdentity DmaIdentity() { return IpIdentity{0, 0, "AXI DMA", 0, 0, kAxiDmaCompatible}; }
+
+}  // namespace
+
 void FastDriverOptions::Check() const {
   if (accel_device.empty() || dma_device.empty() || framer_device.empty()) {
     throw InputError("FAST driver: device names must not be empty");
@@ -27,25 +45,30 @@ FastDriver::FastDriver(Platform& platform, const FastDriverOptions& options) : p
   dma_device_ = platform_.Open(options_.dma_device);
   framer_ = platform_.Open(options_.framer_device);
 
-  version_ = CheckIpIdentity(*accel_, {regs::kId, regs::kIdValue, "FAST", regs::kVersion, regs::kVersionMajor});
-  max_width_ = accel_->Read32(regs::kMaxWidth);
-  const uint32_t framer_id = framer_->Read32(framer::kId);
-  const uint32_t framer_version = framer_->Read32(framer::kVersion);
-  if (framer_id != framer::kIdValue || (framer_version >> 16) != framer::kVersionMajor) {
-    throw DeviceError(DeviceWhere(*framer_) + ": ID/VERSION " + Hex(framer_id) + "/" + Hex(framer_version) +
-                      " is not a version-1 video framer (" + Hex(framer::kIdValue) + ")");
-  }
+  identity_ = IdentifyIp(*accel_, FastAccelIdentity());
+  version_ = identity_.version;
+  max_width_ = IpParameter(*accel_, regs::kMaxWidth, "covis,max-width", "MAX_WIDTH");
+  IdentifyIp(*framer_, FramerIdentity());
+  IdentifyIp(*dma_device_, DmaIdentity());
   dma_ = std::make_unique<AxiDma>(*dma_device_, options_.dma, platform_.dma_region());
   dma_->Reset();
-  // The driver waits on the DMA's S2MM interrupt; the IP's done interrupt stays enabled at the IP (ISR shows it)
-  // and is acknowledged after every run.
+  // The driver waits for the DMA's S2MM interrupt, then for the IP's done interrupt.
   accel_->Write32(regs::kGie, 1);
   accel_->Write32(regs::kIer, regs::kIrqDone);
+  RearmInterrupt();
 }
 
 void FastDriver::SoftReset() {
   dma_->Reset();
-  accel_->Write32(regs::kIsr, accel_->Read32(regs::kIsr));
+  RearmInterrupt();
+}
+
+// A done that an earlier process (or a run that timed out) left set would hold the level line high, and UIO
+// masks the line after counting its event until it is enabled again: acknowledge at the IP first, then drop the
+// counted event, then unmask.
+void FastDriver::RearmInterrupt() {
+  accel_->Write32(regs::kIsr, accel_->Read32(regs::kIsr));  // toggle-on-write: clears what was set
+  accel_->DiscardInterrupts();
   accel_->EnableInterrupt();
 }
 
@@ -92,6 +115,10 @@ std::vector<FastRecord> FastDriver::Detect(const uint8_t* pixels, size_t stride,
   const uint32_t isr = accel_->Read32(regs::kIsr);
   accel_->Write32(regs::kIsr, isr);  // toggle-on-write: clears what was set
   accel_->EnableInterrupt();
+  if (!(isr & regs::kIrqDone)) {
+    throw DeviceError(DeviceWhere(*accel_) + ": interrupt without the done bit (ISR " + Hex(isr) + ", CTRL " +
+                      Hex(accel_->Read32(regs::kCtrl)) + ")");
+  }
   const uint32_t status = accel_->Read32(regs::kStatus);
   const uint32_t count = accel_->Read32(regs::kCornerCount);
   if (status != 0) {
@@ -102,6 +129,7 @@ std::vector<FastRecord> FastDriver::Detect(const uint8_t* pixels, size_t stride,
                       ((status & regs::kStatusBadThreshold) ? " (bad threshold)" : ""));
   }
 
+  dma_->CheckMm2sDone();  // a clean run read every pixel
   records_buffer->SyncForCpu();
   if (received != (static_cast<size_t>(count) + 1) * 4) {
     throw DeviceError(DeviceWhere(*accel_) + ": DMA wrote " + std::to_string(received) + " bytes to " +

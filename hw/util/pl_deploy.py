@@ -18,10 +18,16 @@ Description format (JSON, one object)
   "udmabuf": {"name": "udmabuf0", "size": "0x01000000"},   # the u-dma-buf node (contiguous DMA memory)
   "slots": [                              # one AXI4-Lite window on M_AXI_GP0 each = one generic-uio node
     {"name": "fast_accel",                # block-design cell = device-tree node = UIO name ([a-z][a-z0-9_]*)
+     "compatible": "covis,fast-accel-1",  # what the IP is: "vendor,ip-<register-map major>", the string its
+                                          # driver looks for (drivers/device/ip_identity.h); the node's
+                                          # compatible is this one followed by "generic-uio"
+     "properties": {"covis,max-width": 2048},   # optional: build parameters as one-cell properties, for IPs
+                                          # whose register map does not report them (a Vitis export)
      "base": "0x40000000",                # GP0 address, aligned to size
      "size": "0x10000",                   # a power of two, at least 4 KiB
      "control": "s_axi_control",          # the cell's AXI4-Lite slave interface
      "segment": "Reg",                    # its address segment (get_bd_addr_segs <name>/<control>/<segment>)
+     "reset": "ap_rst_n",                 # the cell's active-low reset input, tied to the PL reset (EMIO GPIO)
      "irq_f2p": 0,                        # optional: the IRQ_F2P bit its interrupt pin drives (bits 0..n-1 in use)
      "irq_pin": "interrupt",              # with irq_f2p: the cell's interrupt output
      "desc": "..."}                       # what it is (a comment in both files)
@@ -40,6 +46,9 @@ import re
 import sys
 
 NAME_RE = re.compile(r"^[a-z][a-z0-9_]*$")
+# Device-tree compatible strings and property names with a vendor prefix (devicetree specification, 2.3.1).
+VENDOR_NAME_RE = re.compile(r"^[a-z][a-z0-9-]*,[a-z0-9][a-z0-9.+_-]*$")
+GENERIC_UIO = "generic-uio"
 IDENT_RE = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 GP0 = (0x4000_0000, 0x8000_0000)
 DTSO = "covis-pl.dtso"
@@ -78,11 +87,12 @@ def tcl_range(size):
 
 class Slot:
     def __init__(self, raw, where):
-        known = {"name", "base", "size", "control", "segment", "irq_f2p", "irq_pin", "desc"}
+        known = {"name", "compatible", "properties", "base", "size", "control", "segment", "reset", "irq_f2p",
+                 "irq_pin", "desc"}
         for k in raw:
             if k not in known:
                 raise DescError(f"{where}: unknown key '{k}' (known: {', '.join(sorted(known))})")
-        for k in ("name", "base", "size", "control", "segment"):
+        for k in ("name", "compatible", "base", "size", "control", "segment", "reset"):
             if k not in raw:
                 raise DescError(f"{where}: missing key '{k}'")
         self.name = raw["name"]
@@ -98,11 +108,26 @@ class Slot:
         if self.base < GP0[0] or self.base + self.size > GP0[1]:
             raise DescError(f"{where}.base: 0x{self.base:08x} + 0x{self.size:x} is outside M_AXI_GP0 "
                             f"(0x{GP0[0]:08x}..0x{GP0[1] - 1:08x})")
-        for k in ("control", "segment"):
+        for k in ("control", "segment", "reset"):
             if not isinstance(raw[k], str) or not IDENT_RE.match(raw[k]):
                 raise DescError(f"{where}.{k}: {raw[k]!r} is not a block-design pin name")
         self.control = raw["control"]
         self.segment = raw["segment"]
+        self.reset = raw["reset"]
+        self.compatible = raw["compatible"]
+        if not isinstance(self.compatible, str) or not VENDOR_NAME_RE.match(self.compatible):
+            raise DescError(f"{where}.compatible: {self.compatible!r} must be \"vendor,ip-name\" (lower case)")
+        properties = raw.get("properties", {})
+        if not isinstance(properties, dict):
+            raise DescError(f"{where}.properties: must be an object of one-cell properties")
+        self.properties = {}
+        for name, value in properties.items():
+            if not VENDOR_NAME_RE.match(name):
+                raise DescError(f"{where}.properties: {name!r} must be \"vendor,property-name\" (lower case)")
+            number = parse_int(value, f"{where}.properties.{name}")
+            if not 0 < number < 1 << 32:
+                raise DescError(f"{where}.properties.{name}: {number} must fit one cell (1..0xffffffff)")
+            self.properties[name] = number
         self.irq_f2p = raw.get("irq_f2p")
         self.irq_pin = raw.get("irq_pin")
         if (self.irq_f2p is None) != (self.irq_pin is None):
@@ -203,6 +228,9 @@ def gen_dtso(d, desc_path):
     w("// rmdir of that folder removes them (and must come before the overlay is applied again).")
     w("//")
     w("// Interrupts: IRQ_F2P[n] is interrupt ID 61 + n (n < 8) or 84 + n - 8, written as <0 ID-32 4> (SPI, level high).")
+    w("// Identity: a slot's compatible names its IP and register-map major, then generic-uio (what uio_pdrv_genirq")
+    w("// binds to); the drivers identify an IP by it (drivers/device/ip_identity.h), which an IP without ID registers")
+    w("// (a Vitis export) needs, and read the build parameters such an IP does not report from its covis,* cells.")
     w("/dts-v1/;")
     w("/plugin/;")
     w("")
@@ -237,8 +265,10 @@ def gen_dtso(d, desc_path):
         w("")
         w(f"\t\t\t/* {s.desc} */" if s.desc else "\t\t\t/* slot */")
         w(f"\t\t\t{s.name}: {s.name}@{s.base:08x} {{")
-        w("\t\t\t\tcompatible = \"generic-uio\";")
+        w(f"\t\t\t\tcompatible = \"{s.compatible}\", \"{GENERIC_UIO}\";")
         w(f"\t\t\t\treg = <0x{s.base:08x} 0x{s.size:x}>;")
+        for name, value in s.properties.items():
+            w(f"\t\t\t\t{name} = <{value}>;")
         if s.irq_f2p is not None:
             w("\t\t\t\tinterrupt-parent = <&intc>;")
             w(f"\t\t\t\tinterrupts = <0 {spi(s.irq_f2p)} 4>;\t/* IRQ_F2P[{s.irq_f2p}] = interrupt ID "
@@ -266,8 +296,9 @@ def gen_slots_tcl(d, desc_path):
     w(f"#   {regenerate_hint(desc_path)}")
     w("# (ctest deploy_files_rendered fails while this file differs from what the description renders).")
     w("# Sourced by covis_bd.tcl, which sets FCLK0 from covis_fclk0_mhz and, once the cells exist, calls")
-    w("# covis_slot_control (every slot's control port on M_AXI_GP0), covis_slot_interrupts (IRQ_F2P) and")
-    w("# covis_slot_addresses (the fixed GP0 addresses the overlay lists).")
+    w("# covis_slot_control (every slot's control port on M_AXI_GP0), covis_slot_interrupts (IRQ_F2P),")
+    w("# covis_slot_resets (every slot's reset input on the PL reset) and covis_slot_addresses (the fixed GP0")
+    w("# addresses the overlay lists).")
     w("")
     w(f"set covis_fclk0_mhz {d.fclk0_mhz}")
     w("")
@@ -286,6 +317,25 @@ def gen_slots_tcl(d, desc_path):
           f"  ;# IRQ_F2P[{s.irq_f2p}]: {s.desc}" if s.desc else
           f"  connect_bd_net [get_bd_pins {s.name}/{s.irq_pin}] [get_bd_pins irq_concat/In{s.irq_f2p}]")
     w("  connect_bd_net [get_bd_pins irq_concat/dout] [get_bd_pins ps7/IRQ_F2P]")
+    w("}")
+    w("")
+    w("# A slot's reset input on peripheral_aresetn of the reset block that the EMIO GPIO drives. The AXI automation")
+    w("# ties only the resets it associates with the control port's clock; a reset already on that net stays, one on")
+    w("# another net stops the script.")
+    w("proc covis_reset_pin {pl_reset pin} {")
+    w("  set want [get_bd_nets -of_objects [get_bd_pins $pl_reset/peripheral_aresetn]]")
+    w("  set have [get_bd_nets -quiet -of_objects [get_bd_pins $pin]]")
+    w("  if {$have eq \"\"} {")
+    w("    connect_bd_net [get_bd_pins $pl_reset/peripheral_aresetn] [get_bd_pins $pin]")
+    w("  } elseif {$have ne $want} {")
+    w("    puts \"covis_pl_slots.tcl: $pin is on $have, not on the PL reset $want\"")
+    w("    exit 1")
+    w("  }")
+    w("}")
+    w("")
+    w("proc covis_slot_resets {pl_reset} {")
+    for s in d.slots:
+        w(f"  covis_reset_pin $pl_reset {s.name}/{s.reset}")
     w("}")
     w("")
     w("proc covis_slot_addresses {} {")

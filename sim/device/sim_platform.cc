@@ -125,22 +125,31 @@ SimPlatform::~SimPlatform() = default;
 
 PlTwin& SimPlatform::twin() { return *state_->twin; }
 
+namespace {
+
+DeviceInfo SlotInfo(const TwinSlot& slot, const std::string& top) {
+  DeviceInfo info;
+  info.name = slot.name;
+  info.base_address = slot.base;
+  info.window_size = slot.size;
+  info.location = "twin (" + top + " top) slot " + std::to_string((slot.base - 0x4000'0000u) >> 16);
+  info.compatible = slot.compatible;
+  return info;
+}
+
+}  // namespace
+
 std::vector<DeviceInfo> SimPlatform::List() const {
   std::vector<DeviceInfo> list;
-  for (const auto& slot : state_->twin->slots()) {
-    list.push_back(DeviceInfo{slot.name, slot.base, slot.size,
-                              "twin (" + state_->options.twin.top + " top) slot " +
-                                  std::to_string((slot.base - 0x4000'0000u) >> 16)});
-  }
+  for (const auto& slot : state_->twin->slots()) list.push_back(SlotInfo(slot, state_->options.twin.top));
   return list;
 }
 
 std::unique_ptr<Device> SimPlatform::Open(const std::string& device_name) {
   for (const auto& slot : state_->twin->slots()) {
-    if (slot.name != device_name) continue;
-    DeviceInfo info{slot.name, slot.base, slot.size,
-                    "twin (" + state_->options.twin.top + " top) slot " + std::to_string((slot.base - 0x4000'0000u) >> 16)};
-    return std::make_unique<SimDevice>(state_, info, slot.irq);
+    if (slot.name == device_name) {
+      return std::make_unique<SimDevice>(state_, SlotInfo(slot, state_->options.twin.top), slot.irq);
+    }
   }
   std::string names;
   for (const auto& slot : state_->twin->slots()) names += (names.empty() ? "" : ", ") + slot.name;

@@ -19,6 +19,9 @@ struct TwinSlot {
   uint32_t base = 0;     // 0x4000_0000 + n * 0x1_0000
   uint32_t size = 0x1'0000;
   int irq = -1;          // IRQ_F2P bit, -1 = none
+  // The compatible strings the board's overlay gives this slot (hw/top/deploy/covis_pl.json), so that the
+  // drivers identify the twin's IPs as they identify the board's.
+  std::vector<std::string> compatible;
 };
 
 

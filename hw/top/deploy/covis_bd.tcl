@@ -100,6 +100,11 @@ if {[llength $pl_reset] != 1} {
 }
 set_property CONFIG.C_AUX_RESET_HIGH {1} $pl_reset
 connect_bd_net [get_bd_pins ps7/GPIO_O] [get_bd_pins $pl_reset/aux_reset_in]
+# Every slot's reset input on that block's peripheral reset, so the line brings back what has no soft reset: the
+# HLS IPs (ap_ctrl_hs has no reset bit: an IP stuck inside a frame keeps waiting for its stream) and the framer.
+# The AXI automation ties only the resets it associates with a control port's clock; covis_slot_resets ties the
+# rest and stops on a reset wired elsewhere.
+covis_slot_resets $pl_reset
 
 # Fixed addresses (the drivers find devices by name; the overlay lists the same addresses).
 covis_slot_addresses

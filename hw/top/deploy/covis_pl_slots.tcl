@@ -2,8 +2,9 @@
 #   python3 hw/util/pl_deploy.py hw/top/deploy/covis_pl.json --write
 # (ctest deploy_files_rendered fails while this file differs from what the description renders).
 # Sourced by covis_bd.tcl, which sets FCLK0 from covis_fclk0_mhz and, once the cells exist, calls
-# covis_slot_control (every slot's control port on M_AXI_GP0), covis_slot_interrupts (IRQ_F2P) and
-# covis_slot_addresses (the fixed GP0 addresses the overlay lists).
+# covis_slot_control (every slot's control port on M_AXI_GP0), covis_slot_interrupts (IRQ_F2P),
+# covis_slot_resets (every slot's reset input on the PL reset) and covis_slot_addresses (the fixed GP0
+# addresses the overlay lists).
 
 set covis_fclk0_mhz 150
 
@@ -23,6 +24,28 @@ proc covis_slot_interrupts {} {
   connect_bd_net [get_bd_pins match_accel/interrupt] [get_bd_pins irq_concat/In2]  ;# IRQ_F2P[2]: k-NN matcher (HLS export of hls/match or hw/ip/match)
   connect_bd_net [get_bd_pins match_dma/s2mm_introut] [get_bd_pins irq_concat/In3]  ;# IRQ_F2P[3]: AXI DMA of the matcher (mm2s_introut is left unconnected)
   connect_bd_net [get_bd_pins irq_concat/dout] [get_bd_pins ps7/IRQ_F2P]
+}
+
+# A slot's reset input on peripheral_aresetn of the reset block that the EMIO GPIO drives. The AXI automation
+# ties only the resets it associates with the control port's clock; a reset already on that net stays, one on
+# another net stops the script.
+proc covis_reset_pin {pl_reset pin} {
+  set want [get_bd_nets -of_objects [get_bd_pins $pl_reset/peripheral_aresetn]]
+  set have [get_bd_nets -quiet -of_objects [get_bd_pins $pin]]
+  if {$have eq ""} {
+    connect_bd_net [get_bd_pins $pl_reset/peripheral_aresetn] [get_bd_pins $pin]
+  } elseif {$have ne $want} {
+    puts "covis_pl_slots.tcl: $pin is on $have, not on the PL reset $want"
+    exit 1
+  }
+}
+
+proc covis_slot_resets {pl_reset} {
+  covis_reset_pin $pl_reset fast_accel/ap_rst_n
+  covis_reset_pin $pl_reset fast_dma/axi_resetn
+  covis_reset_pin $pl_reset fast_framer/rst_ni
+  covis_reset_pin $pl_reset match_accel/ap_rst_n
+  covis_reset_pin $pl_reset match_dma/axi_resetn
 }
 
 proc covis_slot_addresses {} {

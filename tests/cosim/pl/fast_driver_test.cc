@@ -5,7 +5,10 @@
 
 #include <chrono>
 #include <functional>
+#include <map>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "drivers/fast/fast_driver.h"
 #include "regs/fast_regs.h"
@@ -214,6 +217,188 @@ TEST(FastDriver, IdOrVersionMismatchIsRefused) {
   {
     auto p = Overriding(o, regs::fast::kVersion, regs::fast::kVersionValue + 1);  // a newer minor is fine
     EXPECT_NO_THROW(drivers::FastDriver(p, drivers::FastDriverOptions{}));
+  }
+}
+
+// ---- What a board has that the twin has not, modelled around the twin's devices ----
+
+// A platform around the twin whose `wrap` may replace a device as it is opened.
+class WrappingPlatform : public sim::SimPlatform {
+ public:
+  using Wrap = std::function<std::unique_ptr<drivers::Device>(const std::string&, std::unique_ptr<drivers::Device>)>;
+  WrappingPlatform(const sim::SimOptions& options, Wrap wrap) : SimPlatform(options), wrap_(std::move(wrap)) {}
+  std::unique_ptr<drivers::Device> Open(const std::string& name) override { return wrap_(name, SimPlatform::Open(name)); }
+
+ private:
+  Wrap wrap_;
+};
+
+// The Vitis export of fast_accel: the hand RTL's register map without ID, VERSION and MAX_WIDTH (those words
+// read 0, as unmapped addresses of a Vitis s_axilite slave do), under the device-tree node the overlay gives it.
+class VitisExport : public drivers::Device {
+ public:
+  VitisExport(std::unique_ptr<drivers::Device> inner, std::vector<std::string> compatible,
+              std::map<std::string, uint32_t> properties)
+      : inner_(std::move(inner)), info_(inner_->info()) {
+    info_.compatible = std::move(compatible);
+    info_.properties = std::move(properties);
+  }
+  const drivers::DeviceInfo& info() const override { return info_; }
+  uint32_t Read32(uint32_t offset) override {
+    if (offset == regs::fast::kId || offset == regs::fast::kVersion || offset == regs::fast::kMaxWidth) return 0;
+    return inner_->Read32(offset);
+  }
+  void Write32(uint32_t offset, uint32_t value) override { inner_->Write32(offset, value); }
+  void EnableInterrupt() override { inner_->EnableInterrupt(); }
+  void DiscardInterrupts() override { inner_->DiscardInterrupts(); }
+  bool WaitInterrupt(std::chrono::microseconds timeout) override { return inner_->WaitInterrupt(timeout); }
+
+ private:
+  std::unique_ptr<drivers::Device> inner_;
+  drivers::DeviceInfo info_;
+};
+
+WrappingPlatform::Wrap AsVitisExport(std::vector<std::string> compatible, std::map<std::string, uint32_t> properties) {
+  return [=](const std::string& name, std::unique_ptr<drivers::Device> device) -> std::unique_ptr<drivers::Device> {
+    if (name != "fast_accel") return device;
+    return std::make_unique<VitisExport>(std::move(device), compatible, properties);
+  };
+}
+
+const std::vector<std::string> kFastNode{"covis,fast-accel-1", "generic-uio"};
+
+TEST(FastDriver, BoardTwinSlotsCarryTheOverlaysCompatibles) {
+  sim::SimPlatform twin(Sim().sim);
+  std::map<std::string, std::vector<std::string>> compatible;
+  for (const auto& info : twin.List()) compatible[info.name] = info.compatible;
+  EXPECT_EQ(compatible["fast_accel"], (std::vector<std::string>{drivers::FastAccelCompatible(), "generic-uio"}));
+  EXPECT_EQ(compatible["fast_dma"], (std::vector<std::string>{drivers::kAxiDmaCompatible, "generic-uio"}));
+  EXPECT_EQ(compatible["fast_framer"], (std::vector<std::string>{drivers::kVideoFramerCompatible, "generic-uio"}));
+  drivers::FastDriver driver(twin, drivers::FastDriverOptions{});
+  EXPECT_TRUE(driver.identity().by_registers);
+  EXPECT_TRUE(driver.identity().by_device_tree);
+}
+
+// The block design instantiates the Vitis exports; their register maps have no ID, VERSION or MAX_WIDTH, so the
+// driver identifies fast_accel by the overlay's compatible and takes MAX_WIDTH from its covis,max-width cell.
+TEST(FastDriver, BoardVitisExportWithoutIdRegistersIsIdentifiedByItsNode) {
+  const sim::SimOptions o = Sim().sim;
+  const cv::Mat image = Noise(90, 40, 12);
+  {
+    WrappingPlatform p(o, AsVitisExport(kFastNode, {{"covis,max-width", 2048}}));
+    drivers::FastDriver driver(p, drivers::FastDriverOptions{});
+    EXPECT_EQ(driver.version(), 0u);
+    EXPECT_TRUE(driver.identity().by_device_tree);
+    EXPECT_FALSE(driver.identity().by_registers);
+    EXPECT_EQ(driver.max_width(), 2048u);
+    EXPECT_EQ(ToFastCorners(driver.Detect(image.data, image.step[0], 90, 40, 15)), Golden(image, 15));
+  }
+  {
+    // The node's width is the limit: a wider frame is refused before any register is touched.
+    WrappingPlatform p(o, AsVitisExport(kFastNode, {{"covis,max-width", 64}}));
+    drivers::FastDriver driver(p, drivers::FastDriverOptions{});
+    try {
+      driver.Detect(image.data, image.step[0], 90, 40, 15);
+      FAIL() << "a frame wider than the node's max width was accepted";
+    } catch (const DeviceError& e) {
+      EXPECT_NE(std::string(e.what()).find("MAX_WIDTH 64"), std::string::npos) << e.what();
+    }
+  }
+  {
+    WrappingPlatform p(o, AsVitisExport(kFastNode, {}));
+    try {
+      drivers::FastDriver driver(p, drivers::FastDriverOptions{});
+      FAIL() << "no MAX_WIDTH from anywhere";
+    } catch (const DeviceError& e) {
+      EXPECT_NE(std::string(e.what()).find("\"covis,max-width\""), std::string::npos) << e.what();
+    }
+  }
+  {
+    WrappingPlatform p(o, AsVitisExport({"generic-uio"}, {{"covis,max-width", 2048}}));
+    try {
+      drivers::FastDriver driver(p, drivers::FastDriverOptions{});
+      FAIL() << "an IP without ID registers under a node that does not name it";
+    } catch (const DeviceError& e) {
+      EXPECT_NE(std::string(e.what()).find("does not name the IP"), std::string::npos) << e.what();
+    }
+  }
+  {
+    WrappingPlatform p(o, AsVitisExport({"covis,match-accel-2", "generic-uio"}, {{"covis,max-width", 2048}}));
+    EXPECT_THROW(drivers::FastDriver(p, drivers::FastDriverOptions{}), DeviceError);
+  }
+}
+
+// UIO's interrupt as a board has it: events are counted per open file, a wait ends on an event counted since the
+// last read, and the line stays masked after an event until EnableInterrupt. Left() puts it where an earlier
+// process that stopped mid-run (or a run that timed out) leaves it: an event counted and the line masked.
+class UioInterrupt : public drivers::Device {
+ public:
+  explicit UioInterrupt(std::unique_ptr<drivers::Device> inner) : inner_(std::move(inner)) {}
+  void Left() { counted_ = masked_ = true; }
+  const drivers::DeviceInfo& info() const override { return inner_->info(); }
+  uint32_t Read32(uint32_t offset) override { return inner_->Read32(offset); }
+  void Write32(uint32_t offset, uint32_t value) override { inner_->Write32(offset, value); }
+  void EnableInterrupt() override {
+    masked_ = false;
+    inner_->EnableInterrupt();
+  }
+  void DiscardInterrupts() override {
+    counted_ = false;
+    inner_->DiscardInterrupts();
+  }
+  bool WaitInterrupt(std::chrono::microseconds timeout) override {
+    if (counted_) {
+      counted_ = false;
+      return true;
+    }
+    if (masked_ || !inner_->WaitInterrupt(timeout)) return false;
+    masked_ = true;
+    return true;
+  }
+
+ private:
+  std::unique_ptr<drivers::Device> inner_;
+  bool counted_ = false, masked_ = false;
+};
+
+TEST(FastDriver, BoardInterruptsLeftPendingAreClearedAtStartAndBySoftReset) {
+  std::vector<UioInterrupt*> lines;
+  WrappingPlatform p(Sim().sim, [&](const std::string& name, std::unique_ptr<drivers::Device> device) {
+    if (name != "fast_accel" && name != "fast_dma") return device;
+    auto line = std::make_unique<UioInterrupt>(std::move(device));
+    line->Left();
+    lines.push_back(line.get());
+    return std::unique_ptr<drivers::Device>(std::move(line));
+  });
+  const cv::Mat image = Noise(64, 48, 21);
+  drivers::FastDriver driver(p, drivers::FastDriverOptions{});
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_EQ(ToFastCorners(driver.Detect(image.data, image.step[0], 64, 48, 20)), Golden(image, 20));
+  EXPECT_EQ(ToFastCorners(driver.Detect(image.data, image.step[0], 64, 48, 25)), Golden(image, 25));
+  for (auto* line : lines) line->Left();
+  driver.SoftReset();
+  EXPECT_EQ(ToFastCorners(driver.Detect(image.data, image.step[0], 64, 48, 20)), Golden(image, 20));
+  // Without the soft reset, a stale DMA event ends the wait before the transfer did: refused, not misread.
+  for (auto* line : lines) line->Left();
+  try {
+    driver.Detect(image.data, image.step[0], 64, 48, 20);
+    FAIL() << "a stale interrupt was taken for the end of the transfer";
+  } catch (const DeviceError& e) {
+    EXPECT_NE(std::string(e.what()).find("interrupt without S2MM completion"), std::string::npos) << e.what();
+  }
+}
+
+// The IP's interrupt line carries done only (IER), so a wake whose ISR lacks the done bit is not the end of the
+// run: its STATUS and CORNER_COUNT may be another run's.
+TEST(FastDriver, BoardInterruptWithoutTheDoneBitIsRefused) {
+  auto p = Overriding(Sim().sim, regs::fast::kIsr, 0);
+  drivers::FastDriver driver(p, drivers::FastDriverOptions{});
+  const cv::Mat image = Noise(64, 48, 22);
+  try {
+    driver.Detect(image.data, image.step[0], 64, 48, 20);
+    FAIL() << "a wake without done was taken for the end of the run";
+  } catch (const DeviceError& e) {
+    EXPECT_NE(std::string(e.what()).find("interrupt without the done bit (ISR 0x00000000"), std::string::npos) << e.what();
   }
 }
 

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "drivers/device/axi_dma.h"
 #include "drivers/gpio/gpio.h"
 
 namespace covis::drivers {
@@ -75,8 +76,9 @@ std::vector<std::string> DtsTokens(const std::string& text) {
       ++i;
     } else {
       const size_t start = i;
+      // A comma inside a word belongs to it ("covis,max-width"); between values it is a token of its own.
       while (i < text.size() && !std::isspace(static_cast<unsigned char>(text[i])) &&
-             std::string("{};=,<>:\"").find(text[i]) == std::string::npos) {
+             std::string("{};=<>:\"").find(text[i]) == std::string::npos) {
         ++i;
       }
       tokens.push_back(text.substr(start, i - start));
@@ -167,6 +169,15 @@ std::vector<const DtNode*> AllNodes(const DtNode& root) {
 
 DtNode Overlay() { return DtsReader(ReadText(DeployDir() / "covis-pl.dtso")).Root(); }
 
+// A register window for uio_pdrv_genirq: its compatible ends with generic-uio (of_id=generic-uio).
+bool IsUioNode(const DtNode& node) {
+  const auto& compatible = node.Prop("compatible");
+  return !compatible.empty() && compatible.back() == "generic-uio";
+}
+
+// "fast_accel@40000000" -> "fast_accel".
+std::string NodeName(const DtNode& node) { return node.name.substr(0, node.name.find('@')); }
+
 uint64_t Number(const std::string& text) { return std::stoull(text, nullptr, 0); }
 
 // ---- The block design: every Tcl file of hw/top/deploy, comments dropped, continued lines joined. ----
@@ -255,7 +266,7 @@ TEST(BoardDeploy, OverlayInterruptsAreTheIrqF2pLinesOfTheBlockDesign) {
   size_t windows = 0;
   const DtNode overlay = Overlay();
   for (const DtNode* node : AllNodes(overlay)) {
-    if (node->Prop("compatible") != std::vector<std::string>{"generic-uio"}) continue;
+    if (!IsUioNode(*node)) continue;
     ++windows;
     const auto& reg = node->Prop("reg");
     ASSERT_EQ(reg.size(), 2u) << node->name;
@@ -328,6 +339,105 @@ TEST(BoardDeploy, EmioGpioDrivesThePlResetActiveHigh) {
   // run before (or without) --reset-gpio; the reset line's default polarity must say the same.
   EXPECT_TRUE(std::regex_search(tcl, std::regex(R"(C_AUX_RESET_HIGH\s+\{1\})")));
   EXPECT_FALSE(gpio::ResetLineOptions{}.active_low);
+}
+
+// ---- The register descriptions (hw/ip/<ip>/data/<ip>.regs.json), read for what the overlay must say. ----
+
+struct RegsDescription {
+  uint32_t version_major = 0;
+  std::map<std::string, uint32_t> params;  // "MAX_WIDTH" -> its default
+};
+
+RegsDescription ReadRegs(const std::string& ip) {
+  const std::string text = ReadText(SourceDir() / "hw" / "ip" / ip / "data" / (ip + ".regs.json"));
+  RegsDescription d;
+  std::smatch m;
+  if (std::regex_search(text, m, std::regex(R"re("version"\s*:\s*"(0x[0-9A-Fa-f]+)")re"))) {
+    d.version_major = static_cast<uint32_t>(Number(m[1]) >> 16);
+  }
+  const std::regex param(R"re(\{\s*"name"\s*:\s*"(\w+)"\s*,\s*"default"\s*:\s*(\d+))re");
+  const size_t params = text.find("\"params\"");
+  const size_t end = text.find(']', params);
+  if (params != std::string::npos && end != std::string::npos) {
+    const std::string list = text.substr(params, end - params);
+    for (std::sregex_iterator it(list.begin(), list.end(), param), stop; it != stop; ++it) {
+      d.params[(*it)[1]] = static_cast<uint32_t>(std::stoul((*it)[2]));
+    }
+  }
+  return d;
+}
+
+// "MAX_WIDTH" -> "covis,max-width": the one-cell property a driver reads when the register map lacks the word.
+std::string ParamProperty(std::string param) {
+  for (char& c : param) c = c == '_' ? '-' : static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return "covis," + param;
+}
+
+// Every UIO node names its IP the way its driver identifies it (drivers/device/ip_identity.h): an IP with a
+// register description as "covis,<ip>-accel-<register-map major>" with its build parameters as covis,* cells
+// (what a Vitis export, which has no ID or parameter registers, is known by), a DMA as the simple-mode AXI DMA,
+// the framer as itself.
+TEST(BoardDeploy, OverlayNamesEveryIpAsItsDriverIdentifiesIt) {
+  const DtNode overlay = Overlay();
+  int ips = 0, nodes = 0;
+  for (const DtNode* node : AllNodes(overlay)) {
+    if (!IsUioNode(*node)) continue;
+    ++nodes;
+    const std::string name = NodeName(*node);
+    const auto& compatible = node->Prop("compatible");
+    ASSERT_EQ(compatible.size(), 2u) << name << ": the IP's compatible, then generic-uio";
+    const size_t accel = name.rfind("_accel");
+    if (accel != std::string::npos && accel + 6 == name.size()) {
+      const std::string ip = name.substr(0, accel);
+      const RegsDescription regs = ReadRegs(ip);
+      ASSERT_NE(regs.version_major, 0u) << ip << ".regs.json has no version";
+      EXPECT_EQ(compatible[0], "covis," + ip + "-accel-" + std::to_string(regs.version_major)) << name;
+      ASSERT_FALSE(regs.params.empty()) << ip;
+      for (const auto& [param, value] : regs.params) {
+        ASSERT_EQ(node->Prop(ParamProperty(param)).size(), 1u) << name << " needs " << ParamProperty(param);
+        EXPECT_EQ(Number(node->Prop(ParamProperty(param))[0]), value) << name << " " << ParamProperty(param);
+      }
+      ++ips;
+    } else if (name.size() > 4 && name.compare(name.size() - 4, 4, "_dma") == 0) {
+      EXPECT_EQ(compatible[0], kAxiDmaCompatible) << name;
+    } else if (name.size() > 7 && name.compare(name.size() - 7, 7, "_framer") == 0) {
+      EXPECT_EQ(compatible[0], "covis,axis-video-framer-1") << name;  // drivers/fast: kVideoFramerCompatible
+    } else {
+      ADD_FAILURE() << name << ": a UIO node no driver identifies";
+    }
+  }
+  EXPECT_EQ(ips, 2) << "fast_accel and match_accel";
+  EXPECT_EQ(nodes, 5);
+}
+
+// The HLS IPs have no reset register (ap_ctrl_hs: an IP stuck inside a frame waits for its stream forever) and
+// the framer has none either: only the PL reset brings them back. Every slot's reset input hangs on the
+// peripheral reset of the block whose auxiliary reset the EMIO GPIO drives.
+TEST(BoardDeploy, EveryIpIsResetByTheEmioResetLine) {
+  const std::string tcl = BlockDesign();
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(tcl, m, std::regex(R"(connect_bd_net\s+\[get_bd_pins\s+ps7/GPIO_O\]\s+\[get_bd_pins\s+\$(\w+)/aux_reset_in\])")));
+  const std::string block = m[1];
+  EXPECT_TRUE(std::regex_search(tcl, std::regex("\\bcovis_slot_resets\\s+\\$" + block + "\\b")))
+      << "the slots' resets are not tied to the block the EMIO GPIO drives ($" << block << ")";
+  // covis_reset_pin ties the pin to <block>/peripheral_aresetn.
+  EXPECT_TRUE(std::regex_search(tcl, std::regex(R"(connect_bd_net\s+\[get_bd_pins\s+\$pl_reset/peripheral_aresetn\]\s+\[get_bd_pins\s+\$pin\])")));
+  std::map<std::string, std::string> reset_of;
+  const std::regex tie(R"(covis_reset_pin\s+\$pl_reset\s+(\w+)/(\w+))");
+  for (std::sregex_iterator it(tcl.begin(), tcl.end(), tie), end; it != end; ++it) reset_of[(*it)[1]] = (*it)[2];
+  const auto slots = BlockDesignSlots(tcl);
+  ASSERT_EQ(slots.size(), 5u);
+  for (const auto& [cell, slot] : slots) {
+    ASSERT_EQ(reset_of.count(cell), 1u) << cell << "'s reset is not on the PL reset";
+    const std::string& pin = reset_of[cell];
+    if (cell.find("_accel") != std::string::npos) {
+      EXPECT_EQ(pin, "ap_rst_n") << cell << ": the reset of a Vitis HLS export";
+    } else if (cell.find("_dma") != std::string::npos) {
+      EXPECT_EQ(pin, "axi_resetn") << cell << ": the AXI DMA's reset";
+    } else {
+      EXPECT_EQ(pin, "rst_ni") << cell << ": hw/top/rtl/axis_video_framer.sv's reset";
+    }
+  }
 }
 
 std::string DeployDryRun() {

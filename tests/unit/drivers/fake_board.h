@@ -1,15 +1,18 @@
 #pragma once
-// A fake Zynq user-space tree in a temporary folder: <root>/sys/class/uio/uioN/{name,maps/map0/...},
-// <root>/dev/uioN (a regular file standing in for the register map), <root>/irq/uioN (a FIFO standing in for the
-// interrupt) + uioN.enable, and a u-dma-buf (<root>/dev/udmabuf0 + its sysfs attributes).
+// A fake Zynq user-space tree in a temporary folder: <root>/sys/class/uio/uioN/{name,maps/map0/...}, optionally
+// the node's device tree under uioN/device/of_node, <root>/dev/uioN (a regular file standing in for the register
+// map), <root>/irq/uioN (a FIFO standing in for the interrupt) + uioN.enable, and a u-dma-buf (<root>/dev/udmabuf0
+// + its sysfs attributes).
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "drivers/device/uio_platform.h"
 
@@ -64,6 +67,20 @@ class FakeBoard {
     SizedFile(irq(n).string() + ".enable", 0);
   }
 
+  // uioN's device-tree node as the kernel shows it (of_node: one file per property, in the flattened tree's
+  // encoding): `compatible` as NUL-terminated strings, every cell big-endian, plus the properties every UIO node
+  // has (name, reg) so that a reader must pick the vendor cells out.
+  void AddDeviceTreeNode(int n, const std::vector<std::string>& compatible, const std::map<std::string, uint32_t>& cells) {
+    const fs::path node = root_ / "sys" / "class" / "uio" / ("uio" + std::to_string(n)) / "device" / "of_node";
+    fs::create_directories(node);
+    std::string strings;
+    for (const auto& c : compatible) strings += c + std::string(1, '\0');
+    WriteBinary(node / "compatible", strings);
+    WriteBinary(node / "name", std::string("slot") + std::string(1, '\0'));
+    WriteBinary(node / "reg", BigEndian({0x4000'0000u, 0x1'0000u}));
+    for (const auto& [name, value] : cells) WriteBinary(node / name, BigEndian({value}));
+  }
+
   void AddUdmabuf(uint64_t phys, uint64_t size) {
     const fs::path sys = udmabuf_sys();
     WriteFile(sys / "phys_addr", "0x" + Hex(phys) + "\n");
@@ -92,6 +109,16 @@ class FakeBoard {
   fs::path udmabuf_sys() const { return root_ / "sys" / "class" / "u-dma-buf" / "udmabuf0"; }
 
  private:
+  static void WriteBinary(const fs::path& p, const std::string& bytes) {
+    std::ofstream(p, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  }
+  static std::string BigEndian(const std::vector<uint32_t>& cells) {
+    std::string bytes;
+    for (uint32_t c : cells) {
+      for (int shift = 24; shift >= 0; shift -= 8) bytes.push_back(static_cast<char>((c >> shift) & 0xFF));
+    }
+    return bytes;
+  }
   static std::string Hex(uint64_t v) {
     char text[32];
     std::snprintf(text, sizeof(text), "%llx", static_cast<unsigned long long>(v));

@@ -18,6 +18,8 @@ proc create_bd_cell {args} {
   return [lindex $args end]
 }
 proc get_bd_cells {args} { return rst_ps7_150M }
+# No pin is on a net until the script connects it (the stub keeps no netlist).
+proc get_bd_nets {args} { return "" }
 
 set argv [list xc7z020clg400-1 ip_repo]
 source $design

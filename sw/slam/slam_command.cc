@@ -1,0 +1,124 @@
+// covis slam: RGB-D SLAM over a TUM-style folder, with its trajectory, pose graph, maps and per-stage table.
+#include <iostream>
+#include <sstream>
+#include <tuple>
+
+#include "sw/cli/accel_option.h"
+#include "sw/cli/args.h"
+#include "sw/cli/command.h"
+#include "sw/core/error.h"
+#include "sw/slam/run.h"
+
+namespace covis::slam {
+namespace {
+
+constexpr const char* kHelp =
+    "usage: covis slam --data DIR --out OUT [options]\n"
+    "  --data DIR                 TUM-style RGB-D folder: associations.txt (t_rgb rgb t_depth depth), or rgb.txt and\n"
+    "                             depth.txt (associated by stamp within 0.02 s); groundtruth.txt beside them is used\n"
+    "                             for the ATE/RPE in the report\n"
+    "  --out OUT                  writes trajectory.tum, pose_graph.g2o, map.ply, map.bt, stages.csv, stages.json,\n"
+    "                             frames.csv, report.txt (refuses a non-empty OUT without --force)\n"
+    "  --depth-scale S            stored depth / S = metres (default 5000, TUM; 7-Scenes: 1000)\n"
+    "  --color-intrinsics K       fx,fy,cx,cy[,width,height] of the colour camera (default 525,525,319.5,239.5,640,480)\n"
+    "  --depth-intrinsics K       the depth camera's (default: the colour camera's, i.e. depth registered to colour);\n"
+    "                             when they differ, depth is mapped into the colour camera through the depth camera\n"
+    "                             (both optical centres assumed at one point unless --color-from-depth is given)\n"
+    "  --color-from-depth T       tx,ty,tz in metres: the colour camera's centre in the depth camera frame is -T\n"
+    "                             (x_color = x_depth + T; default 0,0,0)\n"
+    "  --depth-range MIN,MAX      valid depth in metres (default 0.3,5)\n"
+    "  --first N, --frames N      skip N frames / stop after N frames\n"
+    "  --features N               ORB features per frame (default 1000)\n"
+    "  --inlier-threshold M       RANSAC inlier distance in metres (default 0.03)\n"
+    "  --loop-candidates N        older keyframes sampled per frame as loop-closure candidates (default 3)\n"
+    "  --refine noise|none        refine RANSAC's motion by noise-weighted least squares (default noise)\n"
+    "  --map-voxel M              map.ply voxel size in metres (default 0.01)\n"
+    "  --octomap-resolution M     map.bt leaf size in metres (default 0.05)\n"
+    "  --no-software-path         with an accelerated --accel: do not also run the software path\n"
+    "  --force                    overwrite files in a non-empty OUT\n"
+    "  --quiet                    no progress lines\n";
+
+std::pair<double, double> ParsePair(const std::string& text, const std::string& option) {
+  const size_t comma = text.find(',');
+  try {
+    if (comma == std::string::npos) throw std::invalid_argument("no comma");
+    size_t a = 0, b = 0;
+    const double x = std::stod(text.substr(0, comma), &a);
+    const double y = std::stod(text.substr(comma + 1), &b);
+    if (a != comma || b != text.size() - comma - 1) throw std::invalid_argument("trailing text");
+    return {x, y};
+  } catch (const std::exception&) {
+    throw InputError("option " + option + " expects MIN,MAX, got '" + text + "'");
+  }
+}
+
+Eigen::Vector3d ParseVector(const std::string& text, const std::string& option) {
+  Eigen::Vector3d v;
+  std::stringstream in(text);
+  std::string item;
+  int n = 0;
+  while (std::getline(in, item, ',')) {
+    try {
+      size_t used = 0;
+      if (n >= 3) throw std::invalid_argument("too many");
+      v[n++] = std::stod(item, &used);
+      if (used != item.size()) throw std::invalid_argument("trailing text");
+    } catch (const std::exception&) {
+      n = -1;
+      break;
+    }
+  }
+  if (n != 3) throw InputError("option " + option + " expects tx,ty,tz, got '" + text + "'");
+  return v;
+}
+
+RunOptions Parse(const cli::Args& args) {
+  RunOptions o;
+  o.data = args.Require("--data");
+  o.out = args.Require("--out");
+  o.force = args.Flag("--force");
+  o.progress_every = args.Flag("--quiet") ? 0 : 50;
+  o.compare_software = !args.Flag("--no-software-path");
+  o.list.first_frame = args.GetInt("--first", 0);
+  o.list.max_frames = args.GetInt("--frames", 0);
+  SlamOptions& s = o.slam;
+  s.front_end.accel = cli::AccelFrom(args);
+  s.camera.depth_scale = args.GetDouble("--depth-scale", s.camera.depth_scale);
+  if (args.Has("--color-intrinsics")) s.camera.color = ParseIntrinsics(args.Get("--color-intrinsics", ""), "--color-intrinsics");
+  s.camera.depth = args.Has("--depth-intrinsics") ? ParseIntrinsics(args.Get("--depth-intrinsics", ""), "--depth-intrinsics")
+                                                  : s.camera.color;
+  if (args.Has("--color-from-depth")) s.camera.color_from_depth.translation() = ParseVector(args.Get("--color-from-depth", ""), "--color-from-depth");
+  if (args.Has("--depth-range")) std::tie(s.camera.min_depth, s.camera.max_depth) = ParsePair(args.Get("--depth-range", ""), "--depth-range");
+  s.front_end.features = args.GetInt("--features", s.front_end.features);
+  s.registration.ransac.inlier_threshold = args.GetDouble("--inlier-threshold", s.registration.ransac.inlier_threshold);
+  s.loops.count = args.GetInt("--loop-candidates", s.loops.count);
+  s.registration.refine = args.GetChoice("--refine", {"noise", "none"}, "noise") == "noise";
+  s.map.voxel = args.GetDouble("--map-voxel", s.map.voxel);
+  s.map.octomap_resolution = args.GetDouble("--octomap-resolution", s.map.octomap_resolution);
+  return o;
+}
+
+const std::set<std::string> kOptions = cli::WithAccelOptions(
+    {"--data", "--out", "--depth-scale", "--color-intrinsics", "--depth-intrinsics", "--color-from-depth", "--depth-range",
+     "--first", "--frames", "--features", "--inlier-threshold", "--loop-candidates", "--refine", "--map-voxel",
+     "--octomap-resolution"});
+
+int RunSlamCommand(const std::vector<std::string>& argv) {
+  for (const std::string& a : argv) {
+    if (a == "--help" || a == "-h") {
+      std::cout << kHelp << cli::AccelUsage()
+                << "exit status 3 when tracking was lost on any frame (report.txt lists them)\n";
+      return 0;
+    }
+  }
+  const cli::Args args(argv, kOptions, {"--force", "--quiet", "--no-software-path"});
+  if (!args.Positional().empty()) throw InputError("unexpected argument " + args.Positional()[0]);
+  const RunOptions options = Parse(args);
+  const RunReport report = RunSlam(options);
+  std::cout << FormatReport(report) << "outputs in " << options.out.string() << "\n";
+  return report.lost > 0 ? 3 : 0;
+}
+
+}  // namespace
+COVIS_CLI_COMMAND("slam", "RGB-D SLAM on a TUM-style folder (trajectory, pose graph, maps, per-stage table)", RunSlamCommand);
+}  // namespace covis::slam

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace covis::slam {
 
@@ -11,22 +12,26 @@ cv::Mat MapDepthToColor(const cv::Mat& depth, const RgbdCamera& camera) {
   const PinholeIntrinsics& kd = camera.depth;
   const PinholeIntrinsics& kc = camera.color;
   cv::Mat out(kc.height, kc.width, CV_32FC1, cv::Scalar(std::numeric_limits<float>::quiet_NaN()));
-  const Eigen::Matrix3d r = camera.color_from_depth.rotation();
-  const Eigen::Vector3d t = camera.color_from_depth.translation();
+  // p_color = z * (x R.col(0) + y R.col(1) + R.col(2)) + t, with (x, y) the depth pixel's normalised coordinates:
+  // the ray part is split into a per-column and a per-row term.
+  const Eigen::Matrix3f r = camera.color_from_depth.rotation().cast<float>();
+  const Eigen::Vector3f t = camera.color_from_depth.translation().cast<float>();
+  std::vector<Eigen::Vector3f> column(static_cast<size_t>(depth.cols));
+  for (int u = 0; u < depth.cols; ++u) column[static_cast<size_t>(u)] = static_cast<float>((u - kd.cx) / kd.fx) * r.col(0);
+  const float fx = static_cast<float>(kc.fx), fy = static_cast<float>(kc.fy), cx = static_cast<float>(kc.cx), cy = static_cast<float>(kc.cy);
   for (int v = 0; v < depth.rows; ++v) {
     const float* row = depth.ptr<float>(v);
-    const double y = (v - kd.cy) / kd.fy;
+    const Eigen::Vector3f row_ray = static_cast<float>((v - kd.cy) / kd.fy) * r.col(1) + r.col(2);
     for (int u = 0; u < depth.cols; ++u) {
       const float z = row[u];
-      if (!std::isfinite(z)) continue;
-      const Eigen::Vector3d p = r * Eigen::Vector3d(z * (u - kd.cx) / kd.fx, z * y, z) + t;
+      if (!(z > 0)) continue;  // NaN: no depth
+      const Eigen::Vector3f p = z * (column[static_cast<size_t>(u)] + row_ray) + t;
       if (!(p.z() > 0)) continue;
-      const int uc = static_cast<int>(std::lround(kc.fx * p.x() / p.z() + kc.cx));
-      const int vc = static_cast<int>(std::lround(kc.fy * p.y() / p.z() + kc.cy));
-      if (uc < 0 || vc < 0 || uc >= kc.width || vc >= kc.height) continue;
-      float& cell = out.at<float>(vc, uc);
-      const float zc = static_cast<float>(p.z());
-      if (!(cell <= zc)) cell = zc;  // NaN compares false: the first surface fills the cell
+      const float inv = 1.0f / p.z();
+      const float uf = fx * p.x() * inv + cx + 0.5f, vf = fy * p.y() * inv + cy + 0.5f;
+      if (!(uf >= 0 && vf >= 0 && uf < static_cast<float>(kc.width) && vf < static_cast<float>(kc.height))) continue;
+      float& cell = out.at<float>(static_cast<int>(vf), static_cast<int>(uf));
+      if (!(cell <= p.z())) cell = p.z();  // NaN compares false: the first surface fills the cell
     }
   }
   return out;

@@ -11,7 +11,7 @@ namespace covis::slam {
 // current frame sees; there is no appearance-based place recognition. A loop is found when the drift so far keeps
 // the current pose estimate within `radius` of the revisited keyframe.
 struct LoopCandidateOptions {
-  int count = 3;               // keyframes tested per frame
+  int count = 3;               // keyframes tested per search
   // Kinect-class views (57 x 43 degrees) of a room overlap when their centres are within about a metre and their
   // optical axes within 45 degrees.
   double radius = 1.0;         // metres between camera centres

@@ -1,5 +1,7 @@
 #include "sw/slam/occupancy_map.h"
 
+#include <fstream>
+
 #include <octomap/OcTree.h>
 
 #include "sw/core/error.h"
@@ -29,7 +31,15 @@ void OccupancyMap::Insert(const std::vector<ColoredPoint>& points, const Eigen::
 
 void OccupancyMap::WriteBinary(const std::filesystem::path& path) {
   tree_->updateInnerOccupancy();
-  if (!tree_->writeBinary(path.string())) throw InputError("cannot write " + path.string());
+  tree_->toMaxLikelihood();
+  tree_->prune();
+  std::ofstream out(path, std::ios::binary);
+  // The header OcTree::writeBinary writes, then its node data; written here because the library's own writer
+  // prints a progress line on stderr.
+  out << "# Octomap OcTree binary file\n# (feel free to add / change comments, but leave the first line as it is!)\n#\n"
+      << "id " << tree_->getTreeType() << "\nsize " << tree_->size() << "\nres " << tree_->getResolution() << "\ndata\n";
+  tree_->writeBinaryData(out);
+  if (!out) throw InputError("cannot write " + path.string());
 }
 
 size_t OccupancyMap::leaves() const { return tree_->getNumLeafNodes(); }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -12,17 +13,18 @@ namespace covis::slam {
 
 cv::Mat DepthToMetres(const cv::Mat& raw_depth, const RgbdCamera& camera) {
   CV_Assert(raw_depth.type() == CV_16UC1);
-  cv::Mat metres(raw_depth.size(), CV_32FC1);
-  const float nan = std::numeric_limits<float>::quiet_NaN();
+  // One entry per stored value: the conversion and the validity test become a table look-up.
+  std::vector<float> table(65536, std::numeric_limits<float>::quiet_NaN());
   const double inv_scale = 1.0 / camera.depth_scale;
+  for (int value = 1; value < 65535; ++value) {
+    const double z = value * inv_scale;
+    if (z >= camera.min_depth && z <= camera.max_depth) table[static_cast<size_t>(value)] = static_cast<float>(z);
+  }
+  cv::Mat metres(raw_depth.size(), CV_32FC1);
   for (int v = 0; v < raw_depth.rows; ++v) {
     const uint16_t* in = raw_depth.ptr<uint16_t>(v);
     float* out = metres.ptr<float>(v);
-    for (int u = 0; u < raw_depth.cols; ++u) {
-      const double z = in[u] * inv_scale;
-      const bool valid = in[u] != 0 && in[u] != 65535 && z >= camera.min_depth && z <= camera.max_depth;
-      out[u] = valid ? static_cast<float>(z) : nan;
-    }
+    for (int u = 0; u < raw_depth.cols; ++u) out[u] = table[in[u]];
   }
   return metres;
 }

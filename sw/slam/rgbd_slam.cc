@@ -34,12 +34,15 @@ const char* FrameStatusName(FrameStatus status) {
   switch (status) {
     case FrameStatus::kTracked: return "tracked";
     case FrameStatus::kLost: return "lost";
-    case FrameStatus::kRepeated: return "repeated";
+    case FrameStatus::kSameDepth: return "same-depth";
+    case FrameStatus::kSameColor: return "same-colour";
   }
   return "?";
 }
 
 namespace {
+
+bool IsRepeat(FrameStatus s) { return s == FrameStatus::kSameDepth || s == FrameStatus::kSameColor; }
 
 double Since(ProcessCpuClock::time_point t0) { return std::chrono::duration<double>(ProcessCpuClock::now() - t0).count(); }
 double WallSince(std::chrono::steady_clock::time_point t0) {
@@ -92,15 +95,16 @@ void RgbdSlam::Process(const RgbdImages& images, double stamp, const std::string
   result.index = static_cast<int>(frames_.size());
   result.stamp = stamp;
   result.name = name;
-  if (SameImage(images.color, last_color_) || SameImage(images.raw_depth, last_depth_)) {
-    result.status = FrameStatus::kRepeated;
+  const bool same_depth = SameImage(images.raw_depth, last_depth_), same_color = SameImage(images.color, last_color_);
+  last_color_ = images.color;
+  last_depth_ = images.raw_depth;
+  if (same_depth || same_color) {
+    result.status = same_depth ? FrameStatus::kSameDepth : FrameStatus::kSameColor;
     frames_.push_back(result);
     timer_.AddTotal(Since(cpu0), WallSince(wall0));
     timer_.EndFrame();
     return;
   }
-  last_color_ = images.color;
-  last_depth_ = images.raw_depth;
 
   std::vector<cv::KeyPoint> keypoints;
   cv::Mat descriptors;
@@ -162,7 +166,33 @@ void RgbdSlam::Process(const RgbdImages& images, double stamp, const std::string
     graph_.edges.push_back(e);
   }
 
-  // Loop-closure candidates: older keyframes sampled near the pose just estimated.
+  bool make_keyframe = false;
+  if (result.status == FrameStatus::kTracked && current.features.size() > 0) {
+    make_keyframe = keyframes_.empty() || !latest_keyframe_registered;
+    if (!make_keyframe) {
+      const Eigen::Isometry3d rel = graph_.poses[static_cast<size_t>(keyframes_.back().node)].inverse() *
+                                    graph_.poses[static_cast<size_t>(current.node)];
+      make_keyframe = rel.translation().norm() > options_.keyframe_translation || RotationDegrees(rel) > options_.keyframe_rotation_deg;
+    }
+  }
+  if (options_.loop_search == SlamOptions::LoopSearch::kEveryFrame || make_keyframe || result.status == FrameStatus::kLost) {
+    TestLoopCandidates(current, &result);
+  }
+  if (make_keyframe) {
+    result.keyframe = true;
+    const auto t0 = ProcessCpuClock::now();
+    keyframe_clouds_.push_back(FrameCloud(depth_in_color, images.color, options_.camera, options_.map.pixel_stride, options_.map.voxel));
+    timer_.Add(Stage::kMap, Since(t0));
+    keyframes_.push_back(current);
+  }
+  recent_.push_back(std::move(current));
+  while (static_cast<int>(recent_.size()) > options_.recent_frames) recent_.pop_front();
+  frames_.push_back(result);
+  timer_.AddTotal(Since(cpu0), WallSince(wall0));
+  timer_.EndFrame();
+}
+
+void RgbdSlam::TestLoopCandidates(const Stored& current, FrameResult* result) {
   std::vector<Eigen::Isometry3d> keyframe_poses;
   for (const Stored& kf : keyframes_) keyframe_poses.push_back(graph_.poses[static_cast<size_t>(kf.node)]);
   const Eigen::Isometry3d pose = graph_.poses[static_cast<size_t>(current.node)];
@@ -173,53 +203,32 @@ void RgbdSlam::Process(const RgbdImages& images, double stamp, const std::string
     const Registration r = Register(current.features, kf);
     if (!r.ok) continue;
     AddEdge(kf.node, current.node, EdgeKind::kLoopClosure, r);
-    ++result.registrations;
-    if (result.status == FrameStatus::kLost) {  // relocalised against an older keyframe
-      result.status = FrameStatus::kTracked;
+    ++result->registrations;
+    if (result->status == FrameStatus::kLost) {  // relocalised against an older keyframe
+      result->status = FrameStatus::kTracked;
       graph_.poses[static_cast<size_t>(current.node)] = graph_.poses[static_cast<size_t>(kf.node)] * r.motion;
     }
-    result.best_inliers = std::max(result.best_inliers, r.inliers);
+    result->best_inliers = std::max(result->best_inliers, r.inliers);
   }
-
-  if (result.status == FrameStatus::kTracked) {
-    const Eigen::Isometry3d& now = graph_.poses[static_cast<size_t>(current.node)];
-    bool make_keyframe = keyframes_.empty() || !latest_keyframe_registered;
-    if (!make_keyframe) {
-      const Eigen::Isometry3d rel = graph_.poses[static_cast<size_t>(keyframes_.back().node)].inverse() * now;
-      make_keyframe = rel.translation().norm() > options_.keyframe_translation || RotationDegrees(rel) > options_.keyframe_rotation_deg;
-    }
-    if (make_keyframe && current.features.size() > 0) {
-      result.keyframe = true;
-      const auto t0 = ProcessCpuClock::now();
-      keyframe_clouds_.push_back(FrameCloud(depth_in_color, images.color, options_.camera, options_.map.pixel_stride, options_.map.voxel));
-      timer_.Add(Stage::kMap, Since(t0));
-      keyframes_.push_back(current);
-    }
-  }
-  recent_.push_back(std::move(current));
-  while (static_cast<int>(recent_.size()) > options_.recent_frames) recent_.pop_front();
-  frames_.push_back(result);
-  timer_.AddTotal(Since(cpu0), WallSince(wall0));
-  timer_.EndFrame();
 }
 
 void RgbdSlam::PoseRepeatedFrames() {
+  for (FrameResult& f : frames_) {
+    if (!IsRepeat(f.status)) f.pose = graph_.poses[static_cast<size_t>(f.node)];
+  }
   for (size_t i = 0; i < frames_.size(); ++i) {
     FrameResult& f = frames_[i];
-    if (f.status != FrameStatus::kRepeated) {
-      f.pose = graph_.poses[static_cast<size_t>(f.node)];
+    if (!IsRepeat(f.status)) continue;
+    // The depth camera's pose is that of its capture: a re-sent depth image was taken where its predecessor was.
+    if (f.status == FrameStatus::kSameDepth) {
+      f.pose = frames_[i - 1].pose;
       continue;
     }
-  }
-  // A repeated capture shows the scene at an unknown instant between its neighbours: it gets the pose interpolated
-  // at its stamp between the previous and the next frame with a view of its own.
-  for (size_t i = 0; i < frames_.size(); ++i) {
-    FrameResult& f = frames_[i];
-    if (f.status != FrameStatus::kRepeated) continue;
-    size_t before = i, after = i;
-    while (before > 0 && frames_[before].status == FrameStatus::kRepeated) --before;
-    while (after < frames_.size() && frames_[after].status == FrameStatus::kRepeated) ++after;
-    const FrameResult& a = frames_[before];
+    // A new depth image with a re-sent colour image: the depth capture lies between its neighbours' in time, and
+    // the colour shows nothing of it; it gets the pose interpolated at its stamp.
+    size_t after = i;
+    while (after < frames_.size() && IsRepeat(frames_[after].status)) ++after;
+    const FrameResult& a = frames_[i - 1];
     if (after == frames_.size() || !(frames_[after].stamp > a.stamp)) {
       f.pose = a.pose;
       continue;

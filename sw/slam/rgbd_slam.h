@@ -43,6 +43,10 @@ struct SlamOptions {
   // A frame becomes a keyframe when it moved this far from the latest keyframe, or could not be registered with it.
   double keyframe_translation = 0.10;  // metres
   double keyframe_rotation_deg = 10;
+  // When loop-closure candidates are sampled: for every frame that becomes a keyframe (and every frame that
+  // registered against nothing, to relocalise it), or for every frame as Endres et al. do.
+  enum class LoopSearch { kKeyframes, kEveryFrame };
+  LoopSearch loop_search = LoopSearch::kKeyframes;
   uint64_t seed = 1;        // loop-candidate sampling
   void Check() const;
 };
@@ -50,7 +54,9 @@ struct SlamOptions {
 enum class FrameStatus {
   kTracked,   // registered against at least one earlier frame
   kLost,      // registered against none: posed at its predecessor's pose with a weak prior (tracking loss)
-  kRepeated,  // colour or depth byte-identical to the predecessor's (a re-sent capture): posed between its neighbours
+  // A re-sent capture (byte-identical to the predecessor's image), not registered:
+  kSameDepth,  // the depth image repeats: the predecessor's pose (the depth camera's pose is that of its capture)
+  kSameColor,  // only the colour image repeats: posed by interpolation between its neighbours at its stamp
 };
 const char* FrameStatusName(FrameStatus status);
 
@@ -102,6 +108,7 @@ class RgbdSlam {
   };
   Registration Register(const LiftedFeatures& current, const Stored& reference);
   void AddEdge(int from, int to, EdgeKind kind, const Registration& r);
+  void TestLoopCandidates(const Stored& current, FrameResult* result);
   void PoseRepeatedFrames();
   void BuildMaps();
 

@@ -157,7 +157,7 @@ RunReport RunSlam(const RunOptions& options) {
   report.frames = static_cast<int>(slam.frames().size());
   for (const FrameResult& f : slam.frames()) {
     report.tracked += f.status == FrameStatus::kTracked;
-    report.repeated += f.status == FrameStatus::kRepeated;
+    report.repeated += f.status == FrameStatus::kSameDepth || f.status == FrameStatus::kSameColor;
     if (f.status == FrameStatus::kLost) {
       ++report.lost;
       report.lost_frames.push_back(f.index);
@@ -201,8 +201,9 @@ std::string FormatReport(const RunReport& r) {
   out << "data: " << r.sequence << "\nfront end: " << r.front_end << "\n";
   for (const std::string& n : r.notes) out << "note: " << n << "\n";
   std::snprintf(buf, sizeof(buf),
-                "frames %d: tracked %d, lost %d (posed at their predecessor's pose), repeated captures %d (posed between "
-                "their neighbours); keyframes %d\n",
+                "frames %d: tracked %d, lost %d (posed at their predecessor's pose), re-sent captures %d (not registered: a "
+                "repeated depth image takes its predecessor's pose, a repeated colour image the pose interpolated between "
+                "its neighbours); keyframes %d\n",
                 r.frames, r.tracked, r.lost, r.repeated, r.keyframes);
   out << buf;
   if (!r.lost_frames.empty()) {

@@ -30,7 +30,8 @@ constexpr const char* kHelp =
     "  --first N, --frames N      skip N frames / stop after N frames\n"
     "  --features N               ORB features per frame (default 1000)\n"
     "  --inlier-threshold M       RANSAC inlier distance in metres (default 0.03)\n"
-    "  --loop-candidates N        older keyframes sampled per frame as loop-closure candidates (default 3)\n"
+    "  --loop-candidates N        older keyframes sampled as loop-closure candidates per search (default 3)\n"
+    "  --loop-search keyframes|frames  search loops when a keyframe is made (default) or on every frame\n"
     "  --refine noise|none        refine RANSAC's motion by noise-weighted least squares (default noise)\n"
     "  --map-voxel M              map.ply voxel size in metres (default 0.01)\n"
     "  --octomap-resolution M     map.bt leaf size in metres (default 0.05)\n"
@@ -92,6 +93,9 @@ RunOptions Parse(const cli::Args& args) {
   s.front_end.features = args.GetInt("--features", s.front_end.features);
   s.registration.ransac.inlier_threshold = args.GetDouble("--inlier-threshold", s.registration.ransac.inlier_threshold);
   s.loops.count = args.GetInt("--loop-candidates", s.loops.count);
+  s.loop_search = args.GetChoice("--loop-search", {"keyframes", "frames"}, "keyframes") == "keyframes"
+                      ? SlamOptions::LoopSearch::kKeyframes
+                      : SlamOptions::LoopSearch::kEveryFrame;
   s.registration.refine = args.GetChoice("--refine", {"noise", "none"}, "noise") == "noise";
   s.map.voxel = args.GetDouble("--map-voxel", s.map.voxel);
   s.map.octomap_resolution = args.GetDouble("--octomap-resolution", s.map.octomap_resolution);
@@ -100,7 +104,7 @@ RunOptions Parse(const cli::Args& args) {
 
 const std::set<std::string> kOptions = cli::WithAccelOptions(
     {"--data", "--out", "--depth-scale", "--color-intrinsics", "--depth-intrinsics", "--color-from-depth", "--depth-range",
-     "--first", "--frames", "--features", "--inlier-threshold", "--loop-candidates", "--refine", "--map-voxel",
+     "--first", "--frames", "--features", "--inlier-threshold", "--loop-candidates", "--loop-search", "--refine", "--map-voxel",
      "--octomap-resolution"});
 
 int RunSlamCommand(const std::vector<std::string>& argv) {

@@ -19,10 +19,11 @@ add_executable(covis main.cc
   commands/orb_command.cc
   commands/recognize_command.cc
   commands/sfm_command.cc
+  commands/slam_command.cc
   commands/synth_command.cc
 )
 target_link_libraries(covis PRIVATE covis_cli_args covis_cli_accel covis_eval covis_fast_detector covis_match covis_orb
-                      covis_pipeline covis_recognize covis_sfm covis_synth)
+                      covis_pipeline covis_recognize covis_sfm covis_slam covis_synth)
 covis_target_defaults(covis)
 
 # The commands that exist to drive the twin: `covis cosim <kernel>` and the FAST-only check `covis demo-fast`.

@@ -27,6 +27,3 @@ target_include_directories(covis_slam SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(covis_slam PUBLIC covis_core covis_accel covis_eval covis_orb covis_match covis_sfm Ceres::ceres
                       PRIVATE ${OCTOMAP_LIBRARIES})
 covis_target_defaults(covis_slam)
-
-target_sources(covis PRIVATE slam_command.cc)
-target_link_libraries(covis PRIVATE covis_slam covis_cli_accel)

@@ -1,5 +1,6 @@
 #include "sw/slam/front_end.h"
 
+#include "sw/accel/accelerator.h"
 #include "sw/core/error.h"
 #include "sw/match/matcher.h"
 #include "sw/orb/orb.h"
@@ -15,24 +16,25 @@ void FrontEndOptions::Check() const {
 
 FrontEnd CreateFrontEnd(const FrontEndOptions& options) {
   options.Check();
-  const accel::Backend where = options.accel.backend;
+  // One accelerator for both kernels: on the board they share its DMA memory.
+  const std::shared_ptr<accel::Accelerator> accelerator = accel::Accelerator::Create(options.accel);
   OrbOptions orb;
   orb.nfeatures = options.features;
   orb.nlevels = options.levels;
   orb.fast_threshold = options.fast_threshold;
-  orb.backend = where == accel::Backend::kOff ? OrbBackendKind::kSw : ParseOrbBackend(accel::BackendName(where));
-  const cv::Ptr<Orb> detector = Orb::create(orb);
+  orb.accel = options.accel;
+  const cv::Ptr<Orb> detector = Orb::create(orb, accelerator);
 
   match::MatcherOptions m;
+  m.accel = options.accel;
   m.norm = cv::NORM_HAMMING;
-  m.backend = where == accel::Backend::kOff ? match::MatcherBackend::kBf : match::ParseBackend(accel::BackendName(where));
-  const cv::Ptr<match::Matcher> matcher = match::Matcher::Create(m);
+  const cv::Ptr<match::Matcher> matcher = match::Matcher::Create(m, accelerator);
 
   FrontEnd fe;
   fe.detector = detector;
   fe.matcher = matcher;
   fe.detector_name = "covis::Orb(" + detector->backendName() + ")";
-  fe.matcher_name = "covis::Matcher(" + match::BackendName(m.backend) + ")";
+  fe.matcher_name = "covis::Matcher(" + match::BackendName(m) + ")";
   fe.detector_run = [detector] { return detector->last_run(); };
   fe.matcher_run = [matcher] { return matcher->last_run(); };
   return fe;

@@ -93,13 +93,20 @@ void WriteFramesCsv(const fs::path& path, const RgbdSlam& slam) {
 void Evaluate(const RgbdList& list, RunReport* report) {
   if (list.ground_truth.empty() || report->trajectory.size() < 3) return;
   const eval::Trajectory gt = eval::ReadTrajectory(list.ground_truth);
-  report->ground_truth_length = eval::PathLength(gt);
+  eval::Trajectory span;  // the ground truth over the frames that ran
+  for (const eval::StampedPose& p : gt) {
+    if (p.stamp >= report->trajectory.front().stamp - 0.02 && p.stamp <= report->trajectory.back().stamp + 0.02) span.push_back(p);
+  }
+  report->ground_truth_length = eval::PathLength(span);
   eval::AteOptions ate;
   ate.align = eval::AlignmentKind::kSe3;
   report->ate = eval::ComputeAte(report->trajectory, gt, ate);
   eval::RpeOptions rpe;
   rpe.delta = 1.0;
-  report->rpe = eval::ComputeRpe(report->trajectory, gt, rpe);
+  // The TUM benchmark's 1 s RPE needs a run longer than a second.
+  if (report->trajectory.back().stamp - report->trajectory.front().stamp > 2 * rpe.delta) {
+    report->rpe = eval::ComputeRpe(report->trajectory, gt, rpe);
+  }
 }
 
 std::string ExtraJson(const RunReport& r) {
@@ -115,8 +122,10 @@ std::string ExtraJson(const RunReport& r) {
           << ", \"max_pose_difference\": " << r.max_pose_difference << "}";
   }
   if (r.ate) {
-    extra << ", \"ate_se3_rmse_m\": " << r.ate->translation.rmse << ", \"ate_pairs\": " << r.ate->pairs
-          << ", \"rpe_1s_trans_rmse_m\": " << r.rpe->translation.rmse << ", \"rpe_1s_rot_rmse_deg\": " << r.rpe->rotation.rmse;
+    extra << ", \"ate_se3_rmse_m\": " << r.ate->translation.rmse << ", \"ate_pairs\": " << r.ate->pairs;
+  }
+  if (r.rpe) {
+    extra << ", \"rpe_1s_trans_rmse_m\": " << r.rpe->translation.rmse << ", \"rpe_1s_rot_rmse_deg\": " << r.rpe->rotation.rmse;
   }
   return extra.str();
 }
@@ -226,10 +235,13 @@ std::string FormatReport(const RunReport& r) {
   }
   if (r.ate) {
     std::snprintf(buf, sizeof(buf),
-                  "ATE (SE(3)-aligned, no scale) RMSE %.4f m, mean %.4f m, max %.4f m over %d poses (ground-truth path %.2f m)\n"
-                  "RPE 1 s: translation RMSE %.4f m, rotation RMSE %.3f deg (%d pairs)\n",
-                  r.ate->translation.rmse, r.ate->translation.mean, r.ate->translation.max, r.ate->pairs, r.ground_truth_length,
-                  r.rpe->translation.rmse, r.rpe->rotation.rmse, r.rpe->pairs);
+                  "ATE (SE(3)-aligned, no scale) RMSE %.4f m, mean %.4f m, max %.4f m over %d poses (ground-truth path %.2f m)\n",
+                  r.ate->translation.rmse, r.ate->translation.mean, r.ate->translation.max, r.ate->pairs, r.ground_truth_length);
+    out << buf;
+  }
+  if (r.rpe) {
+    std::snprintf(buf, sizeof(buf), "RPE 1 s: translation RMSE %.4f m, rotation RMSE %.3f deg (%d pairs)\n", r.rpe->translation.rmse,
+                  r.rpe->rotation.rmse, r.rpe->pairs);
     out << buf;
   }
   out << "per-stage mean per frame (host-cpu = CPU time of this process on this machine; fabric-sim = twin cycles /\n"

@@ -4,6 +4,8 @@
 #include <limits>
 #include <vector>
 
+#include <opencv2/imgproc.hpp>
+
 namespace covis::slam {
 
 cv::Mat MapDepthToColor(const cv::Mat& depth, const RgbdCamera& camera) {
@@ -34,6 +36,41 @@ cv::Mat MapDepthToColor(const cv::Mat& depth, const RgbdCamera& camera) {
       if (!(cell <= p.z())) cell = p.z();  // NaN compares false: the first surface fills the cell
     }
   }
+  return out;
+}
+
+RegistrationCheck CheckRegistration(const cv::Mat& depth, const cv::Mat& gray, const RgbdCamera& camera) {
+  CV_Assert(depth.type() == CV_32FC1 && gray.type() == CV_8UC1);
+  cv::Mat smooth, gx, gy, magnitude;
+  gray.convertTo(smooth, CV_32F);
+  cv::GaussianBlur(smooth, smooth, cv::Size(5, 5), 1.0);
+  cv::Sobel(smooth, gx, CV_32F, 1, 0);
+  cv::Sobel(smooth, gy, CV_32F, 0, 1);
+  cv::magnitude(gx, gy, magnitude);
+  RegistrationCheck out;
+  out.mean_gradient = cv::mean(magnitude)[0];
+  const PinholeIntrinsics& kd = camera.depth;
+  const PinholeIntrinsics& kc = camera.color;
+  double sum = 0;
+  for (int v = 1; v + 1 < depth.rows; ++v) {
+    for (int u = 1; u + 1 < depth.cols; ++u) {
+      const float z = depth.at<float>(v, u);
+      if (!(z > 0)) continue;
+      bool silhouette = false;
+      for (const float n : {depth.at<float>(v, u - 1), depth.at<float>(v, u + 1), depth.at<float>(v - 1, u), depth.at<float>(v + 1, u)}) {
+        silhouette = silhouette || n > 1.1f * z;  // NaN neighbours (no depth) compare false
+      }
+      if (!silhouette) continue;
+      const Eigen::Vector3d p = camera.color_from_depth * (static_cast<double>(z) * kd.Ray(u, v));
+      if (!(p.z() > 0)) continue;
+      const Eigen::Vector2d uv = kc.Project(p);
+      const int uc = static_cast<int>(std::lround(uv.x())), vc = static_cast<int>(std::lround(uv.y()));
+      if (uc < 0 || vc < 0 || uc >= magnitude.cols || vc >= magnitude.rows) continue;
+      sum += magnitude.at<float>(vc, uc);
+      ++out.silhouette_pixels;
+    }
+  }
+  out.silhouette_gradient = out.silhouette_pixels > 0 ? sum / out.silhouette_pixels : 0;
   return out;
 }
 

@@ -115,11 +115,12 @@ void RgbdSlam::Process(const RgbdImages& images, double stamp, const std::string
     timer_.Add(Stage::kDetection, host);
     if (front_end_.detector_run) timer_.AddAccel(Stage::kDetection, front_end_.detector_run(), host);
   }
-  cv::Mat depth_in_color;
+  cv::Mat depth_metres, depth_in_color;
   Stored current;
   {
     const auto t0 = ProcessCpuClock::now();
-    depth_in_color = MapDepthToColor(DepthToMetres(images.raw_depth, options_.camera), options_.camera);
+    depth_metres = DepthToMetres(images.raw_depth, options_.camera);
+    depth_in_color = MapDepthToColor(depth_metres, options_.camera);
     current.features = LiftFeatures(keypoints, descriptors, depth_in_color, options_.camera, options_.lifting);
     timer_.Add(Stage::kLifting, Since(t0));
   }
@@ -180,6 +181,14 @@ void RgbdSlam::Process(const RgbdImages& images, double stamp, const std::string
   }
   if (make_keyframe) {
     result.keyframe = true;
+    {
+      const auto t0 = ProcessCpuClock::now();
+      const RegistrationCheck check = CheckRegistration(depth_metres, images.gray, options_.camera);
+      registration_.silhouette_gradient += check.silhouette_gradient * check.silhouette_pixels;
+      registration_.silhouette_pixels += check.silhouette_pixels;
+      registration_.mean_gradient += check.mean_gradient;
+      timer_.Add(Stage::kLifting, Since(t0));
+    }
     const auto t0 = ProcessCpuClock::now();
     keyframe_clouds_.push_back(FrameCloud(depth_in_color, images.color, options_.camera, options_.map.pixel_stride, options_.map.voxel));
     timer_.Add(Stage::kMap, Since(t0));
@@ -270,6 +279,13 @@ void RgbdSlam::Finish() {
     timer_.Add(Stage::kMap, Since(t0));
   }
   timer_.AddTotal(Since(cpu0), WallSince(wall0));
+}
+
+RegistrationCheck RgbdSlam::registration() const {
+  RegistrationCheck r = registration_;
+  if (r.silhouette_pixels > 0) r.silhouette_gradient /= r.silhouette_pixels;
+  if (!keyframes_.empty()) r.mean_gradient /= static_cast<double>(keyframes_.size());
+  return r;
 }
 
 LoopStats RgbdSlam::loops() const {

@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 
 #include "sw/eval/trajectory.h"
+#include "sw/slam/depth_registration.h"
 #include "sw/slam/feature_lifting.h"
 #include "sw/slam/frame_registration.h"
 #include "sw/slam/front_end.h"
@@ -95,6 +96,8 @@ class RgbdSlam {
   const PoseGraphReport& graph_report() const { return graph_report_; }
   const StageTimer& timer() const { return timer_; }
   LoopStats loops() const;
+  // How well colour and depth line up under the camera model, over the keyframes (CheckRegistration).
+  RegistrationCheck registration() const;
   const FrontEnd& front_end() const { return front_end_; }
   int keyframes() const { return static_cast<int>(keyframes_.size()); }
   const std::vector<ColoredPoint>& map_points() const { return map_points_; }
@@ -124,6 +127,7 @@ class RgbdSlam {
   cv::Mat last_color_, last_depth_;
   std::mt19937_64 rng_;
   int loop_tested_ = 0;
+  RegistrationCheck registration_;  // sums over the keyframes
   std::vector<ColoredPoint> map_points_;
   std::unique_ptr<OccupancyMap> occupancy_;
   bool finished_ = false;

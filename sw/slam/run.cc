@@ -116,7 +116,8 @@ std::string ExtraJson(const RunReport& r) {
         << ", \"keyframes\": " << r.keyframes << ", \"nodes\": " << r.nodes << ", \"edges\": " << r.edges
         << ", \"pruned_edges\": " << r.graph.pruned << ", \"loop_candidates_tested\": " << r.loops.tested
         << ", \"loop_closures_registered\": " << r.loops.registered << ", \"loop_closures_kept\": " << r.loops.kept
-        << ", \"cpu_ms_per_frame\": " << r.tables[0].total_seconds * 1e3 << ", \"decode_ms_per_frame\": " << r.decode_seconds * 1e3;
+        << ", \"registration_silhouette_gradient_ratio\": "
+        << r.registration.silhouette_gradient / std::max(1e-9, r.registration.mean_gradient) << ", \"cpu_ms_per_frame\": " << r.tables[0].total_seconds * 1e3 << ", \"decode_ms_per_frame\": " << r.decode_seconds * 1e3;
   if (r.compared) {
     extra << ", \"accelerated_vs_software\": {\"differing_frames\": " << r.differing_frames
           << ", \"max_pose_difference\": " << r.max_pose_difference << "}";
@@ -174,6 +175,7 @@ RunReport RunSlam(const RunOptions& options) {
   }
   report.keyframes = slam.keyframes();
   report.loops = slam.loops();
+  report.registration = slam.registration();
   report.graph = slam.graph_report();
   report.nodes = static_cast<int>(slam.graph().poses.size());
   report.edges = static_cast<int>(slam.graph().edges.size());
@@ -228,6 +230,14 @@ std::string FormatReport(const RunReport& r) {
                 r.nodes, r.edges, r.graph.pruned, r.graph.variance_factor, r.graph.rounds, r.graph.iterations, r.loops.tested,
                 r.loops.registered, r.loops.kept, r.map_points, r.occupancy_leaves, r.occupied_leaves);
   out << buf;
+  if (r.registration.silhouette_pixels > 0) {
+    std::snprintf(buf, sizeof(buf),
+                  "colour/depth registration: depth silhouettes land on colour gradient %.1f, %.2fx the image mean %.1f "
+                  "(%d silhouette pixels of the keyframes)\n",
+                  r.registration.silhouette_gradient, r.registration.silhouette_gradient / std::max(1e-9, r.registration.mean_gradient),
+                  r.registration.mean_gradient, r.registration.silhouette_pixels);
+    out << buf;
+  }
   if (r.compared) {
     std::snprintf(buf, sizeof(buf), "accelerated vs software path: %d frames differ (max pose difference %.3g)\n", r.differing_frames,
                   r.max_pose_difference);

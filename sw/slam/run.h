@@ -30,6 +30,7 @@ struct RunReport {
   int frames = 0, tracked = 0, lost = 0, repeated = 0, keyframes = 0;
   std::vector<int> lost_frames;
   LoopStats loops;
+  RegistrationCheck registration;
   PoseGraphReport graph;
   int nodes = 0, edges = 0;
   size_t map_points = 0, occupancy_leaves = 0, occupied_leaves = 0;

@@ -33,6 +33,7 @@ constexpr const char* kHelp =
     "  --loop-candidates N        older keyframes sampled as loop-closure candidates per search (default 3)\n"
     "  --loop-search keyframes|frames  search loops when a keyframe is made (default) or on every frame\n"
     "  --refine noise|none        refine RANSAC's motion by noise-weighted least squares (default noise)\n"
+    "  --seed N                   seed of the RANSAC sampler and the loop-candidate sampling (default 1)\n"
     "  --map-voxel M              map.ply voxel size in metres (default 0.01)\n"
     "  --octomap-resolution M     map.bt leaf size in metres (default 0.05)\n"
     "  --no-software-path         with an accelerated --accel: do not also run the software path\n"
@@ -97,6 +98,11 @@ RunOptions Parse(const cli::Args& args) {
                       ? SlamOptions::LoopSearch::kKeyframes
                       : SlamOptions::LoopSearch::kEveryFrame;
   s.registration.refine = args.GetChoice("--refine", {"noise", "none"}, "noise") == "noise";
+  if (args.Has("--seed")) {
+    const int seed = args.GetInt("--seed", 1);
+    if (seed < 0) throw InputError("option --seed must be >= 0, got " + std::to_string(seed));
+    s.seed = s.registration.ransac.seed = static_cast<uint64_t>(seed);
+  }
   s.map.voxel = args.GetDouble("--map-voxel", s.map.voxel);
   s.map.octomap_resolution = args.GetDouble("--octomap-resolution", s.map.octomap_resolution);
   return o;
@@ -104,7 +110,7 @@ RunOptions Parse(const cli::Args& args) {
 
 const std::set<std::string> kOptions = cli::WithAccelOptions(
     {"--data", "--out", "--depth-scale", "--color-intrinsics", "--depth-intrinsics", "--color-from-depth", "--depth-range",
-     "--first", "--frames", "--features", "--inlier-threshold", "--loop-candidates", "--loop-search", "--refine", "--map-voxel",
+     "--first", "--frames", "--features", "--inlier-threshold", "--loop-candidates", "--loop-search", "--refine", "--seed", "--map-voxel",
      "--octomap-resolution"});
 
 int RunSlamCommand(const std::vector<std::string>& argv) {

@@ -110,6 +110,29 @@ TEST(MapDepthToColor, MapsThroughTheDepthCameraAndLiftingReturnsTheDepthCameraPo
   EXPECT_EQ(MapDepthToColor(d, tum).data, d.data);
 }
 
+TEST(CheckRegistration, ScoresSilhouettesOnTheColourOutlineAboveShiftedOnes) {
+  RgbdCamera camera;
+  camera.depth = {585, 585, 320, 240, 640, 480};
+  camera.color = {525, 525, 320, 240, 640, 480};
+  // A 1 m box in front of a 2 m wall, seen by the depth camera.
+  cv::Mat depth(480, 640, CV_32FC1, cv::Scalar(2.0f));
+  depth(cv::Rect(250, 180, 140, 120)).setTo(1.0f);
+  // The colour camera sees the box where the mapping puts it (focal ratio 525/585 about the centre), or 12 px off.
+  const auto colour_box = [&](int shift) {
+    cv::Mat gray(480, 640, CV_8UC1, cv::Scalar(40));
+    const auto at = [](double d) { return static_cast<int>(std::lround(320 + (d - 320) * 525.0 / 585.0)); };
+    const int x0 = at(250) + shift, x1 = at(390) + shift, y0 = static_cast<int>(std::lround(240 + (180 - 240) * 525.0 / 585.0));
+    const int y1 = static_cast<int>(std::lround(240 + (300 - 240) * 525.0 / 585.0));
+    gray(cv::Rect(x0, y0, x1 - x0, y1 - y0)).setTo(200);
+    return gray;
+  };
+  const RegistrationCheck aligned = CheckRegistration(depth, colour_box(0), camera);
+  const RegistrationCheck shifted = CheckRegistration(depth, colour_box(12), camera);
+  EXPECT_GT(aligned.silhouette_pixels, 400);
+  EXPECT_GT(aligned.silhouette_gradient, 5 * aligned.mean_gradient);
+  EXPECT_LT(shifted.silhouette_gradient, 0.6 * aligned.silhouette_gradient);
+}
+
 TEST(RgbdCamera, ParsesAndChecksIntrinsics) {
   const PinholeIntrinsics k = ParseIntrinsics("585,585,320,240", "--depth-intrinsics");
   EXPECT_EQ(k.fx, 585);

@@ -87,57 +87,39 @@ void RgbdSlam::AddEdge(int from, int to, EdgeKind kind, const Registration& r) {
   graph_.edges.push_back(e);
 }
 
-void RgbdSlam::Process(const RgbdImages& images, double stamp, const std::string& name) {
-  if (finished_) throw InputError("slam: Process() after Finish()");
-  const auto cpu0 = ProcessCpuClock::now();
-  const auto wall0 = std::chrono::steady_clock::now();
-  FrameResult result;
-  result.index = static_cast<int>(frames_.size());
-  result.stamp = stamp;
-  result.name = name;
+bool RgbdSlam::IsResent(const RgbdImages& images, FrameResult* result) {
   const bool same_depth = SameImage(images.raw_depth, last_depth_), same_color = SameImage(images.color, last_color_);
   last_color_ = images.color;
   last_depth_ = images.raw_depth;
-  if (same_depth || same_color) {
-    result.status = same_depth ? FrameStatus::kSameDepth : FrameStatus::kSameColor;
-    frames_.push_back(result);
-    timer_.AddTotal(Since(cpu0), WallSince(wall0));
-    timer_.EndFrame();
-    return;
-  }
+  if (!same_depth && !same_color) return false;
+  result->status = same_depth ? FrameStatus::kSameDepth : FrameStatus::kSameColor;
+  return true;
+}
 
+LiftedFeatures RgbdSlam::DetectAndLift(const RgbdImages& images, cv::Mat* depth_metres, cv::Mat* depth_in_color) {
   std::vector<cv::KeyPoint> keypoints;
   cv::Mat descriptors;
-  {
-    const auto t0 = ProcessCpuClock::now();
-    front_end_.detector->detectAndCompute(images.gray, cv::noArray(), keypoints, descriptors);
-    const double host = Since(t0);
-    timer_.Add(Stage::kDetection, host);
-    if (front_end_.detector_run) timer_.AddAccel(Stage::kDetection, front_end_.detector_run(), host);
-  }
-  cv::Mat depth_metres, depth_in_color;
-  Stored current;
-  {
-    const auto t0 = ProcessCpuClock::now();
-    depth_metres = DepthToMetres(images.raw_depth, options_.camera);
-    depth_in_color = MapDepthToColor(depth_metres, options_.camera);
-    current.features = LiftFeatures(keypoints, descriptors, depth_in_color, options_.camera, options_.lifting);
-    timer_.Add(Stage::kLifting, Since(t0));
-  }
-  result.detected = current.features.detected;
-  result.lifted = static_cast<int>(current.features.size());
-  current.frame = result.index;
-  current.node = graph_.AddNode(Eigen::Isometry3d::Identity());
-  result.node = current.node;
+  const auto t0 = ProcessCpuClock::now();
+  front_end_.detector->detectAndCompute(images.gray, cv::noArray(), keypoints, descriptors);
+  const double host = Since(t0);
+  timer_.Add(Stage::kDetection, host);
+  if (front_end_.detector_run) timer_.AddAccel(Stage::kDetection, front_end_.detector_run(), host);
+  const auto t1 = ProcessCpuClock::now();
+  *depth_metres = DepthToMetres(images.raw_depth, options_.camera);
+  *depth_in_color = MapDepthToColor(*depth_metres, options_.camera);
+  LiftedFeatures features = LiftFeatures(keypoints, descriptors, *depth_in_color, options_.camera, options_.lifting);
+  timer_.Add(Stage::kLifting, Since(t1));
+  return features;
+}
 
-  // Recent frames, then the latest keyframes that are not among them.
+bool RgbdSlam::RegisterWithLatest(const Stored& current, FrameResult* result) {
+  // The recent frames, then the latest keyframes that are not among them.
   std::vector<std::pair<const Stored*, EdgeKind>> references;
   for (auto it = recent_.rbegin(); it != recent_.rend(); ++it) references.emplace_back(&*it, EdgeKind::kRecent);
   const int latest = static_cast<int>(keyframes_.size());
   for (int k = latest - 1; k >= std::max(0, latest - options_.keyframe_window); --k) {
     const Stored& kf = keyframes_[static_cast<size_t>(k)];
-    const bool listed = std::any_of(recent_.begin(), recent_.end(), [&](const Stored& s) { return s.node == kf.node; });
-    if (!listed) references.emplace_back(&kf, EdgeKind::kKeyframe);
+    if (!IsRecent(kf.node)) references.emplace_back(&kf, EdgeKind::kKeyframe);
   }
   bool latest_keyframe_registered = false;
   int best_node = -1;
@@ -146,19 +128,20 @@ void RgbdSlam::Process(const RgbdImages& images, double stamp, const std::string
     const Registration r = Register(current.features, *ref);
     if (!r.ok) continue;
     AddEdge(ref->node, current.node, kind, r);
-    ++result.registrations;
-    if (latest > 0 && ref->node == keyframes_.back().node) latest_keyframe_registered = true;
-    if (r.inliers > result.best_inliers) {
-      result.best_inliers = r.inliers;
+    ++result->registrations;
+    latest_keyframe_registered = latest_keyframe_registered || (latest > 0 && ref->node == keyframes_.back().node);
+    if (r.inliers > result->best_inliers) {
+      result->best_inliers = r.inliers;
       best_node = ref->node;
       best_motion = r.motion;
     }
   }
+  Eigen::Isometry3d& pose = graph_.poses[static_cast<size_t>(current.node)];
   if (best_node >= 0) {
-    graph_.poses[static_cast<size_t>(current.node)] = graph_.poses[static_cast<size_t>(best_node)] * best_motion;
+    pose = graph_.poses[static_cast<size_t>(best_node)] * best_motion;
   } else if (current.node > 0) {
-    result.status = FrameStatus::kLost;
-    graph_.poses[static_cast<size_t>(current.node)] = graph_.poses[static_cast<size_t>(current.node - 1)];
+    result->status = FrameStatus::kLost;
+    pose = graph_.poses[static_cast<size_t>(current.node - 1)];
     PoseGraphEdge e;
     e.from = current.node - 1;
     e.to = current.node;
@@ -166,36 +149,60 @@ void RgbdSlam::Process(const RgbdImages& images, double stamp, const std::string
     e.information = WeakPrior();
     graph_.edges.push_back(e);
   }
+  return latest_keyframe_registered;
+}
 
-  bool make_keyframe = false;
-  if (result.status == FrameStatus::kTracked && current.features.size() > 0) {
-    make_keyframe = keyframes_.empty() || !latest_keyframe_registered;
-    if (!make_keyframe) {
-      const Eigen::Isometry3d rel = graph_.poses[static_cast<size_t>(keyframes_.back().node)].inverse() *
-                                    graph_.poses[static_cast<size_t>(current.node)];
-      make_keyframe = rel.translation().norm() > options_.keyframe_translation || RotationDegrees(rel) > options_.keyframe_rotation_deg;
+bool RgbdSlam::WantsKeyframe(const Stored& current, const FrameResult& result, bool latest_keyframe_registered) const {
+  if (result.status != FrameStatus::kTracked || current.features.size() == 0) return false;
+  if (keyframes_.empty() || !latest_keyframe_registered) return true;
+  const Eigen::Isometry3d rel =
+      graph_.poses[static_cast<size_t>(keyframes_.back().node)].inverse() * graph_.poses[static_cast<size_t>(current.node)];
+  return rel.translation().norm() > options_.keyframe_translation || RotationDegrees(rel) > options_.keyframe_rotation_deg;
+}
+
+void RgbdSlam::AddKeyframe(const Stored& current, const RgbdImages& images, const cv::Mat& depth_metres, const cv::Mat& depth_in_color) {
+  const auto t0 = ProcessCpuClock::now();
+  const RegistrationCheck check = CheckRegistration(depth_metres, images.gray, options_.camera);
+  registration_.silhouette_gradient += check.silhouette_gradient * check.silhouette_pixels;
+  registration_.silhouette_pixels += check.silhouette_pixels;
+  registration_.mean_gradient += check.mean_gradient;
+  timer_.Add(Stage::kLifting, Since(t0));
+  const auto t1 = ProcessCpuClock::now();
+  keyframe_clouds_.push_back(FrameCloud(depth_in_color, images.color, options_.camera, options_.map.pixel_stride, options_.map.voxel));
+  timer_.Add(Stage::kMap, Since(t1));
+  keyframes_.push_back(current);
+}
+
+bool RgbdSlam::IsRecent(int node) const {
+  return std::any_of(recent_.begin(), recent_.end(), [node](const Stored& s) { return s.node == node; });
+}
+
+void RgbdSlam::Process(const RgbdImages& images, double stamp, const std::string& name) {
+  if (finished_) throw InputError("slam: Process() after Finish()");
+  const auto cpu0 = ProcessCpuClock::now();
+  const auto wall0 = std::chrono::steady_clock::now();
+  FrameResult result;
+  result.index = static_cast<int>(frames_.size());
+  result.stamp = stamp;
+  result.name = name;
+  if (!IsResent(images, &result)) {
+    cv::Mat depth_metres, depth_in_color;
+    Stored current;
+    current.features = DetectAndLift(images, &depth_metres, &depth_in_color);
+    current.frame = result.index;
+    current.node = graph_.AddNode(Eigen::Isometry3d::Identity());
+    result.detected = current.features.detected;
+    result.lifted = static_cast<int>(current.features.size());
+    result.node = current.node;
+    const bool latest_keyframe_registered = RegisterWithLatest(current, &result);
+    result.keyframe = WantsKeyframe(current, result, latest_keyframe_registered);
+    if (options_.loop_search == SlamOptions::LoopSearch::kEveryFrame || result.keyframe || result.status == FrameStatus::kLost) {
+      TestLoopCandidates(current, &result);
     }
+    if (result.keyframe) AddKeyframe(current, images, depth_metres, depth_in_color);
+    recent_.push_back(std::move(current));
+    while (static_cast<int>(recent_.size()) > options_.recent_frames) recent_.pop_front();
   }
-  if (options_.loop_search == SlamOptions::LoopSearch::kEveryFrame || make_keyframe || result.status == FrameStatus::kLost) {
-    TestLoopCandidates(current, &result);
-  }
-  if (make_keyframe) {
-    result.keyframe = true;
-    {
-      const auto t0 = ProcessCpuClock::now();
-      const RegistrationCheck check = CheckRegistration(depth_metres, images.gray, options_.camera);
-      registration_.silhouette_gradient += check.silhouette_gradient * check.silhouette_pixels;
-      registration_.silhouette_pixels += check.silhouette_pixels;
-      registration_.mean_gradient += check.mean_gradient;
-      timer_.Add(Stage::kLifting, Since(t0));
-    }
-    const auto t0 = ProcessCpuClock::now();
-    keyframe_clouds_.push_back(FrameCloud(depth_in_color, images.color, options_.camera, options_.map.pixel_stride, options_.map.voxel));
-    timer_.Add(Stage::kMap, Since(t0));
-    keyframes_.push_back(current);
-  }
-  recent_.push_back(std::move(current));
-  while (static_cast<int>(recent_.size()) > options_.recent_frames) recent_.pop_front();
   frames_.push_back(result);
   timer_.AddTotal(Since(cpu0), WallSince(wall0));
   timer_.EndFrame();
@@ -207,7 +214,7 @@ void RgbdSlam::TestLoopCandidates(const Stored& current, FrameResult* result) {
   const Eigen::Isometry3d pose = graph_.poses[static_cast<size_t>(current.node)];
   for (const int k : SampleLoopCandidates(keyframe_poses, options_.keyframe_window, pose, options_.loops, rng_)) {
     const Stored& kf = keyframes_[static_cast<size_t>(k)];
-    if (std::any_of(recent_.begin(), recent_.end(), [&](const Stored& s) { return s.node == kf.node; })) continue;
+    if (IsRecent(kf.node)) continue;
     ++loop_tested_;
     const Registration r = Register(current.features, kf);
     if (!r.ok) continue;

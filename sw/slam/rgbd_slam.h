@@ -109,6 +109,15 @@ class RgbdSlam {
     int frame = 0, node = 0;
     LiftedFeatures features;
   };
+  // The steps of Process().
+  bool IsResent(const RgbdImages& images, FrameResult* result);
+  LiftedFeatures DetectAndLift(const RgbdImages& images, cv::Mat* depth_metres, cv::Mat* depth_in_color);
+  // Registers against the recent frames and the latest keyframes, poses the frame from its strongest registration
+  // (or marks it lost); true when the latest keyframe registered.
+  bool RegisterWithLatest(const Stored& current, FrameResult* result);
+  bool WantsKeyframe(const Stored& current, const FrameResult& result, bool latest_keyframe_registered) const;
+  void AddKeyframe(const Stored& current, const RgbdImages& images, const cv::Mat& depth_metres, const cv::Mat& depth_in_color);
+  bool IsRecent(int node) const;
   Registration Register(const LiftedFeatures& current, const Stored& reference);
   void AddEdge(int from, int to, EdgeKind kind, const Registration& r);
   void TestLoopCandidates(const Stored& current, FrameResult* result);

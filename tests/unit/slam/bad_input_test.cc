@@ -71,7 +71,7 @@ TEST(BadInput, ColourAndDepthOfDifferentSizesAreRefusedWithBothSizes) {
 }
 
 // A textureless view (a white wall): no keypoints, so nothing to register against.
-fs::path WhiteWall(int frames) {
+fs::path WhiteWall(int frames, double gap_after_second = 0) {
   const fs::path d = FreshDir("wall");
   std::string list;
   std::mt19937 rng(1);
@@ -84,7 +84,8 @@ fs::path WhiteWall(int frames) {
     const std::string n = std::to_string(i);
     WriteImage(d / "rgb" / (n + ".png"), cv::Mat(480, 640, CV_8UC3, cv::Scalar::all(250 - i)));
     WriteImage(d / "depth" / (n + ".png"), depth);
-    list += std::to_string(i / 30.0) + " rgb/" + n + ".png " + std::to_string(i / 30.0) + " depth/" + n + ".png\n";
+    const std::string stamp = std::to_string(i / 30.0 + (i >= 2 ? gap_after_second : 0.0));
+    list += stamp + " rgb/" + n + ".png " + stamp + " depth/" + n + ".png\n";
   }
   WriteText(d / "associations.txt", list);
   return d;
@@ -101,6 +102,17 @@ TEST(BadInput, AWhiteWallIsReportedAsTrackingLossAndEveryFrameStillHasAPose) {
   EXPECT_EQ(r.trajectory.size(), 3u);
   const std::string text = FormatReport(r);
   EXPECT_NE(text.find("tracking lost on frames 1 2"), std::string::npos) << text;
+}
+
+TEST(BadInput, AGapInTheListIsReportedWithItsFrames) {
+  RunOptions o;
+  o.data = WhiteWall(4, 1.0);
+  o.slam.front_end.accel.backend = accel::Backend::kOff;
+  const RunReport r = RunSlam(o);
+  ASSERT_EQ(r.notes.size(), 1u);
+  const std::string text = FormatReport(r);
+  EXPECT_NE(text.find("note: time gap between frames 1 -> 2 (associations.txt:3): 1.033 s (median step 0.033 s)"),
+            std::string::npos) << text;
 }
 
 TEST(BadInput, RefusesAFullOutputFolderBeforeReadingAnyImage) {

@@ -1,6 +1,6 @@
 // orb_kitti_protocol: ORB's KITTI relative-rotation error against cv::ORB, measured so that 10 % can be resolved.
 //
-// Pairs: every (i, i+1) and (i, i+5) of kitti07-mini's 160 frames (159 + 155), and within them the fixed
+// Pairs: every (i, i+1) and (i, i+5) of kitti07-mini's 160 frames (159 + 155), and within them a fixed
 // subset, i = 0, 8, ..., 152 for both gaps (20 + 20). Per arm (extractor) every frame is described once and every
 // pair matched once (BFMatcher Hamming 2-NN, ratio 0.8); only the seeded E-RANSAC + recoverPose runs repeat, with
 // generator states 1..S for every arm (seed set A) and S+1..2S for the noise-floor arm (cv::ORB again, seed set B).

@@ -177,7 +177,7 @@ void BM_LocalBundleAdjustment(benchmark::State& state) {
     state.ResumeTiming();
     report = LocalBundleAdjust(&copy, window, KittiPair().camera, vo.bundle_adjustment, vo.front_end.scale_factor);
     // The whole struct: DoNotOptimize on its double member left a garbage value there with this GCC and
-    // benchmark 1.7.1 (final_rms_px read 4.7e-310; google/benchmark issue 903 describes the same for doubles).
+    // benchmark 1.7.1 (final_rms_px read 4.7e-310; google/benchmark#903 describes the same for doubles).
     benchmark::DoNotOptimize(report);
   }
   state.counters["poses"] = report.poses;

@@ -297,8 +297,8 @@ void Report(const Results& results, const Options& o) {
   };
   const int block = o.block;
   const std::vector<Set> sets = {
-      {"gap 1, issue subset (20)", [](const Pair& p) { return p.gap == 1 && InSubset(p); }, 1},
-      {"gap 5, issue subset (20)", [](const Pair& p) { return p.gap == 5 && InSubset(p); }, 1},
+      {"gap 1, fixed subset (20)", [](const Pair& p) { return p.gap == 1 && InSubset(p); }, 1},
+      {"gap 5, fixed subset (20)", [](const Pair& p) { return p.gap == 5 && InSubset(p); }, 1},
       {"gap 1, all (159)", [](const Pair& p) { return p.gap == 1; }, block},
       {"gap 5, all (155)", [](const Pair& p) { return p.gap == 5; }, block},
       {"both gaps, all (314)", [](const Pair&) { return true; }, block},

@@ -9,6 +9,7 @@
 
 #include "drivers/device/errors.h"
 #include "drivers/device/hex.h"
+#include "drivers/device/ip_identity.h"
 #include "regs/match_regs.h"
 
 namespace covis::drivers {
@@ -19,7 +20,16 @@ using match::Metric;
 using match::Neighbour;
 using match::NeighbourLists;
 
+std::string MatchAccelCompatible() { return "covis,match-accel-" + std::to_string(regs::kVersionMajor); }
+
 namespace {
+
+IpIdentity MatchAccelIdentity() {
+  return IpIdentity{regs::kId, regs::kIdValue, "MATC", regs::kVersion, regs::kVersionMajor, MatchAccelCompatible()};
+}
+
+// PG021 has no ID register: only the node can say what the slot holds.
+IpIdentity DmaIdentity() { return IpIdentity{0, 0, "AXI DMA", 0, 0, kAxiDmaCompatible}; }
 
 // What the train memory of the IP behind each platform holds: the key of the train set the last run left on chip,
 // 0 when unknown. Kept per platform, not per driver: the engines sharing one accelerator each drive the same IP,
@@ -46,8 +56,6 @@ void SetChipKey(const Platform& platform, uint64_t key) {
   std::lock_guard<std::mutex> lock(chips.mutex);
   chips.key[&platform] = key;
 }
-
-std::string Where(const Device& d) { return d.info().name + " at " + Hex(d.info().base_address); }
 
 std::string StatusText(uint32_t status) {
   const std::pair<uint32_t, const char*> bits[] = {
@@ -91,29 +99,20 @@ MatchDriver::MatchDriver(Platform& platform, const MatchDriverOptions& options)
   options_.Check();
   accel_ = platform_.Open(options_.accel_device);
   dma_device_ = platform_.Open(options_.dma_device);
-  const uint32_t id = accel_->Read32(regs::kId);
-  version_ = accel_->Read32(regs::kVersion);
-  if (id != regs::kIdValue) {
-    throw DeviceError(Where(*accel_) + ": ID register reads " + Hex(id) + ", expected " + Hex(regs::kIdValue) +
-                      " (MATC): wrong bitstream or wrong device-tree node");
+  identity_ = IdentifyIp(*accel_, MatchAccelIdentity());
+  version_ = identity_.version;
+  lanes_ = IpParameter(*accel_, regs::kLanes, "covis,lanes", "LANES");
+  train_words_ = IpParameter(*accel_, regs::kTrainWords, "covis,train-words", "TRAIN_WORDS");
+  if (train_words_ > (1u << 24)) {
+    throw DeviceError(DeviceWhere(*accel_) + ": implausible build parameter TRAIN_WORDS " + std::to_string(train_words_));
   }
-  if ((version_ >> 16) != regs::kVersionMajor) {
-    throw DeviceError(Where(*accel_) + ": register map version " + Hex(version_) + " has major " +
-                      std::to_string(version_ >> 16) + ", this driver speaks major " +
-                      std::to_string(regs::kVersionMajor));
-  }
-  lanes_ = accel_->Read32(regs::kLanes);
-  train_words_ = accel_->Read32(regs::kTrainWords);
-  if (lanes_ == 0 || train_words_ == 0 || train_words_ > (1u << 24)) {
-    throw DeviceError(Where(*accel_) + ": implausible build parameters LANES " + std::to_string(lanes_) +
-                      ", TRAIN_WORDS " + std::to_string(train_words_));
-  }
+  IdentifyIp(*dma_device_, DmaIdentity());
   dma_ = std::make_unique<AxiDma>(*dma_device_, options_.dma, platform_.dma_region());
   dma_->Reset();
-  accel_->Write32(regs::kIsr, accel_->Read32(regs::kIsr));
+  // The driver waits for the DMA's S2MM interrupt, then for the IP's done interrupt.
   accel_->Write32(regs::kGie, 1);
   accel_->Write32(regs::kIer, regs::kIrqDone);
-  accel_->EnableInterrupt();
+  RearmInterrupt();
   SetChipKey(platform_, 0);
 }
 
@@ -131,7 +130,15 @@ int MatchDriver::TileRows(Metric metric, int dims) const {
 void MatchDriver::SoftReset() {
   ForgetChip();
   dma_->Reset();
-  accel_->Write32(regs::kIsr, accel_->Read32(regs::kIsr));
+  RearmInterrupt();
+}
+
+// A done that an earlier process (or a run that timed out) left set would hold the level line high, and UIO
+// masks the line after counting its event until it is enabled again: acknowledge at the IP first, then drop the
+// counted event, then unmask.
+void MatchDriver::RearmInterrupt() {
+  accel_->Write32(regs::kIsr, accel_->Read32(regs::kIsr));  // toggle-on-write: clears what was set
+  accel_->DiscardInterrupts();
   accel_->EnableInterrupt();
 }
 
@@ -159,7 +166,7 @@ NeighbourLists MatchDriver::Search(Metric metric, const ByteRows& query, const B
   const size_t beat_limit = dma_->max_transfer_bytes() / 8;
   int tile_rows = TileRows(metric, dims);
   if (static_cast<size_t>(words) * 2 > beat_limit) {
-    throw DeviceError(Where(*dma_device_) + ": the DMA's " + std::to_string(options_.dma.length_bits) +
+    throw DeviceError(DeviceWhere(*dma_device_) + ": the DMA's " + std::to_string(options_.dma.length_bits) +
                       "-bit length register (at most " + std::to_string(dma_->max_transfer_bytes()) +
                       " bytes) cannot carry one train row and one query of " +
                       std::to_string(words * 8) + " bytes each; build the DMA with a wider length register");
@@ -237,7 +244,7 @@ void MatchDriver::RunOnce(const Run& run, std::vector<uint64_t>* beats_out) {
     // Say what the IP was doing; the registers may be unreachable too after a bus fault.
     std::string ip;
     try {
-      ip = "; " + Where(*accel_) + " CTRL " + Hex(accel_->Read32(regs::kCtrl)) + ", STATUS " +
+      ip = "; " + DeviceWhere(*accel_) + " CTRL " + Hex(accel_->Read32(regs::kCtrl)) + ", STATUS " +
            StatusText(accel_->Read32(regs::kStatus));
     } catch (const DeviceError& e2) {
       ip = std::string("; ") + e2.what();
@@ -246,21 +253,27 @@ void MatchDriver::RunOnce(const Run& run, std::vector<uint64_t>* beats_out) {
   }
   // The results are in memory; ap_done rises once the last result beat was accepted.
   if (!accel_->WaitInterrupt(options_.timeout)) {
-    throw DeviceError(Where(*accel_) + ": results arrived but the IP did not signal done (CTRL " +
+    throw DeviceError(DeviceWhere(*accel_) + ": results arrived but the IP did not signal done (CTRL " +
                       Hex(accel_->Read32(regs::kCtrl)) + ")");
   }
   const uint32_t isr = accel_->Read32(regs::kIsr);
   accel_->Write32(regs::kIsr, isr);  // toggle-on-write: clears what was set
   accel_->EnableInterrupt();
+  // The line carries done only (IER): a wake without it is not the end of this run, and STATUS may be another's.
+  if (!(isr & regs::kIrqDone)) {
+    throw DeviceError(DeviceWhere(*accel_) + ": interrupt without the done bit (ISR " + Hex(isr) + ", CTRL " +
+                      Hex(accel_->Read32(regs::kCtrl)) + ")");
+  }
   const uint32_t status = accel_->Read32(regs::kStatus);
   last_run_.core_cycles += accel_->Read32(regs::kCycles);
   if (status != 0) {
-    throw DeviceError(Where(*accel_) + ": status register " + StatusText(status) + " after a run of " +
+    throw DeviceError(DeviceWhere(*accel_) + ": status register " + StatusText(status) + " after a run of " +
                       std::to_string(run.train_rows) + " train rows (first " + std::to_string(run.train_first) +
                       (run.keep_train ? ", kept on chip" : "") + ") x " + std::to_string(run.query_rows) + " queries");
   }
+  dma_->CheckMm2sDone();  // a clean run read every train row and query
   if (received != out_bytes) {
-    throw DeviceError(Where(*dma_device_) + ": DMA wrote " + std::to_string(received) + " result bytes to " +
+    throw DeviceError(DeviceWhere(*dma_device_) + ": DMA wrote " + std::to_string(received) + " result bytes to " +
                       Hex(run.out->bus_address()) + ", expected " + std::to_string(out_bytes) + " (" +
                       std::to_string(run.query_rows) + " queries x k " + std::to_string(run.k) + " x 8)");
   }
@@ -287,7 +300,7 @@ void MatchDriver::RunOnce(const Run& run, std::vector<uint64_t>* beats_out) {
         }
       }
       if (!ok) {
-        throw DeviceError(Where(*accel_) + ": result beat " + std::to_string(i) + " at " +
+        throw DeviceError(DeviceWhere(*accel_) + ": result beat " + std::to_string(i) + " at " +
                           Hex(run.out->bus_address() + 8 * i) + " (" + Hex(beat >> 32) + ":" +
                           Hex(beat & 0xFFFF'FFFFu) + ") is not rank " + std::to_string(r) + " of query " +
                           std::to_string(run.query_first + q) + " against train rows " +

@@ -18,6 +18,7 @@
 
 #include "drivers/device/axi_dma.h"
 #include "drivers/device/device.h"
+#include "drivers/device/ip_identity.h"
 #include "drivers/match/match_records.h"
 
 namespace covis::drivers {
@@ -43,9 +44,16 @@ struct MatchRunStats {
   int train_uploads = 0;     // runs that streamed train rows (the others searched the train set kept on chip)
 };
 
+// The device-tree compatible of match_accel with this driver's register-map major ("covis,match-accel-2").
+std::string MatchAccelCompatible();
+
 class MatchDriver {
  public:
-  // Opens both devices and checks the IP's ID and VERSION registers: DeviceError on a mismatch.
+  // Opens both devices and identifies them (ip_identity.h): the hand RTL by its ID and VERSION registers, a Vitis
+  // export of match_accel by its device-tree compatible, LANES and TRAIN_WORDS from the node's "covis,lanes" and
+  // "covis,train-words" when the registers read 0. DeviceError on a mismatch (another bitstream, a register map
+  // this driver does not know, or a node naming another IP). Leaves the IP's interrupt acknowledged, its stale
+  // events dropped and the line enabled, whatever an earlier process left behind.
   MatchDriver(Platform& platform, const MatchDriverOptions& options);
 
   // A key no other train set of this process has, for Search's `train_key`.
@@ -65,7 +73,8 @@ class MatchDriver {
   // The caller reset the fabric (PL reset line): the on-chip train set is lost.
   void ForgetChip();
 
-  uint32_t version() const { return version_; }
+  uint32_t version() const { return version_; }  // 0 for a Vitis export (no VERSION register)
+  const IdentifiedIp& identity() const { return identity_; }
   uint32_t lanes() const { return lanes_; }
   uint32_t train_words() const { return train_words_; }
   // Train rows one run can hold for this metric and size.
@@ -75,11 +84,13 @@ class MatchDriver {
  private:
   struct Run;
   void RunOnce(const Run& run, std::vector<uint64_t>* beats_out);
+  void RearmInterrupt();
 
   Platform& platform_;
   MatchDriverOptions options_;
   std::unique_ptr<Device> accel_, dma_device_;
   std::unique_ptr<AxiDma> dma_;
+  IdentifiedIp identity_;
   uint32_t version_ = 0, lanes_ = 0, train_words_ = 0;
   MatchRunStats last_run_;
 };

@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "drivers/device/errors.h"
+#include "drivers/device/hex.h"
 #include "regs/orb_level_regs.h"
 #include "regs/orb_patch_regs.h"
 
@@ -11,6 +12,9 @@ namespace covis::drivers {
 
 namespace lregs = covis::regs::orb_level;
 namespace pregs = covis::regs::orb_patch;
+
+std::string OrbLevelAccelCompatible() { return "covis,orb-level-accel-" + std::to_string(lregs::kVersionMajor); }
+std::string OrbPatchAccelCompatible() { return "covis,orb-patch-accel-" + std::to_string(pregs::kVersionMajor); }
 
 namespace {
 
@@ -27,6 +31,7 @@ OrbIpMap LevelMap() {
                   lregs::kIdValue,
                   lregs::kVersion,
                   lregs::kVersionMajor,
+                  OrbLevelAccelCompatible(),
                   lregs::kStatus,
                   lregs::kCycles,
                   {{lregs::kStatusBadSize, "bad_size"},
@@ -41,6 +46,7 @@ OrbIpMap PatchMap() {
                   pregs::kIdValue,
                   pregs::kVersion,
                   pregs::kVersionMajor,
+                  OrbPatchAccelCompatible(),
                   pregs::kStatus,
                   pregs::kCycles,
                   {{pregs::kStatusBadSize, "bad_size"},
@@ -53,7 +59,7 @@ OrbIpMap PatchMap() {
 uint32_t Bus32(const DmaBuffer& b) { return static_cast<uint32_t>(b.bus_address()); }
 
 std::string Range(const DmaBuffer& b) {
-  return "[" + OrbHex(b.bus_address()) + ", " + OrbHex(b.bus_address() + b.size()) + ")";
+  return "[" + Hex(b.bus_address()) + ", " + Hex(b.bus_address() + b.size()) + ")";
 }
 
 // FAST's 3x3 suppression is strict, so no two corners touch: at most one in four of the edge-filtered pixels.
@@ -88,8 +94,8 @@ OrbDriver::OrbDriver(Platform& platform, const OrbDriverOptions& options) : plat
   options_.Check();
   level_ = std::make_unique<OrbIp>(platform_, options_.level_device, LevelMap());
   patch_ = std::make_unique<OrbIp>(platform_, options_.patch_device, PatchMap());
-  max_width_ = level_->Read(lregs::kMaxWidth);
-  max_height_ = level_->Read(lregs::kMaxHeight);
+  max_width_ = level_->Parameter(lregs::kMaxWidth, "covis,max-width", "MAX_WIDTH");
+  max_height_ = level_->Parameter(lregs::kMaxHeight, "covis,max-height", "MAX_HEIGHT");
 }
 
 OrbDriver::~OrbDriver() = default;
@@ -111,18 +117,18 @@ void OrbDriver::CheckBuffer(const DmaBuffer& buffer, size_t bytes, const std::st
   const uint64_t address = buffer.bus_address();
   if (bytes > buffer.size()) {
     throw DeviceError("ORB " + what + ": " + std::to_string(bytes) + " bytes do not fit the " +
-                      std::to_string(buffer.size()) + "-byte buffer at " + OrbHex(address));
+                      std::to_string(buffer.size()) + "-byte buffer at " + Hex(address));
   }
   if (address % kAlign != 0) {
-    throw DeviceError("ORB " + what + " buffer at " + OrbHex(address) + " is not 8-byte aligned");
+    throw DeviceError("ORB " + what + " buffer at " + Hex(address) + " is not 8-byte aligned");
   }
   if (!platform_.dma_region().Contains(address, bytes)) {
-    throw DeviceError("ORB " + what + " buffer " + OrbHex(address) + " + " + std::to_string(bytes) +
-                      " bytes lies outside the DMA region " + OrbHex(platform_.dma_region().bus_base) + " + " +
+    throw DeviceError("ORB " + what + " buffer " + Hex(address) + " + " + std::to_string(bytes) +
+                      " bytes lies outside the DMA region " + Hex(platform_.dma_region().bus_base) + " + " +
                       std::to_string(platform_.dma_region().size));
   }
   if (address + bytes > (uint64_t{1} << 32)) {
-    throw DeviceError("ORB " + what + " buffer " + OrbHex(address) + " + " + std::to_string(bytes) +
+    throw DeviceError("ORB " + what + " buffer " + Hex(address) + " + " + std::to_string(bytes) +
                       " bytes is beyond the IPs' 32-bit addresses");
   }
 }
@@ -247,7 +253,7 @@ OrbLevelPass OrbDriver::WaitLevel(int k) {
   if (bad < pass.corners.size()) {
     const OrbCornerRecord& c = pass.corners[bad];
     throw DeviceError(level_->where() + ": " + what + ": corner record " + std::to_string(bad) + " at " +
-                      OrbHex(l.corners->bus_address() + kOrbCornerRecordBytes * bad) + " (" + OrbHex(words[bad]) +
+                      Hex(l.corners->bus_address() + kOrbCornerRecordBytes * bad) + " (" + Hex(words[bad]) +
                       ": x " + std::to_string(c.x) + ", y " + std::to_string(c.y) +
                       ") is not inside the edge of the level in raster order");
   }
@@ -320,7 +326,7 @@ std::string OrbDriver::DescribeRecordPlace(int k, size_t i) const {
   const uint64_t base = buffers_ && buffers_->records ? buffers_->records->bus_address() : 0;
   const uint64_t address = base + i * kOrbDescribeRecordBytes;
   return patch_->where() + ": describe record " + std::to_string(i) + " of level " + std::to_string(k) + " at " +
-         OrbHex(address);
+         Hex(address);
 }
 
 }  // namespace covis::drivers

@@ -19,6 +19,10 @@
 
 namespace covis::drivers {
 
+// The device-tree compatibles of the two IPs with this driver's register-map majors ("covis,orb-level-accel-1").
+std::string OrbLevelAccelCompatible();
+std::string OrbPatchAccelCompatible();
+
 struct OrbDriverOptions {
   std::string level_device = "orb_level_accel";
   std::string patch_device = "orb_patch_accel";
@@ -60,7 +64,9 @@ struct OrbDescribePass {
 
 class OrbDriver {
  public:
-  // Opens both IPs and checks their ID and VERSION registers: DeviceError on a mismatch or when one is missing.
+  // Opens both IPs and identifies them (OrbIp): the hand RTL by ID and VERSION, a Vitis export by its device-tree
+  // compatible, MAX_WIDTH / MAX_HEIGHT from the node's "covis,max-width" / "covis,max-height" when the registers
+  // read 0. DeviceError on a mismatch or when one is missing.
   OrbDriver(Platform& platform, const OrbDriverOptions& options);
   ~OrbDriver();
 
@@ -97,6 +103,8 @@ class OrbDriver {
   uint32_t max_height() const { return max_height_; }
   uint32_t level_version() const { return level_->version(); }
   uint32_t patch_version() const { return patch_->version(); }
+  const IdentifiedIp& level_identity() const { return level_->identity(); }
+  const IdentifiedIp& patch_identity() const { return patch_->identity(); }
 
  private:
   struct Buffers;

@@ -20,6 +20,7 @@ class RegisterOverride : public drivers::Device {
   uint32_t Read32(uint32_t offset) override { return offset == offset_ ? value_ : inner_->Read32(offset); }
   void Write32(uint32_t offset, uint32_t value) override { inner_->Write32(offset, value); }
   void EnableInterrupt() override { inner_->EnableInterrupt(); }
+  void DiscardInterrupts() override { inner_->DiscardInterrupts(); }
   bool WaitInterrupt(std::chrono::microseconds timeout) override { return inner_->WaitInterrupt(timeout); }
 
  private:

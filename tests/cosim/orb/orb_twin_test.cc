@@ -222,13 +222,13 @@ TEST(OrbTwin, IdOrVersionMismatchIsRefused) {
     // The fallback path: the engine on a refusing platform runs in software from the start.
     OrbAccelEngine orb(Options(100), accel::Accelerator::OnPlatform(
                                          std::make_unique<test::RegisterOverridePlatform>(
-                                             o, "orb_patch_accel", regs::orb_patch::kId, 0),
+                                             o, "orb_patch_accel", regs::orb_patch::kId, 0x1234'5678),
                                          Sim()));
     EXPECT_FALSE(orb.accelerated());
     const cv::Mat gray = Texture(160, 120, 3);
     EXPECT_EQ(cosim::OrbFeaturesDiff(orb.Extract(gray, cv::Mat()), ExtractOrbGolden(gray, cv::Mat(), Options(100))),
               "");
-    EXPECT_NE(orb.fallback().last_reason().find("ID register reads 0x00000000"), std::string::npos)
+    EXPECT_NE(orb.fallback().last_reason().find("ID register reads 0x12345678"), std::string::npos)
         << orb.fallback().last_reason();
   }
   sim::SimPlatform real(o);

@@ -18,6 +18,7 @@
 #include "sw/core/error.h"
 #include "sw/fast/fast_accel_engine.h"
 #include "sw/fast/fast_detector.h"
+#include "tests/support/board_fakes.h"
 #include "tests/support/register_override.h"
 #include "tests/support/test_data.h"
 
@@ -220,49 +221,15 @@ TEST(FastDriver, IdOrVersionMismatchIsRefused) {
   }
 }
 
-// ---- What a board has that the twin has not, modelled around the twin's devices ----
+// ---- What a board has that the twin has not (tests/support/board_fakes.h) ----
 
-// A platform around the twin whose `wrap` may replace a device as it is opened.
-class WrappingPlatform : public sim::SimPlatform {
- public:
-  using Wrap = std::function<std::unique_ptr<drivers::Device>(const std::string&, std::unique_ptr<drivers::Device>)>;
-  WrappingPlatform(const sim::SimOptions& options, Wrap wrap) : SimPlatform(options), wrap_(std::move(wrap)) {}
-  std::unique_ptr<drivers::Device> Open(const std::string& name) override { return wrap_(name, SimPlatform::Open(name)); }
+using test::UioInterrupt;
+using test::WrappingPlatform;
 
- private:
-  Wrap wrap_;
-};
-
-// The Vitis export of fast_accel: the hand RTL's register map without ID, VERSION and MAX_WIDTH (those words
-// read 0, as unmapped addresses of a Vitis s_axilite slave do), under the device-tree node the overlay gives it.
-class VitisExport : public drivers::Device {
- public:
-  VitisExport(std::unique_ptr<drivers::Device> inner, std::vector<std::string> compatible,
-              std::map<std::string, uint32_t> properties)
-      : inner_(std::move(inner)), info_(inner_->info()) {
-    info_.compatible = std::move(compatible);
-    info_.properties = std::move(properties);
-  }
-  const drivers::DeviceInfo& info() const override { return info_; }
-  uint32_t Read32(uint32_t offset) override {
-    if (offset == regs::fast::kId || offset == regs::fast::kVersion || offset == regs::fast::kMaxWidth) return 0;
-    return inner_->Read32(offset);
-  }
-  void Write32(uint32_t offset, uint32_t value) override { inner_->Write32(offset, value); }
-  void EnableInterrupt() override { inner_->EnableInterrupt(); }
-  void DiscardInterrupts() override { inner_->DiscardInterrupts(); }
-  bool WaitInterrupt(std::chrono::microseconds timeout) override { return inner_->WaitInterrupt(timeout); }
-
- private:
-  std::unique_ptr<drivers::Device> inner_;
-  drivers::DeviceInfo info_;
-};
-
+// The Vitis export of fast_accel has no ID, VERSION or MAX_WIDTH register.
 WrappingPlatform::Wrap AsVitisExport(std::vector<std::string> compatible, std::map<std::string, uint32_t> properties) {
-  return [=](const std::string& name, std::unique_ptr<drivers::Device> device) -> std::unique_ptr<drivers::Device> {
-    if (name != "fast_accel") return device;
-    return std::make_unique<VitisExport>(std::move(device), compatible, properties);
-  };
+  return test::AsVitisExport("fast_accel", {regs::fast::kId, regs::fast::kVersion, regs::fast::kMaxWidth},
+                             std::move(compatible), std::move(properties));
 }
 
 const std::vector<std::string> kFastNode{"covis,fast-accel-1", "generic-uio"};
@@ -328,48 +295,9 @@ TEST(FastDriver, BoardVitisExportWithoutIdRegistersIsIdentifiedByItsNode) {
   }
 }
 
-// UIO's interrupt as a board has it: events are counted per open file, a wait ends on an event counted since the
-// last read, and the line stays masked after an event until EnableInterrupt. Left() puts it where an earlier
-// process that stopped mid-run (or a run that timed out) leaves it: an event counted and the line masked.
-class UioInterrupt : public drivers::Device {
- public:
-  explicit UioInterrupt(std::unique_ptr<drivers::Device> inner) : inner_(std::move(inner)) {}
-  void Left() { counted_ = masked_ = true; }
-  const drivers::DeviceInfo& info() const override { return inner_->info(); }
-  uint32_t Read32(uint32_t offset) override { return inner_->Read32(offset); }
-  void Write32(uint32_t offset, uint32_t value) override { inner_->Write32(offset, value); }
-  void EnableInterrupt() override {
-    masked_ = false;
-    inner_->EnableInterrupt();
-  }
-  void DiscardInterrupts() override {
-    counted_ = false;
-    inner_->DiscardInterrupts();
-  }
-  bool WaitInterrupt(std::chrono::microseconds timeout) override {
-    if (counted_) {
-      counted_ = false;
-      return true;
-    }
-    if (masked_ || !inner_->WaitInterrupt(timeout)) return false;
-    masked_ = true;
-    return true;
-  }
-
- private:
-  std::unique_ptr<drivers::Device> inner_;
-  bool counted_ = false, masked_ = false;
-};
-
 TEST(FastDriver, BoardInterruptsLeftPendingAreClearedAtStartAndBySoftReset) {
   std::vector<UioInterrupt*> lines;
-  WrappingPlatform p(Sim().sim, [&](const std::string& name, std::unique_ptr<drivers::Device> device) {
-    if (name != "fast_accel" && name != "fast_dma") return device;
-    auto line = std::make_unique<UioInterrupt>(std::move(device));
-    line->Left();
-    lines.push_back(line.get());
-    return std::unique_ptr<drivers::Device>(std::move(line));
-  });
+  WrappingPlatform p(Sim().sim, test::WithLeftInterrupts({"fast_accel", "fast_dma"}, &lines));
   const cv::Mat image = Noise(64, 48, 21);
   drivers::FastDriver driver(p, drivers::FastDriverOptions{});
   ASSERT_EQ(lines.size(), 2u);

@@ -6,6 +6,9 @@
 
 #include <cstdio>
 #include <functional>
+#include <map>
+#include <string>
+#include <vector>
 
 #include "drivers/device/hex.h"
 #include "drivers/match/match_driver.h"
@@ -16,6 +19,7 @@
 #include "sw/core/error.h"
 #include "sw/match/knn_golden.h"
 #include "sw/match/match_accel_engine.h"
+#include "tests/support/board_fakes.h"
 #include "tests/support/register_override.h"
 #include "tests/support/test_data.h"
 #include "tests/unit/match/real_descriptors.h"
@@ -326,6 +330,144 @@ TEST(MatchDriver, IdOrVersionMismatchIsRefused) {
   {
     auto p = Overriding(o, regs::match::kVersion, regs::match::kVersionValue + 1);  // a newer minor is fine
     EXPECT_NO_THROW(MatchDriver(p, MatchDriverOptions{}));
+  }
+}
+
+// ---- What a board has that the twin has not (tests/support/board_fakes.h) ----
+
+using test::UioInterrupt;
+using test::WrappingPlatform;
+
+constexpr match::Metric kHamming = match::Metric::kHamming;  // the driver's metric
+
+match::ByteRows Rows(const cv::Mat& m) { return match::ByteRows{m.data, m.rows, m.cols, m.step[0]}; }
+
+// The Vitis export of match_accel has no ID, VERSION, LANES, TRAIN_WORDS or L2_LANES register.
+WrappingPlatform::Wrap AsVitisExport(std::vector<std::string> compatible, std::map<std::string, uint32_t> properties) {
+  return test::AsVitisExport("match_accel",
+                             {regs::match::kId, regs::match::kVersion, regs::match::kLanes, regs::match::kTrainWords,
+                              regs::match::kL2Lanes},
+                             std::move(compatible), std::move(properties));
+}
+
+const std::vector<std::string> kMatchNode{"covis,match-accel-2", "generic-uio"};
+
+TEST(MatchDriver, BoardTwinSlotsCarryTheOverlaysCompatibles) {
+  SimPlatform twin(Sim().sim);
+  std::map<std::string, std::vector<std::string>> compatible;
+  for (const auto& info : twin.List()) compatible[info.name] = info.compatible;
+  EXPECT_EQ(compatible["match_accel"], (std::vector<std::string>{MatchAccelCompatible(), "generic-uio"}));
+  EXPECT_EQ(compatible["match_dma"], (std::vector<std::string>{kAxiDmaCompatible, "generic-uio"}));
+  MatchDriver driver(twin, MatchDriverOptions{});
+  EXPECT_TRUE(driver.identity().by_registers);
+  EXPECT_TRUE(driver.identity().by_device_tree);
+}
+
+// The block design instantiates the Vitis export; its register map has no ID, VERSION or parameter registers, so
+// the driver identifies match_accel by the overlay's compatible and takes LANES and TRAIN_WORDS from its cells.
+TEST(MatchDriver, BoardVitisExportWithoutIdRegistersIsIdentifiedByItsNode) {
+  const SimOptions o = Sim().sim;
+  const cv::Mat q = test::RandomDescriptors(60, 32, 256, 31), t = test::RandomDescriptors(500, 32, 256, 32);
+  SimPlatform plain(o);
+  MatchDriver reference(plain, MatchDriverOptions{});
+  const auto expected = reference.Search(kHamming, Rows(q), Rows(t), 3);
+  {
+    WrappingPlatform p(o, AsVitisExport(kMatchNode, {{"covis,lanes", 26}, {"covis,train-words", 4096}}));
+    MatchDriver driver(p, MatchDriverOptions{});
+    EXPECT_EQ(driver.version(), 0u);
+    EXPECT_TRUE(driver.identity().by_device_tree);
+    EXPECT_FALSE(driver.identity().by_registers);
+    EXPECT_EQ(driver.lanes(), 26u);
+    EXPECT_EQ(driver.train_words(), 4096u);
+    EXPECT_EQ(driver.Search(kHamming, Rows(q), Rows(t), 3), expected);
+    EXPECT_EQ(driver.last_run().runs, 1);
+  }
+  {
+    // The node's capacity is what the driver tiles by: 128 train words of 256 bits hold 128 rows of 32 bytes.
+    WrappingPlatform p(o, AsVitisExport(kMatchNode, {{"covis,lanes", 26}, {"covis,train-words", 128}}));
+    MatchDriver driver(p, MatchDriverOptions{});
+    EXPECT_EQ(driver.TileRows(kHamming, 32), 128);
+    EXPECT_EQ(driver.Search(kHamming, Rows(q), Rows(t), 3), expected);
+    EXPECT_EQ(driver.last_run().runs, 4);
+  }
+  {
+    WrappingPlatform p(o, AsVitisExport(kMatchNode, {{"covis,lanes", 26}}));
+    try {
+      MatchDriver driver(p, MatchDriverOptions{});
+      FAIL() << "no TRAIN_WORDS from anywhere";
+    } catch (const DeviceError& e) {
+      EXPECT_NE(std::string(e.what()).find("\"covis,train-words\""), std::string::npos) << e.what();
+    }
+  }
+  {
+    WrappingPlatform p(o, AsVitisExport({"generic-uio"}, {{"covis,lanes", 26}, {"covis,train-words", 4096}}));
+    try {
+      MatchDriver driver(p, MatchDriverOptions{});
+      FAIL() << "an IP without ID registers under a node that does not name it";
+    } catch (const DeviceError& e) {
+      EXPECT_NE(std::string(e.what()).find("does not name the IP"), std::string::npos) << e.what();
+    }
+  }
+  {
+    WrappingPlatform p(o, AsVitisExport({"covis,fast-accel-1", "generic-uio"}, {{"covis,lanes", 26}}));
+    try {
+      MatchDriver driver(p, MatchDriverOptions{});
+      FAIL() << "a node naming another IP";
+    } catch (const DeviceError& e) {
+      EXPECT_NE(std::string(e.what()).find("not \"covis,match-accel-2\""), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(MatchDriver, BoardInterruptsLeftPendingAreClearedAtStartAndBySoftReset) {
+  std::vector<UioInterrupt*> lines;
+  WrappingPlatform p(Sim().sim, test::WithLeftInterrupts({"match_accel", "match_dma"}, &lines));
+  const cv::Mat q = test::RandomDescriptors(40, 32, 256, 41), t = test::RandomDescriptors(90, 32, 256, 42);
+  SimPlatform plain(Sim().sim);
+  const auto expected = MatchDriver(plain, MatchDriverOptions{}).Search(kHamming, Rows(q), Rows(t), 2);
+  MatchDriver driver(p, MatchDriverOptions{});
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_EQ(driver.Search(kHamming, Rows(q), Rows(t), 2), expected);
+  EXPECT_EQ(driver.Search(kHamming, Rows(q), Rows(t), 2), expected);
+  for (auto* line : lines) line->Left();
+  driver.SoftReset();
+  EXPECT_EQ(driver.Search(kHamming, Rows(q), Rows(t), 2), expected);
+  // Without the soft reset, a stale DMA event ends the wait before the transfer did: refused, not misread.
+  for (auto* line : lines) line->Left();
+  try {
+    driver.Search(kHamming, Rows(q), Rows(t), 2);
+    FAIL() << "a stale interrupt was taken for the end of the transfer";
+  } catch (const DeviceError& e) {
+    EXPECT_NE(std::string(e.what()).find("interrupt without S2MM completion"), std::string::npos) << e.what();
+  }
+}
+
+// The IP's line carries done only (IER), so a wake whose ISR lacks the done bit is not the end of the run: its
+// STATUS and CYCLES may be another run's.
+TEST(MatchDriver, BoardInterruptWithoutTheDoneBitIsRefused) {
+  auto p = Overriding(Sim().sim, regs::match::kIsr, 0);
+  MatchDriver driver(p, MatchDriverOptions{});
+  const cv::Mat q = test::RandomDescriptors(10, 32, 256, 43);
+  try {
+    driver.Search(kHamming, Rows(q), Rows(q), 2);
+    FAIL() << "a wake without done was taken for the end of the run";
+  } catch (const DeviceError& e) {
+    EXPECT_NE(std::string(e.what()).find("interrupt without the done bit (ISR 0x00000000"), std::string::npos)
+        << e.what();
+  }
+}
+
+// S2MM can complete while MM2S still holds input the IP never took (PG021: MM2S_DMASR Idle stays 0): the run did
+// not consume what it was given, so its results are not trusted.
+TEST(MatchDriver, BoardMm2sThatDidNotFinishIsRefusedAfterACleanStatus) {
+  test::RegisterOverridePlatform p(Sim().sim, "match_dma", dma::kMm2sSr, 0);
+  MatchDriver driver(p, MatchDriverOptions{});
+  const cv::Mat q = test::RandomDescriptors(10, 32, 256, 44);
+  try {
+    driver.Search(kHamming, Rows(q), Rows(q), 2);
+    FAIL() << "results were taken while MM2S had not completed";
+  } catch (const DeviceError& e) {
+    EXPECT_NE(std::string(e.what()).find("has not completed"), std::string::npos) << e.what();
   }
 }
 

@@ -4,6 +4,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "drivers/orb/orb_driver.h"
 #include "drivers/orb/orb_records.h"
 #include "regs/orb_level_regs.h"
 #include "regs/orb_patch_regs.h"
@@ -170,7 +171,11 @@ struct FakeOrbPlatform::State {
     DeviceInfo info;
     bool is_level = true;
     std::map<uint32_t, uint32_t> regs;  // argument and output registers
-    bool busy = false, done = false, irq_enabled = true;
+    bool busy = false, done = false;
+    bool pending = false;  // started, its kernel not run yet: it runs while the driver waits
+    // UIO's interrupt (uio_pdrv_genirq on a level line): an event is counted when the line is high and not
+    // masked, and the line stays masked after it until EnableInterrupt; a wait takes a counted event.
+    bool counted = false, masked = false;
     uint32_t gie = 0, ier = 0, isr = 0;
     FakeIpFaults faults;
     int runs = 0;
@@ -247,14 +252,20 @@ class FakeDevice final : public drivers::Device {
     else if (offset == 0x08) s.ier = value & 3u;
     else if (offset == 0x0C) s.isr ^= value & 3u;
     else s.regs[offset] = value;
+    Sense(s);
   }
 
-  void EnableInterrupt() override { ip().irq_enabled = true; }
+  void EnableInterrupt() override {
+    ip().masked = false;
+    Sense(ip());
+  }
+  void DiscardInterrupts() override { ip().counted = false; }
 
   bool WaitInterrupt(std::chrono::microseconds) override {
     auto& s = ip();
-    if (!s.irq_enabled || !s.gie || (s.isr & s.ier) == 0) return false;  // the fake's time does not pass
-    s.irq_enabled = false;
+    if (!s.counted && s.pending && !s.faults.hang) Complete(s);
+    if (!s.counted) return false;  // the fake's time does not pass
+    s.counted = false;
     return true;
   }
 
@@ -273,16 +284,25 @@ class FakeDevice final : public drivers::Device {
     return s;
   }
 
+  static void Sense(FakeOrbPlatform::State::Ip& s) {
+    if (s.gie && (s.isr & s.ier) != 0 && !s.masked) s.counted = s.masked = true;
+  }
+
   void Run(FakeOrbPlatform::State::Ip& s) {
     ++s.runs;
     s.busy = true;
-    if (s.faults.hang) return;
+    s.pending = true;
+  }
+
+  void Complete(FakeOrbPlatform::State::Ip& s) {
+    s.pending = false;
     const auto outputs = (s.is_level ? state_->kernels.level : state_->kernels.patch)(s.regs, state_->ddr);
     for (const auto& [offset, value] : outputs) s.regs[offset] = value;
     s.regs[s.is_level ? lregs::kStatus : pregs::kStatus] |= s.faults.status_or;
     s.busy = false;
     s.done = true;
     s.isr |= s.ier & 1u;
+    Sense(s);
   }
 
   std::shared_ptr<FakeOrbPlatform::State> state_;
@@ -295,11 +315,13 @@ FakeOrbPlatform::FakeOrbPlatform(FakeOrbKernels kernels, size_t ddr_bytes, bool 
     : state_(std::make_shared<State>(std::move(kernels), ddr_bytes)) {
   State::Ip level;
   level.info = DeviceInfo{"orb_level_accel", 0x4000'0000, 0x1'0000, "fake slot 0"};
+  level.info.compatible = {drivers::OrbLevelAccelCompatible(), "generic-uio"};
   level.is_level = true;
   state_->ips.push_back(level);
   if (with_patch) {
     State::Ip patch;
     patch.info = DeviceInfo{"orb_patch_accel", 0x4001'0000, 0x1'0000, "fake slot 1"};
+    patch.info.compatible = {drivers::OrbPatchAccelCompatible(), "generic-uio"};
     patch.is_level = false;
     state_->ips.push_back(patch);
   }
@@ -331,14 +353,19 @@ drivers::DmaRegion FakeOrbPlatform::dma_region() const {
 
 bool FakeOrbPlatform::ResetFabric() {
   for (auto& ip : state_->ips) {
-    ip.busy = ip.done = false;
+    // The IPs' registers reset; the events UIO counted before stay counted (the driver drops them).
+    ip.busy = ip.done = ip.pending = false;
     ip.isr = ip.gie = ip.ier = 0;
-    ip.irq_enabled = true;
   }
   return true;
 }
 
 FakeIpFaults& FakeOrbPlatform::faults(const std::string& device_name) { return state_->Find(device_name).faults; }
+drivers::DeviceInfo& FakeOrbPlatform::node(const std::string& device_name) { return state_->Find(device_name).info; }
+void FakeOrbPlatform::LeaveInterruptPending(const std::string& device_name) {
+  auto& ip = state_->Find(device_name);
+  ip.counted = ip.masked = true;
+}
 int FakeOrbPlatform::runs(const std::string& device_name) const { return state_->Find(device_name).runs; }
 size_t FakeOrbPlatform::buffers_in_use() const { return state_->allocator.blocks_in_use(); }
 

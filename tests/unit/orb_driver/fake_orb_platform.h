@@ -1,7 +1,9 @@
 #pragma once
 // A Platform with the two ORB IPs as C++ models instead of the twin, for driver tests that need no Verilator build:
-// both devices have the register maps of hw/ip/orb/data/*.regs.json (ID, VERSION, ap_ctrl_hs, ISR toggle-on-write,
-// interrupt lines masked until EnableInterrupt like UIO) and, on start, run a kernel on a byte-addressed memory
+// both devices have the register maps of hw/ip/orb/data/*.regs.json (ID, VERSION, ap_ctrl_hs, ISR toggle-on-write)
+// under the overlay's device-tree nodes, UIO's interrupt (an event counted when the level line is high and not
+// masked, the line masked after it until EnableInterrupt, DiscardInterrupts dropping counted events) and, once
+// started, run a kernel — while the driver waits, as time passes only then — on a byte-addressed memory
 // that is kept apart from the buffers' CPU copies (only SyncForDevice / SyncForCpu move data, as on the board), so
 // a driver that forgets a sync or packs a record wrongly gets wrong results.
 //
@@ -57,6 +59,11 @@ class FakeOrbPlatform : public drivers::Platform {
   bool ResetFabric() override;
 
   FakeIpFaults& faults(const std::string& device_name);
+  // The device-tree node of a device (compatible, covis,* properties), as Open will report it.
+  drivers::DeviceInfo& node(const std::string& device_name);
+  // Puts the device's interrupt where an earlier process that stopped mid-run leaves it: an event counted, the
+  // line masked.
+  void LeaveInterruptPending(const std::string& device_name);
   int runs(const std::string& device_name) const;
   size_t buffers_in_use() const;
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <map>
 #include <random>
 
 #include "drivers/orb/orb_driver.h"
@@ -213,6 +214,114 @@ TEST(OrbDriver, IdentityIsChecked) {
     } catch (const DeviceError& e) {
       EXPECT_NE(std::string(e.what()).find("no device 'orb_patch_accel'"), std::string::npos) << e.what();
     }
+  }
+}
+
+// ---- What a board has that the fake's defaults have not ----
+
+// The Vitis exports of orb_level_accel and orb_patch_accel have the hand RTL's register maps without ID, VERSION,
+// MAX_WIDTH and MAX_HEIGHT (unmapped words read 0): the driver identifies them by the overlay's compatibles and
+// takes the limits from the node's cells.
+void AsVitisExport(FakeOrbPlatform& p, std::map<std::string, uint32_t> level_properties) {
+  for (uint32_t offset : {regs::orb_level::kId, regs::orb_level::kVersion, regs::orb_level::kMaxWidth,
+                          regs::orb_level::kMaxHeight}) {
+    p.faults("orb_level_accel").read_override[offset] = 0;
+  }
+  for (uint32_t offset : {regs::orb_patch::kId, regs::orb_patch::kVersion}) {
+    p.faults("orb_patch_accel").read_override[offset] = 0;
+  }
+  p.node("orb_level_accel").properties = std::move(level_properties);
+}
+
+TEST(OrbDriver, BoardNodesCarryTheOverlaysCompatibles) {
+  FakeOrbPlatform p(ReferenceOrbKernels());
+  OrbDriver driver(p, OrbDriverOptions{});
+  EXPECT_EQ(p.node("orb_level_accel").compatible[0], "covis,orb-level-accel-1");
+  EXPECT_EQ(p.node("orb_patch_accel").compatible[0], "covis,orb-patch-accel-1");
+  EXPECT_TRUE(driver.level_identity().by_registers);
+  EXPECT_TRUE(driver.level_identity().by_device_tree);
+  EXPECT_TRUE(driver.patch_identity().by_registers);
+  EXPECT_TRUE(driver.patch_identity().by_device_tree);
+}
+
+TEST(OrbDriver, BoardVitisExportWithoutIdRegistersIsIdentifiedByItsNode) {
+  const cv::Mat gray = Noise(320, 240, 9);
+  {
+    FakeOrbPlatform p(ReferenceOrbKernels());
+    AsVitisExport(p, {{"covis,max-width", 2048}, {"covis,max-height", 2048}});
+    OrbDriver driver(p, OrbDriverOptions{});
+    EXPECT_EQ(driver.level_version(), 0u);
+    EXPECT_EQ(driver.patch_version(), 0u);
+    EXPECT_TRUE(driver.level_identity().by_device_tree);
+    EXPECT_FALSE(driver.level_identity().by_registers);
+    EXPECT_FALSE(driver.patch_identity().by_registers);
+    EXPECT_EQ(driver.max_width(), 2048u);
+    EXPECT_EQ(driver.max_height(), 2048u);
+    EXPECT_TRUE(test::OrbFeaturesEqual(Extract(driver, gray, cv::Mat(), Options(300)),
+                                       ExtractOrbGolden(gray, cv::Mat(), Options(300))));
+  }
+  {
+    // The node's limits are the limits.
+    FakeOrbPlatform p(ReferenceOrbKernels());
+    AsVitisExport(p, {{"covis,max-width", 256}, {"covis,max-height", 2048}});
+    OrbDriver driver(p, OrbDriverOptions{});
+    try {
+      driver.CheckImageSize(320, 240);
+      FAIL() << "an image wider than the node's max width was accepted";
+    } catch (const DeviceError& e) {
+      EXPECT_NE(std::string(e.what()).find("MAX_WIDTH 256"), std::string::npos) << e.what();
+    }
+  }
+  {
+    FakeOrbPlatform p(ReferenceOrbKernels());
+    AsVitisExport(p, {{"covis,max-width", 2048}});
+    try {
+      OrbDriver driver(p, OrbDriverOptions{});
+      FAIL() << "no MAX_HEIGHT from anywhere";
+    } catch (const DeviceError& e) {
+      EXPECT_NE(std::string(e.what()).find("\"covis,max-height\""), std::string::npos) << e.what();
+    }
+  }
+  {
+    FakeOrbPlatform p(ReferenceOrbKernels());
+    AsVitisExport(p, {{"covis,max-width", 2048}, {"covis,max-height", 2048}});
+    p.node("orb_patch_accel").compatible = {"generic-uio"};
+    try {
+      OrbDriver driver(p, OrbDriverOptions{});
+      FAIL() << "an IP without ID registers under a node that does not name it";
+    } catch (const DeviceError& e) {
+      EXPECT_NE(std::string(e.what()).find("orb_patch_accel at 0x40010000"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("does not name the IP"), std::string::npos) << e.what();
+    }
+  }
+  {
+    // The two slots swapped in the overlay: each node names the other IP.
+    FakeOrbPlatform p(ReferenceOrbKernels());
+    p.node("orb_level_accel").compatible = {"covis,orb-patch-accel-1", "generic-uio"};
+    EXPECT_THROW(OrbDriver(p, OrbDriverOptions{}), DeviceError);
+  }
+}
+
+TEST(OrbDriver, BoardInterruptsLeftPendingAreClearedAtStartAndBySoftReset) {
+  const cv::Mat gray = Noise(320, 240, 10);
+  const OrbFeatures expected = ExtractOrbGolden(gray, cv::Mat(), Options(300));
+  FakeOrbPlatform p(ReferenceOrbKernels());
+  p.LeaveInterruptPending("orb_level_accel");
+  p.LeaveInterruptPending("orb_patch_accel");
+  OrbDriver driver(p, OrbDriverOptions{});
+  EXPECT_TRUE(test::OrbFeaturesEqual(Extract(driver, gray, cv::Mat(), Options(300)), expected));
+  EXPECT_TRUE(test::OrbFeaturesEqual(Extract(driver, gray, cv::Mat(), Options(300)), expected));
+  p.LeaveInterruptPending("orb_level_accel");
+  p.LeaveInterruptPending("orb_patch_accel");
+  driver.SoftReset();
+  EXPECT_TRUE(test::OrbFeaturesEqual(Extract(driver, gray, cv::Mat(), Options(300)), expected));
+  // Without the soft reset the stale event ends the first wait before the pass ran: refused, not misread.
+  p.LeaveInterruptPending("orb_level_accel");
+  try {
+    Extract(driver, gray, cv::Mat(), Options(300));
+    FAIL() << "a stale interrupt was taken for the end of a pass";
+  } catch (const DeviceError& e) {
+    EXPECT_NE(std::string(e.what()).find("interrupt without the done bit"), std::string::npos) << e.what();
   }
 }
 

@@ -13,6 +13,7 @@
 
 #include "sw/accel/accelerator.h"
 #include "sw/core/error.h"
+#include "sw/core/output_folder.h"
 #include "sw/cosim/cosim_matcher.h"
 #include "sw/pipeline/cosim_orb.h"
 #include "sw/sfm/front_end.h"
@@ -132,13 +133,7 @@ std::string Ms(double seconds) {
 DemoReport RunDemo(const DemoOptions& options) {
   options.Check();
   const auto t0 = std::chrono::steady_clock::now();
-  if (fs::exists(options.out)) {
-    if (!fs::is_directory(options.out)) throw InputError("--out " + options.out.string() + " exists and is not a folder");
-    if (!fs::is_empty(options.out) && !options.force) {
-      throw InputError("--out " + options.out.string() + " is not empty; pass --force to overwrite its files");
-    }
-  }
-  fs::create_directories(options.out);
+  PrepareOutputFolder(options.out, options.force);
   DemoReport report;
   report.out = options.out;
   report.cosimulated = options.accel.backend != accel::Backend::kOff;

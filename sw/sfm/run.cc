@@ -8,6 +8,8 @@
 #include <sstream>
 
 #include "sw/core/error.h"
+#include "sw/core/output_folder.h"
+#include "sw/core/report_text.h"
 #include "sw/sfm/export.h"
 #include "sw/sfm/sequence.h"
 
@@ -23,23 +25,7 @@ void RunOptions::Check() const {
 namespace {
 
 void PrepareOut(const RunOptions& options) {
-  if (options.out.empty()) return;
-  if (fs::exists(options.out)) {
-    if (!fs::is_directory(options.out)) throw InputError("--out " + options.out.string() + " exists and is not a folder");
-    if (!fs::is_empty(options.out) && !options.force) {
-      throw InputError("--out " + options.out.string() + " is not empty; pass --force to overwrite its files");
-    }
-  }
-  fs::create_directories(options.out);
-}
-
-std::string Json(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\';
-    o += c;
-  }
-  return o;
+  if (!options.out.empty()) PrepareOutputFolder(options.out, options.force);
 }
 
 Camera CameraFor(const RunOptions& options, const Sequence& sequence) {
@@ -165,7 +151,7 @@ std::optional<eval::Trajectory> EvaluateAgainstGroundTruth(const Sequence& seque
 // The run's figures for stages.json, besides the stage table.
 std::string StagesJsonFields(const Sequence& sequence, const RunReport& report) {
   std::ostringstream extra;
-  extra << "\"sequence\": \"" << Json(sequence.Describe()) << "\", \"front_end\": \"" << Json(report.front_end)
+  extra << "\"sequence\": \"" << JsonEscape(sequence.Describe()) << "\", \"front_end\": \"" << JsonEscape(report.front_end)
         << "\", \"frames\": " << report.frames << ", \"tracked\": " << report.tracked << ", \"lost\": " << report.lost
         << ", \"failed\": " << (report.failed ? "true" : "false") << ", \"keyframes\": " << report.keyframes
         << ", \"segments\": " << report.segments << ", \"cpu_ms_per_frame\": " << report.tables[0].total_seconds * 1e3

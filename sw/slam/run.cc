@@ -9,6 +9,8 @@
 
 #include "sw/core/cpu_clock.h"
 #include "sw/core/error.h"
+#include "sw/core/output_folder.h"
+#include "sw/core/report_text.h"
 
 namespace covis::slam {
 namespace fs = std::filesystem;
@@ -23,23 +25,7 @@ void RunOptions::Check() const {
 namespace {
 
 void PrepareOut(const RunOptions& options) {
-  if (options.out.empty()) return;
-  if (fs::exists(options.out)) {
-    if (!fs::is_directory(options.out)) throw InputError("--out " + options.out.string() + " exists and is not a folder");
-    if (!fs::is_empty(options.out) && !options.force) {
-      throw InputError("--out " + options.out.string() + " is not empty; pass --force to overwrite its files");
-    }
-  }
-  fs::create_directories(options.out);
-}
-
-std::string Json(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\';
-    o += c;
-  }
-  return o;
+  if (!options.out.empty()) PrepareOutputFolder(options.out, options.force);
 }
 
 bool RanAccelerated(const StageTimer& timer) {
@@ -111,7 +97,7 @@ void Evaluate(const RgbdList& list, RunReport* report) {
 
 std::string ExtraJson(const RunReport& r) {
   std::ostringstream extra;
-  extra << "\"sequence\": \"" << Json(r.sequence) << "\", \"front_end\": \"" << Json(r.front_end) << "\", \"frames\": " << r.frames
+  extra << "\"sequence\": \"" << JsonEscape(r.sequence) << "\", \"front_end\": \"" << JsonEscape(r.front_end) << "\", \"frames\": " << r.frames
         << ", \"tracked\": " << r.tracked << ", \"lost\": " << r.lost << ", \"repeated\": " << r.repeated
         << ", \"keyframes\": " << r.keyframes << ", \"nodes\": " << r.nodes << ", \"edges\": " << r.edges
         << ", \"pruned_edges\": " << r.graph.pruned << ", \"loop_candidates_tested\": " << r.loops.tested

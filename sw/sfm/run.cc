@@ -110,12 +110,7 @@ void Summarise(const VisualOdometry& vo, RunReport* report) {
 // The software path's table first (speed-ups are against it), then the accelerated path's.
 std::vector<StageTable> StageTables(const Pipelines& pipelines) {
   const VisualOdometry& sw_run = pipelines.software ? *pipelines.software : *pipelines.vo;
-  StageTable software;
-  software.path = "software";
-  software.stages = sw_run.timer().Table();
-  software.total_seconds = sw_run.timer().MeanTotal();
-  software.frames = sw_run.timer().frames();
-  software.wall_seconds = sw_run.timer().MeanWall();
+  const StageTable software = sw_run.timer().HostTable("software");
   if (!pipelines.accelerated) {
     return {software, AcceleratedPlaceholder(software, "not run (--accel off; --accel sim runs the twin)")};
   }
@@ -258,7 +253,7 @@ std::string FormatReport(const RunReport& r) {
   }
   out << "per-stage mean per frame (host-cpu = CPU time of this process, all threads, on this machine; fabric-sim =\n"
          "twin cycles / clock; speed-up = software / accelerated):\n"
-      << FormatStagesTable(r.tables);
+      << FormatStageTables(r.tables);
   if (!r.tables.empty()) {
     char buf[128];
     std::snprintf(buf, sizeof(buf), "%s path: CPU %.3f ms per frame, elapsed (wall) %.3f ms per frame (wall includes waiting for a loaded machine)\n",

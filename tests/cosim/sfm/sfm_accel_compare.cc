@@ -79,15 +79,15 @@ void ExpectFabricTable(const RunReport& accelerated, double clock_hz) {
   EXPECT_EQ(acc.frames, accelerated.frames);
   char mhz[32];
   std::snprintf(mhz, sizeof(mhz), "twin @ %.0f MHz", clock_hz / 1e6);
-  for (const StageRecord& r : software.stages) EXPECT_EQ(r.kind, TimeKind::kHostCpu) << StageName(r.stage);
+  for (const StageRecord& r : software.stages) EXPECT_EQ(r.kind, TimeKind::kHostCpu) << r.stage;
   for (const StageRecord& r : acc.stages) {
-    if (r.stage == Stage::kDetection || r.stage == Stage::kMatching) {
-      EXPECT_EQ(r.kind, TimeKind::kFabricSim) << StageName(r.stage) << ": " << r.note;
-      EXPECT_GT(r.mean_seconds, 0.0) << StageName(r.stage);
+    if (r.stage == StageName(Stage::kDetection) || r.stage == StageName(Stage::kMatching)) {
+      EXPECT_EQ(r.kind, TimeKind::kFabricSim) << r.stage << ": " << r.note;
+      EXPECT_GT(r.mean_seconds, 0.0) << r.stage;
       EXPECT_NE(r.note.find(mhz), std::string::npos) << r.note;
       EXPECT_EQ(r.note.find("software"), std::string::npos) << "every call must run on the twin: " << r.note;
     } else {
-      EXPECT_EQ(r.kind, TimeKind::kHostCpu) << StageName(r.stage);
+      EXPECT_EQ(r.kind, TimeKind::kHostCpu) << r.stage;
     }
   }
   EXPECT_EQ(acc.total_kind, TimeKind::kMixed);

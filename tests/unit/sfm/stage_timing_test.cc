@@ -21,12 +21,13 @@ TEST(StageTiming, MeansPerFrameAndPlaceholderMarksAcceleratedStagesNotAvailable)
   EXPECT_DOUBLE_EQ(table[0].mean_seconds, 0.020);
   EXPECT_DOUBLE_EQ(table[static_cast<int>(Stage::kPnp)].mean_seconds, 0.001);
   EXPECT_DOUBLE_EQ(timer.MeanTotal(), 0.024);
-  StageTable sw{"software", table, TimeKind::kHostCpu, timer.MeanTotal(), timer.frames(), timer.MeanWall()};
+  const StageTable sw = timer.HostTable("software");
   const StageTable acc = AcceleratedPlaceholder(sw);
   EXPECT_EQ(acc.stages[0].kind, TimeKind::kNotAvailable);
   EXPECT_EQ(acc.stages[1].kind, TimeKind::kNotAvailable);
   EXPECT_EQ(acc.stages[2].kind, TimeKind::kHostCpu);
-  EXPECT_NEAR(acc.total_seconds, 0.001, 1e-12);  // ARM-side stages only
+  // The other stages and the bookkeeping between them: the total less detection and matching.
+  EXPECT_NEAR(acc.total_seconds, 0.004, 1e-12);
 
   const auto dir = std::filesystem::temp_directory_path();
   WriteStagesCsv(dir / "covis_stages.csv", {sw, acc});
@@ -38,8 +39,8 @@ TEST(StageTiming, MeansPerFrameAndPlaceholderMarksAcceleratedStagesNotAvailable)
   EXPECT_NE(text.str().find("software,detection,host-cpu,20.000"), std::string::npos) << text.str();
   EXPECT_NE(text.str().find("accelerated,matching,n/a,n/a,,no accelerator"), std::string::npos) << text.str();
   EXPECT_FALSE(cv::imread((dir / "covis_stages.png").string()).empty());
-  EXPECT_NE(FormatStagesTable({sw, acc}).find("accelerated matching: no accelerator"), std::string::npos)
-      << FormatStagesTable({sw, acc});
+  EXPECT_NE(FormatStageTables({sw, acc}).find("accelerated matching: no accelerator"), std::string::npos)
+      << FormatStageTables({sw, acc});
 }
 
 }  // namespace

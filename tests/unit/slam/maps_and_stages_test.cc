@@ -91,13 +91,13 @@ TEST(SlamStages, TableHasTheSixStagesAndTheTotalInHostAndFabricTime) {
   timer.Add(Stage::kMap, 0.002);
   timer.AddTotal(0.008, 0.008);
   const StageTable sw = SoftwareTable(timer);
-  EXPECT_DOUBLE_EQ(sw.rows[0].mean_seconds, 0.010);
-  EXPECT_DOUBLE_EQ(sw.rows[static_cast<int>(Stage::kGraph)].mean_seconds, 0.003);
+  EXPECT_DOUBLE_EQ(sw.stages[0].mean_seconds, 0.010);
+  EXPECT_DOUBLE_EQ(sw.stages[static_cast<int>(Stage::kGraph)].mean_seconds, 0.003);
   EXPECT_DOUBLE_EQ(sw.total_seconds, 0.024);
   const StageTable acc = AcceleratedTable(timer, "ran on software");
-  EXPECT_EQ(acc.rows[0].kind, TimeKind::kFabricSim);
-  EXPECT_DOUBLE_EQ(acc.rows[0].mean_seconds, 0.001);
-  EXPECT_EQ(acc.rows[1].kind, TimeKind::kNotAvailable);
+  EXPECT_EQ(acc.stages[0].kind, TimeKind::kFabricSim);
+  EXPECT_DOUBLE_EQ(acc.stages[0].mean_seconds, 0.001);
+  EXPECT_EQ(acc.stages[1].kind, TimeKind::kNotAvailable);
   EXPECT_EQ(acc.total_kind, TimeKind::kNotAvailable);
   const std::string text = FormatStageTables({sw, acc});
   for (const char* stage : {"detection", "matching", "3-D lifting", "RANSAC motion", "graph optimisation", "map insertion", "total"}) {

@@ -40,10 +40,11 @@ so IRQ_F2P[0] is <0 29 4>; 4 = level high.
 """
 
 import argparse
-import json
 import os
 import re
 import sys
+
+from desc_json import DescError, load_object
 
 NAME_RE = re.compile(r"^[a-z][a-z0-9_]*$")
 # Device-tree compatible strings and property names with a vendor prefix (devicetree specification, 2.3.1).
@@ -53,10 +54,6 @@ IDENT_RE = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 GP0 = (0x4000_0000, 0x8000_0000)
 DTSO = "covis-pl.dtso"
 SLOTS_TCL = "covis_pl_slots.tcl"
-
-
-class DescError(Exception):
-    pass
 
 
 def parse_int(value, where):
@@ -145,22 +142,8 @@ class Slot:
 class Desc:
     def __init__(self, path):
         self.path = path
-        try:
-            with open(path, encoding="utf-8") as f:
-                raw = json.load(f)
-        except OSError as e:
-            raise DescError(f"{path}: cannot read: {e.strerror}")
-        except json.JSONDecodeError as e:
-            raise DescError(f"{path}: not valid JSON: {e}")
-        if not isinstance(raw, dict):
-            raise DescError(f"{path}: the description must be a JSON object")
-        known = {"summary", "bitstream", "fclk0_mhz", "udmabuf", "slots"}
-        for k in raw:
-            if k not in known:
-                raise DescError(f"{path}: unknown key '{k}' (known: {', '.join(sorted(known))})")
-        for k in ("bitstream", "fclk0_mhz", "udmabuf", "slots"):
-            if k not in raw:
-                raise DescError(f"{path}: missing key '{k}'")
+        raw = load_object(path, {"summary", "bitstream", "fclk0_mhz", "udmabuf", "slots"},
+                          ("bitstream", "fclk0_mhz", "udmabuf", "slots"))
         self.summary = raw.get("summary", "")
         self.bitstream = raw["bitstream"]
         if not isinstance(self.bitstream, str) or not re.match(r"^[A-Za-z0-9_.-]+$", self.bitstream):

@@ -74,10 +74,11 @@ Bus semantics of the generated block (AXI4-Lite, 32-bit data):
 """
 
 import argparse
-import json
 import os
 import re
 import sys
+
+from desc_json import DescError, load_object
 
 CTRL, GIE, IER, ISR = 0x00, 0x04, 0x08, 0x0C
 ARG_BASE = 0x10
@@ -93,10 +94,6 @@ TOP_KEYS = {"name", "top", "summary", "id", "version", "params", "constants", "a
 FIXED_CXX_NAMES = {"kAddressSpan", "kAddressBits", "kIdValue", "kVersionValue", "kVersionMajor", "kCtrlStart",
                    "kCtrlDone", "kCtrlIdle", "kCtrlReady", "kCtrlAutoRestart", "kIrqDone", "kIrqReady", "kOutValid",
                    "kRegisters", "Access", "RegisterInfo"}
-
-
-class DescError(Exception):
-    pass
 
 
 def camel(name):
@@ -203,21 +200,7 @@ class Desc:
     # -- loading and shared checks
     @staticmethod
     def _load(path):
-        try:
-            with open(path, encoding="utf-8") as f:
-                raw = json.load(f)
-        except OSError as e:
-            raise DescError(f"{path}: cannot read: {e.strerror}")
-        except json.JSONDecodeError as e:
-            raise DescError(f"{path}: not valid JSON: {e}")
-        if not isinstance(raw, dict):
-            raise DescError(f"{path}: the description must be a JSON object")
-        for k in raw:
-            if k not in TOP_KEYS:
-                raise DescError(f"{path}: unknown key '{k}' (known: {', '.join(sorted(TOP_KEYS))})")
-        for k in ("name", "id", "version", "args"):
-            if k not in raw:
-                raise DescError(f"{path}: missing key '{k}'")
+        raw = load_object(path, TOP_KEYS, ("name", "id", "version", "args"))
         if not isinstance(raw["args"], list):
             raise DescError(f"{path}: args must be a list")
         return raw

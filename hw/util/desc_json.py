@@ -1,0 +1,29 @@
+"""Reading the hand-written JSON descriptions of hw/ (register maps, the PL's deployment): one error type and one
+loader, so every tool reports a bad file the same way (path, what is wrong) instead of a Python traceback."""
+
+import json
+
+
+class DescError(Exception):
+    pass
+
+
+def load_object(path, known_keys, required_keys=()):
+    """The JSON object in `path`; DescError for an unreadable file, invalid JSON, a non-object, an unknown
+    top-level key or a missing required one."""
+    try:
+        with open(path, encoding="utf-8") as f:
+            raw = json.load(f)
+    except OSError as e:
+        raise DescError(f"{path}: cannot read: {e.strerror}")
+    except json.JSONDecodeError as e:
+        raise DescError(f"{path}: not valid JSON: {e}")
+    if not isinstance(raw, dict):
+        raise DescError(f"{path}: the description must be a JSON object")
+    for k in raw:
+        if k not in known_keys:
+            raise DescError(f"{path}: unknown key '{k}' (known: {', '.join(sorted(known_keys))})")
+    for k in required_keys:
+        if k not in raw:
+            raise DescError(f"{path}: missing key '{k}'")
+    return raw

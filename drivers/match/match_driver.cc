@@ -146,17 +146,8 @@ void MatchDriver::ForgetChip() { SetChipKey(platform_, 0); }
 
 NeighbourLists MatchDriver::Search(Metric metric, const ByteRows& query, const ByteRows& train, int k,
                                    uint64_t train_key) {
-  if (query.rows < 0 || train.rows < 0) throw InputError("matcher accelerator: negative row count");
-  if (query.rows > 0 && train.rows > 0 && query.dims != train.dims) {
-    throw InputError("matcher accelerator: query descriptors have " + std::to_string(query.dims) + " bytes, train " +
-                     std::to_string(train.dims));
-  }
-  const int dims = train.rows > 0 ? train.dims : query.dims;
+  const int dims = match::CheckSearch(metric, query, train, k, "matcher accelerator");
   const bool empty = query.rows == 0 || train.rows == 0;  // nothing to ask the IP (it refuses n = 0)
-  // k is checked always, the size only when there is something to search.
-  if (const std::string refused = match::RequestError(metric, empty ? 1 : dims, k); !refused.empty()) {
-    throw InputError("matcher accelerator: " + refused);
-  }
   NeighbourLists total(k, query.rows);
   last_run_ = MatchRunStats{};
   if (empty) return total;

@@ -1,5 +1,7 @@
 #include "drivers/match/match_records.h"
 
+#include "drivers/device/errors.h"
+
 namespace covis::drivers::match {
 
 std::string RequestError(Metric metric, int dims, int k) {
@@ -11,6 +13,20 @@ std::string RequestError(Metric metric, int dims, int k) {
            (hamming ? "Hamming (1.." : "squared L2 (1..") + std::to_string(max_dims) + " bytes)";
   }
   return "";
+}
+
+int CheckSearch(Metric metric, const ByteRows& query, const ByteRows& train, int k, const std::string& who) {
+  if (query.rows < 0 || train.rows < 0) throw InputError(who + ": negative row count");
+  if (query.rows > 0 && train.rows > 0 && query.dims != train.dims) {
+    throw InputError(who + ": query descriptors have " + std::to_string(query.dims) + " bytes, train " +
+                     std::to_string(train.dims));
+  }
+  const int dims = train.rows > 0 ? train.dims : query.dims;
+  const bool empty = query.rows == 0 || train.rows == 0;  // nothing to ask the IP (it refuses n = 0)
+  if (const std::string refused = RequestError(metric, empty ? 1 : dims, k); !refused.empty()) {
+    throw InputError(who + ": " + refused);
+  }
+  return dims;
 }
 
 int RowWords256(Metric metric, int dims) { return metric == Metric::kHamming ? 1 : (dims + 31) / 32; }

@@ -71,6 +71,12 @@ struct NeighbourLists {
 // squared L2 on 1..352, k 1..4.
 std::string RequestError(Metric metric, int dims, int k);
 
+// The checks every runner of the IP (driver, twin harness, C-simulation) makes of one search before it packs a beat:
+// row counts not negative, query and train of one size when both have rows, and RequestError — of k always, of the
+// size only when there is something to search. InputError starting with `who` ("matcher accelerator: ...")
+// otherwise. Returns the descriptor size in bytes.
+int CheckSearch(Metric metric, const ByteRows& query, const ByteRows& train, int k, const std::string& who);
+
 // 256-bit words per row in the train memory (and per query in an L2 lane's store): the L2 lanes take 32 bytes per
 // clock, so rows are padded to whole words.
 int RowWords256(Metric metric, int dims);

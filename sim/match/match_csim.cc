@@ -37,15 +37,7 @@ CsimRaw RunMatchCsimRaw(uint32_t n_train, uint32_t n_query, uint32_t k, uint32_t
 
 CsimRun RunMatchCsim(records::Metric metric, const records::ByteRows& query, const records::ByteRows& train, int k,
                      int max_tile_rows) {
-  if (query.rows > 0 && train.rows > 0 && query.dims != train.dims) {
-    throw InputError("match C-sim: query descriptors have " + std::to_string(query.dims) + " bytes, train " +
-                     std::to_string(train.dims));
-  }
-  const int dims = train.rows > 0 ? train.dims : query.dims;
-  // k is checked always, the size only when there are queries to search with it.
-  if (const std::string refused = records::RequestError(metric, query.rows > 0 ? dims : 1, k); !refused.empty()) {
-    throw InputError("match C-sim: " + refused);
-  }
+  const int dims = records::CheckSearch(metric, query, train, k, "match C-sim");
   CsimRun run;
   run.result = records::NeighbourLists(k, query.rows);
   if (query.rows == 0 || train.rows == 0) return run;

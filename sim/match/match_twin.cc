@@ -217,15 +217,7 @@ MatchTwin::RawRun MatchTwin::RunRaw(uint32_t n_train, uint32_t n_query, uint32_t
 }
 
 MatchTwinRun MatchTwin::Run(Metric metric, const ByteRows& query, const ByteRows& train, int k) {
-  if (query.rows > 0 && train.rows > 0 && query.dims != train.dims) {
-    throw InputError("match twin: query descriptors have " + std::to_string(query.dims) + " bytes, train " +
-                     std::to_string(train.dims));
-  }
-  const int dims = train.rows > 0 ? train.dims : query.dims;
-  // k is checked always, the size only when there are queries to search with it.
-  if (const std::string refused = records::RequestError(metric, query.rows > 0 ? dims : 1, k); !refused.empty()) {
-    throw InputError("match twin: " + refused);
-  }
+  const int dims = records::CheckSearch(metric, query, train, k, "match twin");
   MatchTwinRun out;
   out.result = NeighbourLists(k, query.rows);
   if (query.rows == 0 || train.rows == 0) return out;  // nothing to ask the IP (it refuses n = 0)

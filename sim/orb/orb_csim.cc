@@ -221,26 +221,42 @@ OrbLevelCsimOutput RunOrbLevelOnImage(const cv::Mat& level, int threshold, int e
   return out;
 }
 
+namespace {
+
+// One orb_patch run on `level` (and `blurred`, for describe) for `corners`: the records it wrote, `record_bytes`
+// each, in keypoint order.
+std::vector<uint8_t> RunOrbPatchOnImage(const cv::Mat& level, const cv::Mat* blurred,
+                                        const std::vector<drivers::OrbCornerRecord>& corners, uint32_t mode,
+                                        size_t record_bytes, const char* what, uint32_t* cycles) {
+  ScratchMemory memory;
+  OrbPatchRegs regs;
+  regs.mode = mode;
+  regs.level_addr = memory.PutImage(level, &regs.level_stride);
+  if (blurred != nullptr) regs.blur_addr = memory.PutImage(*blurred, &regs.blur_stride);
+  regs.width = static_cast<uint32_t>(level.cols);
+  regs.height = static_cast<uint32_t>(level.rows);
+  regs.kp_addr = KeypointRecords(&memory, corners);
+  regs.kp_count = static_cast<uint32_t>(corners.size());
+  regs.out_addr = memory.Allocate(record_bytes * corners.size());
+  const OrbPatchOutRegs result = RunOrbPatchCsim(memory.Bus(), regs);
+  if (result.status != 0) throw DeviceError(std::string("orb_patch C-sim (") + what + "): status " + StatusText(result.status));
+  if (cycles != nullptr) *cycles = result.cycles;
+  const uint8_t* out = memory.At(regs.out_addr);
+  return std::vector<uint8_t>(out, out + record_bytes * corners.size());
+}
+
+}  // namespace
+
 std::vector<int64_t> RunOrbHarrisOnImage(const cv::Mat& level, const std::vector<drivers::OrbCornerRecord>& corners,
                                          uint32_t* cycles) {
   CheckLevelImage(level, "orb_patch C-sim");
   std::vector<int64_t> harris;
   if (cycles != nullptr) *cycles = 0;
   if (corners.empty()) return harris;
-  ScratchMemory memory;
-  OrbPatchRegs regs;
-  regs.mode = kOrbPatchModeHarris;
-  regs.level_addr = memory.PutImage(level, &regs.level_stride);
-  regs.width = static_cast<uint32_t>(level.cols);
-  regs.height = static_cast<uint32_t>(level.rows);
-  regs.kp_addr = KeypointRecords(&memory, corners);
-  regs.kp_count = static_cast<uint32_t>(corners.size());
-  regs.out_addr = memory.Allocate(drivers::kOrbHarrisRecordBytes * corners.size());
-  const OrbPatchOutRegs result = RunOrbPatchCsim(memory.Bus(), regs);
-  if (result.status != 0) throw DeviceError("orb_patch C-sim (Harris): status " + StatusText(result.status));
-  if (cycles != nullptr) *cycles = result.cycles;
+  const std::vector<uint8_t> out = RunOrbPatchOnImage(level, nullptr, corners, kOrbPatchModeHarris,
+                                                      drivers::kOrbHarrisRecordBytes, "Harris", cycles);
   for (size_t i = 0; i < corners.size(); ++i) {
-    harris.push_back(drivers::UnpackOrbHarrisRecord(memory.At(regs.out_addr) + drivers::kOrbHarrisRecordBytes * i));
+    harris.push_back(drivers::UnpackOrbHarrisRecord(out.data() + drivers::kOrbHarrisRecordBytes * i));
   }
   return harris;
 }
@@ -254,22 +270,10 @@ std::vector<drivers::OrbDescribeRecord> RunOrbDescribeOnImage(const cv::Mat& lev
   std::vector<drivers::OrbDescribeRecord> records;
   if (cycles != nullptr) *cycles = 0;
   if (keypoints.empty()) return records;
-  ScratchMemory memory;
-  OrbPatchRegs regs;
-  regs.mode = kOrbPatchModeDescribe;
-  regs.level_addr = memory.PutImage(level, &regs.level_stride);
-  regs.blur_addr = memory.PutImage(blurred, &regs.blur_stride);
-  regs.width = static_cast<uint32_t>(level.cols);
-  regs.height = static_cast<uint32_t>(level.rows);
-  regs.kp_addr = KeypointRecords(&memory, keypoints);
-  regs.kp_count = static_cast<uint32_t>(keypoints.size());
-  regs.out_addr = memory.Allocate(drivers::kOrbDescribeRecordBytes * keypoints.size());
-  const OrbPatchOutRegs result = RunOrbPatchCsim(memory.Bus(), regs);
-  if (result.status != 0) throw DeviceError("orb_patch C-sim (describe): status " + StatusText(result.status));
-  if (cycles != nullptr) *cycles = result.cycles;
+  const std::vector<uint8_t> out = RunOrbPatchOnImage(level, &blurred, keypoints, kOrbPatchModeDescribe,
+                                                      drivers::kOrbDescribeRecordBytes, "describe", cycles);
   for (size_t i = 0; i < keypoints.size(); ++i) {
-    records.push_back(
-        drivers::UnpackOrbDescribeRecord(memory.At(regs.out_addr) + drivers::kOrbDescribeRecordBytes * i));
+    records.push_back(drivers::UnpackOrbDescribeRecord(out.data() + drivers::kOrbDescribeRecordBytes * i));
   }
   return records;
 }

@@ -84,7 +84,8 @@ void WriteColmap(const std::filesystem::path& dir, const Map& map, const Camera&
   }
 }
 
-void DrawTrajectories(const std::filesystem::path& path, const eval::Trajectory& estimate, const eval::Trajectory* reference) {
+void DrawTrajectories(const std::filesystem::path& path, const eval::Trajectory& estimate, const eval::Trajectory* reference,
+                      const std::string& alignment) {
   const int size = 700, margin = 40;
   cv::Mat img(size, size, CV_8UC3, cv::Scalar(255, 255, 255));
   double minx = 1e30, maxx = -1e30, minz = 1e30, maxz = -1e30;
@@ -108,7 +109,8 @@ void DrawTrajectories(const std::filesystem::path& path, const eval::Trajectory&
   };
   if (reference) draw(*reference, {0, 160, 0});
   draw(estimate, {200, 60, 0});
-  cv::putText(img, reference ? "blue: estimate, green: ground truth (x-z, Sim(3)-aligned)" : "estimate (x-z)", {10, 20},
+  const std::string caption = reference ? "blue: estimate, green: ground truth (x-z, " + alignment + "-aligned)" : "estimate (x-z)";
+  cv::putText(img, caption, {10, 20},
               cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0}, 1, cv::LINE_AA);
   if (!cv::imwrite(path.string(), img)) throw InputError("cannot write " + path.string());
 }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 
 #include "sw/eval/trajectory.h"
 #include "sw/sfm/camera.h"
@@ -19,6 +20,8 @@ void WritePly(const std::filesystem::path& path, const Map& map);
 void WriteColmap(const std::filesystem::path& dir, const Map& map, const Camera& camera, const std::vector<FrameResult>& frames);
 
 // Top view (x-z plane) of estimate and, if given, the Sim(3)-aligned reference, as PNG.
-void DrawTrajectories(const std::filesystem::path& path, const eval::Trajectory& estimate, const eval::Trajectory* reference_aligned);
+// `alignment` names how the estimate was aligned onto the reference ("Sim(3)", "SE(3)") for the caption.
+void DrawTrajectories(const std::filesystem::path& path, const eval::Trajectory& estimate, const eval::Trajectory* reference_aligned,
+                      const std::string& alignment = "Sim(3)");
 
 }  // namespace covis::sfm

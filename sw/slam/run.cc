@@ -11,6 +11,7 @@
 #include "sw/core/error.h"
 #include "sw/core/output_folder.h"
 #include "sw/core/report_text.h"
+#include "sw/sfm/export.h"
 
 namespace covis::slam {
 namespace fs = std::filesystem;
@@ -76,8 +77,9 @@ void WriteFramesCsv(const fs::path& path, const RgbdSlam& slam) {
   if (!out) throw InputError("cannot write " + path.string());
 }
 
-void Evaluate(const RgbdList& list, RunReport* report) {
-  if (list.ground_truth.empty() || report->trajectory.size() < 3) return;
+// Returns the ground truth over the frames that ran (empty without one).
+eval::Trajectory Evaluate(const RgbdList& list, RunReport* report) {
+  if (list.ground_truth.empty() || report->trajectory.size() < 3) return {};
   const eval::Trajectory gt = eval::ReadTrajectory(list.ground_truth);
   eval::Trajectory span;  // the ground truth over the frames that ran
   for (const eval::StampedPose& p : gt) {
@@ -93,6 +95,18 @@ void Evaluate(const RgbdList& list, RunReport* report) {
   if (report->trajectory.back().stamp - report->trajectory.front().stamp > 2 * rpe.delta) {
     report->rpe = eval::ComputeRpe(report->trajectory, gt, rpe);
   }
+  return span;
+}
+
+// The estimate, SE(3)-aligned onto the ground truth when there is one, seen from above.
+void DrawTrajectoryFigure(const fs::path& path, const RunReport& report, const eval::Trajectory& ground_truth) {
+  if (ground_truth.empty() || !report.ate) {
+    sfm::DrawTrajectories(path, report.trajectory, nullptr);
+    return;
+  }
+  eval::Trajectory aligned = report.trajectory;
+  for (auto& p : aligned) p.pose.translation() = report.ate->alignment.Apply(p.pose.translation());
+  sfm::DrawTrajectories(path, aligned, &ground_truth, "SE(3)");
 }
 
 std::string ExtraJson(const RunReport& r) {
@@ -177,7 +191,7 @@ RunReport RunSlam(const RunOptions& options) {
     report.tables = {SoftwareTable(sw_timer), NotAccelerated(SoftwareTable(sw_timer), "not run (--accel off or no accelerator; --accel sim runs the twin)")};
   }
   report.trajectory = slam.Trajectory();
-  Evaluate(list, &report);
+  const eval::Trajectory ground_truth = Evaluate(list, &report);
 
   if (!options.out.empty()) {
     eval::WriteTum(options.out / "trajectory.tum", report.trajectory);
@@ -186,6 +200,8 @@ RunReport RunSlam(const RunOptions& options) {
     main.slam->occupancy().WriteBinary(options.out / "map.bt");
     WriteStagesCsv(options.out / "stages.csv", report.tables);
     WriteStagesJson(options.out / "stages.json", report.tables, ExtraJson(report));
+    DrawStagesChart(options.out / "stages.png", report.tables, "covis slam: " + report.sequence);
+    DrawTrajectoryFigure(options.out / "trajectory.png", report, ground_truth);
     WriteFramesCsv(options.out / "frames.csv", slam);
     std::ofstream(options.out / "report.txt") << FormatReport(report);
   }

@@ -47,8 +47,8 @@ struct RunReport {
 };
 
 // Reads the folder, runs the pipeline, evaluates against the ground truth found with it and writes OUT/
-// trajectory.tum, pose_graph.g2o, map.ply, map.bt, stages.csv, stages.json, frames.csv and report.txt. Refuses a
-// non-empty `out` without `force` (InputError) before reading any image.
+// trajectory.tum, pose_graph.g2o, map.ply, map.bt, stages.csv, stages.json, stages.png, trajectory.png, frames.csv
+// and report.txt. Refuses a non-empty `out` without `force` (InputError) before reading any image.
 RunReport RunSlam(const RunOptions& options);
 
 std::string FormatReport(const RunReport& report);

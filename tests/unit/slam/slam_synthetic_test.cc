@@ -29,7 +29,7 @@ TEST(SlamSynthetic, TracksEveryFrameAndWritesEveryOutput) {
   EXPECT_EQ(r.ate->pairs, 30);
   // The 5.7 m path in 30 frames (19 cm per frame), noise-free depth: measured 12 mm, 0.2 % of the path.
   EXPECT_LT(r.ate->translation.rmse, 0.004 * r.ground_truth_length) << FormatReport(r);
-  for (const char* f : {"trajectory.tum", "pose_graph.g2o", "map.ply", "map.bt", "stages.csv", "stages.json", "frames.csv", "report.txt"}) {
+  for (const char* f : {"trajectory.tum", "pose_graph.g2o", "map.ply", "map.bt", "stages.csv", "stages.json", "stages.png", "trajectory.png", "frames.csv", "report.txt"}) {
     EXPECT_TRUE(fs::exists(o.out / f)) << f;
     EXPECT_GT(fs::file_size(o.out / f), 0u) << f;
   }

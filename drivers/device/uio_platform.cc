@@ -32,12 +32,28 @@ std::string Errno(const std::string& what, const std::string& path) {
   return what + " " + path + ": " + std::strerror(errno);
 }
 
+// A sysfs attribute is at most a page; more means --uio-root points at something that is not sysfs.
+constexpr std::size_t kMaxSysfsBytes = 4096;
+
+// The first `limit` bytes of `path` and whether it held more.
+std::string ReadBounded(std::ifstream& in, std::size_t limit, bool* more) {
+  std::string bytes(limit, '\0');
+  in.read(bytes.data(), static_cast<std::streamsize>(limit));
+  bytes.resize(static_cast<std::size_t>(in.gcount()));
+  *more = in.peek() != std::char_traits<char>::eof();
+  return bytes;
+}
+
 std::string ReadLine(const fs::path& path) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw DeviceError("cannot read " + path.string() + ": " + std::strerror(errno));
-  std::string line;
-  std::getline(in, line);
-  return line;
+  bool more = false;
+  const std::string bytes = ReadBounded(in, kMaxSysfsBytes, &more);
+  const std::size_t end = bytes.find('\n');
+  if (end == std::string::npos && more) {
+    throw DeviceError(path.string() + " holds more than " + std::to_string(kMaxSysfsBytes) + " bytes without a line end; not a sysfs attribute");
+  }
+  return bytes.substr(0, end);
 }
 
 uint64_t ReadNumber(const fs::path& path) {
@@ -56,7 +72,9 @@ uint64_t ReadNumber(const fs::path& path) {
 std::vector<std::string> ReadStringList(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return {};
-  const std::string bytes(std::istreambuf_iterator<char>(in), {});
+  bool more = false;
+  const std::string bytes = ReadBounded(in, kMaxSysfsBytes, &more);
+  if (more) throw DeviceError(path.string() + " holds more than " + std::to_string(kMaxSysfsBytes) + " bytes; not a device-tree property");
   std::vector<std::string> strings;
   size_t start = 0;
   while (start < bytes.size()) {

@@ -2,6 +2,7 @@ add_library(covis_core STATIC
   data_dir.cc
   image_io.cc
   real_images.cc
+  text_file.cc
 )
 target_include_directories(covis_core PUBLIC ${PROJECT_SOURCE_DIR} ${COVIS_GENERATED_DIR})
 target_compile_definitions(covis_core PRIVATE COVIS_DEFAULT_DATA_DIR="${COVIS_DATA_DIR}")

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 
 #include <opencv2/core.hpp>
 
@@ -8,6 +9,14 @@ namespace covis {
 
 // Largest image side the software accepts; beyond it a request is refused rather than allocating gigabytes.
 inline constexpr int kMaxImageSide = 16384;
+
+// The pixel size a PNG, JPEG, BMP or PNM (PGM/PPM) file's header declares, read without decoding; nullopt for
+// another format (the decoder then checks). Throws InputError for a header that cannot be read.
+std::optional<cv::Size> ImageHeaderSize(const std::filesystem::path& path);
+
+// cv::imread with the checks first: the file exists and is an image, its header declares no side larger than
+// kMaxImageSide (OpenCV's own limit is an assertion), and a decoder failure is an InputError naming the file.
+cv::Mat ReadImage(const std::filesystem::path& path, int flags);
 
 // Loads an 8-bit image as single-channel grey (colour is converted with OpenCV's BGR2GRAY, as cv::ORB does).
 // Throws InputError naming the file for: a missing file, a file that is not an image, an image with more than

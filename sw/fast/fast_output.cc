@@ -58,7 +58,7 @@ void WriteImage(const cv::Mat& image, const std::filesystem::path& path) {
   try {
     ok = cv::imwrite(path.string(), image);
   } catch (const cv::Exception& e) {
-    throw InputError("could not write image " + path.string() + ": " + e.what());
+    throw InputError("could not write image " + path.string() + ": " + e.err);
   }
   if (!ok) throw InputError("could not write image: " + path.string());
 }

@@ -10,6 +10,7 @@
 #include <opencv2/calib3d.hpp>
 
 #include "sw/core/error.h"
+#include "sw/core/text_file.h"
 #include "sw/orb/orb_quality_stats.h"
 
 namespace covis {
@@ -138,11 +139,13 @@ HomographyPairQuality EvaluateHomographyPair(cv::Feature2D& features, const cv::
 }
 
 cv::Matx33d LoadHomography(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("cannot open homography file " + path.string());
+  TextFileReader in(path, "homography file", {std::size_t{1} << 20, std::size_t{4} << 10});
+  std::string text, line;
+  while (in.ReadLine(line)) text += line + "\n";
+  std::istringstream numbers(text);
   cv::Matx33d h;
   for (int i = 0; i < 9; ++i) {
-    if (!(in >> h.val[i])) throw InputError("homography file " + path.string() + " does not hold 9 numbers");
+    if (!(numbers >> h.val[i])) throw InputError("homography file " + path.string() + " does not hold 9 numbers");
   }
   return h;
 }
@@ -167,13 +170,11 @@ RelativePoseQuality EvaluateRelativePose(cv::Feature2D& features, const cv::Mat&
 }
 
 std::vector<cv::Matx34d> LoadKittiPoses(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("cannot open KITTI pose file " + path.string());
+  TextFileReader in(path, "KITTI pose file");
   std::vector<cv::Matx34d> poses;
   std::string line;
-  int number = 0;
-  while (std::getline(in, line)) {
-    ++number;
+  while (in.ReadLine(line)) {
+    const int number = in.line_number();
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     std::istringstream words(line);
     cv::Matx34d p;

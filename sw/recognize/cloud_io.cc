@@ -15,6 +15,7 @@
 #include <pcl/io/ply_io.h>
 
 #include "sw/core/error.h"
+#include "sw/core/text_file.h"
 #include "sw/recognize/cloud.h"
 #include "sw/recognize/pcl_stages.h"
 
@@ -62,14 +63,13 @@ std::size_t DatatypeSize(std::uint8_t datatype) {
 // binary data enough bytes behind the header.
 void CheckPcdHeader(const std::filesystem::path& path) {
   const std::string name = path.string();
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("point cloud '" + name + "' cannot be opened");
+  // A header line is short; the limit keeps a file without newlines from being read whole.
+  TextFileReader in(path, "point cloud", {std::size_t{1} << 30, std::size_t{4} << 10});
   std::map<std::string, std::vector<std::string>> keys;
   std::string line, data_kind;
   std::size_t header_bytes = 0;
-  for (int lines = 0; lines < 64 && std::getline(in, line); ++lines) {
-    header_bytes += line.size() + 1;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
+  for (int lines = 0; lines < 64 && in.ReadLine(line); ++lines) {
+    header_bytes = in.bytes_read();
     if (line.empty() || line[0] == '#') continue;
     std::istringstream words(line);
     std::string key, word;
@@ -113,7 +113,7 @@ void CheckPcdHeader(const std::filesystem::path& path) {
          std::to_string(points) + " points of " + std::to_string(point_bytes) + " bytes");
   if (data_kind == "binary_compressed") {
     std::uint32_t sizes[2] = {0, 0};
-    if (points > 0 && !in.read(reinterpret_cast<char*>(sizes), sizeof(sizes))) fail("truncated compressed data");
+    if (points > 0 && !in.ReadBytes(reinterpret_cast<char*>(sizes), sizeof(sizes))) fail("truncated compressed data");
     if (points > 0 && (sizes[0] > file_bytes - header_bytes - 8 || sizes[1] != points * point_bytes))
       fail("compressed block sizes do not match the file (truncated or corrupt)");
   }

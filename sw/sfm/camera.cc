@@ -7,6 +7,7 @@
 #include <opencv2/calib3d.hpp>
 
 #include "sw/core/error.h"
+#include "sw/core/text_file.h"
 
 namespace covis::sfm {
 
@@ -35,10 +36,9 @@ void Camera::Check() const {
 }
 
 Camera ReadKittiCalib(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("cannot open calibration file " + path.string());
+  TextFileReader in(path, "calibration file");
   std::string line;
-  while (std::getline(in, line)) {
+  while (in.ReadLine(line)) {
     if (line.rfind("P0:", 0) != 0) continue;
     std::istringstream words(line.substr(3));
     double p[12];
@@ -88,10 +88,12 @@ Camera ReadOpenCvCalib(const std::filesystem::path& path) {
 }
 
 Camera ReadCalibration(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("cannot open calibration file " + path.string());
-  std::string first;
-  std::getline(in, first);
+  // The whole file once within the limits, so that cv::FileStorage below gets no unbounded file either.
+  TextFileReader in(path, "calibration file", {std::size_t{16} << 20, std::size_t{64} << 10});
+  std::string first, line;
+  in.ReadLine(first);
+  while (in.ReadLine(line)) {
+  }
   if (first.rfind("P0:", 0) == 0) return ReadKittiCalib(path);
   return ReadOpenCvCalib(path);
 }

@@ -9,6 +9,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "sw/core/error.h"
+#include "sw/core/text_file.h"
 #include "sw/core/image_io.h"
 
 namespace covis::sfm {
@@ -114,10 +115,14 @@ class VideoSequence : public Sequence {
 
 std::vector<double> ReadTimes(const fs::path& path, size_t expected) {
   std::vector<double> times;
-  std::ifstream in(path);
-  double t;
-  while (in >> t) times.push_back(t);
-  if (!in.eof()) throw InputError(path.string() + ": not a list of numbers");
+  TextFileReader in(path, "times file");
+  std::string line;
+  while (in.ReadLine(line)) {
+    std::istringstream words(line);
+    double t;
+    while (words >> t) times.push_back(t);
+    if (!words.eof()) throw InputError(path.string() + ":" + std::to_string(in.line_number()) + ": not a list of numbers");
+  }
   if (times.size() < expected) {
     throw InputError(path.string() + " has " + std::to_string(times.size()) + " stamps for " + std::to_string(expected) + " images");
   }
@@ -156,11 +161,10 @@ std::unique_ptr<Sequence> OpenSequence(const std::string& source, int max_frames
                                           fs::exists(times_path) ? times_path : fs::path());
   }
   if (fs::exists(root / "rgb.txt")) {
-    std::ifstream in(root / "rgb.txt");
+    TextFileReader in(root / "rgb.txt", "image list");
     std::string line;
-    int number = 0;
-    while (std::getline(in, line)) {
-      ++number;
+    while (in.ReadLine(line)) {
+      const int number = in.line_number();
       if (line.empty() || line[0] == '#') continue;
       std::istringstream words(line);
       double stamp;

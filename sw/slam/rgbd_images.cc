@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "sw/core/error.h"
+#include "sw/core/image_io.h"
 
 namespace covis::slam {
 
@@ -93,10 +94,15 @@ RgbdImages MakeRgbdImages(const cv::Mat& color, const cv::Mat& raw_depth, const 
 }
 
 RgbdImages LoadRgbdImages(const RgbdEntry& entry, const RgbdCamera& camera) {
-  const cv::Mat color = cv::imread(entry.color.string(), cv::IMREAD_UNCHANGED);
-  if (color.empty()) throw InputError(entry.origin + ": cannot read colour image " + entry.color.string());
-  const cv::Mat depth = cv::imread(entry.depth.string(), cv::IMREAD_UNCHANGED);
-  if (depth.empty()) throw InputError(entry.origin + ": cannot read depth image " + entry.depth.string());
+  const auto read = [&](const std::filesystem::path& file, const char* what) {
+    try {
+      return ReadImage(file, cv::IMREAD_UNCHANGED);
+    } catch (const InputError& e) {
+      throw InputError(entry.origin + ": cannot read " + what + " image " + file.string() + " (" + e.what() + ")");
+    }
+  };
+  const cv::Mat color = read(entry.color, "colour");
+  const cv::Mat depth = read(entry.depth, "depth");
   return MakeRgbdImages(color, depth, camera, entry.origin + " (" + entry.color.filename().string() + ", " +
                                                   entry.depth.filename().string() + ")");
 }

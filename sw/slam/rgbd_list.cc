@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "sw/core/error.h"
+#include "sw/core/text_file.h"
 #include "sw/eval/association.h"
 
 namespace covis::slam {
@@ -26,14 +27,11 @@ struct ListLine {
 };
 
 std::vector<ListLine> ReadLines(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("cannot read " + path.string());
+  TextFileReader in(path, "frame list");
   std::vector<ListLine> lines;
   std::string text;
-  int number = 0;
-  while (std::getline(in, text)) {
-    ++number;
-    if (!text.empty() && text.back() == '\r') text.pop_back();
+  while (in.ReadLine(text)) {
+    const int number = in.line_number();
     const size_t first = text.find_first_not_of(" \t");
     if (first == std::string::npos || text[first] == '#') continue;
     std::replace(text.begin(), text.end(), ',', ' ');

@@ -1,3 +1,6 @@
 # sw/core helpers: the one hex spelling of messages, the shared list of real test images.
 covis_add_gtest(hex_test SOURCES core/hex_test.cc LIBS covis_core LABELS unit)
 covis_add_gtest(real_images_test SOURCES core/real_images_test.cc LIBS covis_core LABELS unit)
+# Bounded reading of the text files covis parses, and image headers checked before decoding.
+covis_add_gtest(text_file_test SOURCES core/text_file_test.cc LIBS covis_core LABELS unit)
+covis_add_gtest(image_header_test SOURCES core/image_header_test.cc LIBS covis_core LABELS unit)

@@ -222,6 +222,17 @@ TEST(UioPlatform, MissingMapOrBadSysfsValueIsClear) {
   EXPECT_NE(error.find("reg property"), std::string::npos) << error;
 }
 
+TEST(UioPlatform, SysfsValueWithoutLineEndIsBounded) {
+  // A --uio-root that is not sysfs: an attribute far longer than a page is refused, not read whole.
+  FakeBoard board;
+  board.AddUio(0, "fast_accel", 0x4000'0000, 0x1'0000);
+  const fs::path map0 = board.root() / "sys" / "class" / "uio" / "uio0" / "maps" / "map0";
+  test::WriteFile(map0 / "size", std::string(1 << 20, '1'));
+  UioPlatform platform(board.options());
+  const std::string error = ErrorOf([&] { platform.List(); });
+  EXPECT_NE(error.find("without a line end"), std::string::npos) << error;
+}
+
 TEST(UioPlatform, BuffersComeFromUdmabufWithSync) {
   FakeBoard board;
   board.AddUdmabuf(0x1F00'0000, 1 << 20);

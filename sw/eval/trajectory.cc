@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "sw/core/error.h"
+#include "sw/core/text_file.h"
 
 namespace covis::eval {
 namespace {
@@ -18,13 +19,11 @@ struct DataLine {
 
 // Numbers per non-comment line; strtod-strict so "1.0abc" is refused rather than read as 1.0.
 std::vector<DataLine> ReadNumberLines(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("cannot open trajectory file " + path.string());
+  TextFileReader in(path, "trajectory file");
   std::vector<DataLine> lines;
   std::string line;
-  int number = 0;
-  while (std::getline(in, line)) {
-    ++number;
+  while (in.ReadLine(line)) {
+    const int number = in.line_number();
     std::replace(line.begin(), line.end(), ',', ' ');
     std::replace(line.begin(), line.end(), '\t', ' ');
     const size_t first = line.find_first_not_of(" \r");
@@ -128,19 +127,46 @@ Trajectory ReadKitti(const std::filesystem::path& path, const std::filesystem::p
   return trajectory;
 }
 
-Trajectory ReadTrajectory(const std::filesystem::path& path, const std::filesystem::path& times) {
+TrajectoryFile ReadTrajectoryFile(const std::filesystem::path& path, const std::filesystem::path& times) {
   const std::vector<DataLine> lines = ReadNumberLines(path);
   const size_t n = lines.front().values.size();
+  TrajectoryFile file;
+  file.path = path;
   if (n == 12) {
     std::filesystem::path stamps = times;
     if (stamps.empty() && std::filesystem::exists(path.parent_path() / "times.txt")) {
       stamps = path.parent_path() / "times.txt";
     }
-    return ReadKitti(path, stamps);
+    file.poses = ReadKitti(path, stamps);
+    file.frame_indexed = stamps.empty();
+    return file;
   }
-  if (n == 8) return ReadTum(path);
+  if (n == 8) {
+    file.poses = ReadTum(path);
+    return file;
+  }
   throw InputError(path.string() + ":" + std::to_string(lines.front().number) +
                    ": neither TUM (8 numbers) nor KITTI (12 numbers) format, found " + std::to_string(n));
+}
+
+Trajectory ReadTrajectory(const std::filesystem::path& path, const std::filesystem::path& times) {
+  return ReadTrajectoryFile(path, times).poses;
+}
+
+void CheckAssociable(const TrajectoryFile& estimate, const TrajectoryFile& reference) {
+  if (estimate.frame_indexed != reference.frame_indexed) {
+    const TrajectoryFile& unstamped = estimate.frame_indexed ? estimate : reference;
+    throw InputError(unstamped.path.string() +
+                     " is KITTI without time stamps (no times file given, no times.txt beside it) but " +
+                     (estimate.frame_indexed ? reference : estimate).path.string() +
+                     " has stamps in seconds; give its times file (--est-times / --ref-times)");
+  }
+  if (estimate.frame_indexed && estimate.poses.size() != reference.poses.size()) {
+    throw InputError("neither " + estimate.path.string() + " nor " + reference.path.string() +
+                     " has time stamps and they hold " + std::to_string(estimate.poses.size()) + " and " +
+                     std::to_string(reference.poses.size()) +
+                     " poses, so frames cannot be paired by index; give their times files (--est-times, --ref-times)");
+  }
 }
 
 void WriteTum(const std::filesystem::path& path, const Trajectory& trajectory) {

@@ -30,6 +30,20 @@ Trajectory ReadKitti(const std::filesystem::path& path, const std::filesystem::p
 // present and `times` is empty), 8 numbers is TUM.
 Trajectory ReadTrajectory(const std::filesystem::path& path, const std::filesystem::path& times = {});
 
+// A trajectory read from a file, with where its stamps came from: a KITTI file without a times file has only
+// frame indices, which are no time in seconds and cannot be associated with real stamps.
+struct TrajectoryFile {
+  std::filesystem::path path;
+  Trajectory poses;
+  bool frame_indexed = false;  // stamps are the line index 0, 1, 2, ...
+};
+TrajectoryFile ReadTrajectoryFile(const std::filesystem::path& path, const std::filesystem::path& times = {});
+
+// Throws InputError, naming the files and the way out, when `estimate` and `reference` cannot be associated by
+// stamp: one has real stamps and the other only frame indices, or both have frame indices but different pose
+// counts (frame i of one is then not known to be frame i of the other).
+void CheckAssociable(const TrajectoryFile& estimate, const TrajectoryFile& reference);
+
 void WriteTum(const std::filesystem::path& path, const Trajectory& trajectory);
 void WriteKitti(const std::filesystem::path& path, const Trajectory& trajectory);
 

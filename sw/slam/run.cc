@@ -92,7 +92,12 @@ void WriteFramesCsv(const fs::path& path, const RgbdSlam& slam) {
 
 void Evaluate(const RgbdList& list, RunReport* report) {
   if (list.ground_truth.empty() || report->trajectory.size() < 3) return;
-  const eval::Trajectory gt = eval::ReadTrajectory(list.ground_truth);
+  const eval::TrajectoryFile gt_file = eval::ReadTrajectoryFile(list.ground_truth);
+  if (gt_file.frame_indexed) {
+    throw InputError("ground truth " + list.ground_truth.string() +
+                     " is KITTI without time stamps (no times.txt beside it); the frames' stamps cannot be matched to it");
+  }
+  const eval::Trajectory& gt = gt_file.poses;
   eval::Trajectory span;  // the ground truth over the frames that ran
   for (const eval::StampedPose& p : gt) {
     if (p.stamp >= report->trajectory.front().stamp - 0.02 && p.stamp <= report->trajectory.back().stamp + 0.02) span.push_back(p);

@@ -73,5 +73,41 @@ TEST(Trajectory, RefusesCorruptFilesWithFileAndLine) {
   EXPECT_THROW(ReadKitti(two, times), InputError);  // count mismatch
 }
 
+// KITTI poses 0..9 m along x; with `times` their stamps are 0.0, 0.1, ... s.
+std::filesystem::path WriteKittiDir(const std::string& name, bool times) {
+  const auto dir = std::filesystem::temp_directory_path() / ("covis_eval_" + std::to_string(::getpid()) + "_" + name);
+  std::filesystem::create_directories(dir);
+  std::ofstream poses(dir / "poses.txt"), stamps;
+  if (times) stamps.open(dir / "times.txt");
+  for (int i = 0; i < 10; ++i) {
+    poses << "1 0 0 " << i << " 0 1 0 0 0 0 1 0\n";
+    if (times) stamps << 0.1 * i << "\n";
+  }
+  return dir;
+}
+
+TEST(Trajectory, KittiWithoutTimesIsFrameIndexed) {
+  const auto stamped = WriteKittiDir("stamped", true), unstamped = WriteKittiDir("unstamped", false);
+  EXPECT_FALSE(ReadTrajectoryFile(stamped / "poses.txt").frame_indexed);
+  EXPECT_TRUE(ReadTrajectoryFile(unstamped / "poses.txt").frame_indexed);
+  EXPECT_FALSE(ReadTrajectoryFile(unstamped / "poses.txt", stamped / "times.txt").frame_indexed);
+  std::filesystem::remove_all(stamped);
+  std::filesystem::remove_all(unstamped);
+}
+
+TEST(Trajectory, FrameIndicesAndRealStampsDoNotAssociate) {
+  const auto stamped = WriteKittiDir("stamped2", true), unstamped = WriteKittiDir("unstamped2", false);
+  const TrajectoryFile s = ReadTrajectoryFile(stamped / "poses.txt"), u = ReadTrajectoryFile(unstamped / "poses.txt");
+  EXPECT_THROW(CheckAssociable(u, s), InputError);
+  EXPECT_THROW(CheckAssociable(s, u), InputError);
+  EXPECT_NO_THROW(CheckAssociable(u, u));
+  EXPECT_NO_THROW(CheckAssociable(s, s));
+  TrajectoryFile shorter = u;
+  shorter.poses.pop_back();
+  EXPECT_THROW(CheckAssociable(shorter, u), InputError);
+  std::filesystem::remove_all(stamped);
+  std::filesystem::remove_all(unstamped);
+}
+
 }  // namespace
 }  // namespace covis::eval

@@ -42,10 +42,7 @@ std::set<std::string> WithSearchOption(std::set<std::string> options) {
 accel::AccelOptions AccelFrom(const Args& args) {
   accel::AccelOptions o;
   o.backend = accel::ParseBackend(AccelValue(args));
-  const int timeout_ms = args.GetInt("--accel-timeout-ms", 200);
-  if (timeout_ms < 1 || timeout_ms > 600000) {
-    throw InputError("option --accel-timeout-ms must be in 1..600000, got " + std::to_string(timeout_ms));
-  }
+  const int timeout_ms = args.GetInt("--accel-timeout-ms", 200, {1, 600000});
   o.timeout = std::chrono::milliseconds(timeout_ms);
   if (args.Has("--uio-root")) {
     const std::string root = args.Get("--uio-root", "/");

@@ -1,8 +1,11 @@
 // covis: one executable, one subcommand per task (`covis help` lists them).
 #include <exception>
 #include <iostream>
+#include <new>
 #include <string>
 #include <vector>
+
+#include <opencv2/core.hpp>
 
 #include "sw/cli/command.h"
 #include "sw/core/error.h"
@@ -20,6 +23,23 @@ std::map<std::string, Command>& BenchCommands() {
 }
 
 namespace {
+
+// A failure that is not an InputError, as one line: OpenCV's own text spans lines and names its source files.
+std::string OneLine(const std::exception& e) {
+  std::string text;
+  if (const auto* cv_error = dynamic_cast<const cv::Exception*>(&e)) {
+    text = "OpenCV " + cv_error->func + ": " + cv_error->err;
+  } else if (dynamic_cast<const std::bad_alloc*>(&e) != nullptr) {
+    text = "out of memory";
+  } else {
+    text = e.what();
+  }
+  for (char& c : text) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  return text;
+}
 
 int PrintHelp(std::ostream& out) {
   out << "usage: covis <command> [options]\n\ncommands:\n";
@@ -50,7 +70,7 @@ int main(int argc, char** argv) {
       std::cerr << "covis bench " << args[1] << ": error: " << e.what() << "\n";
       return 2;
     } catch (const std::exception& e) {
-      std::cerr << "covis bench " << args[1] << ": failed: " << e.what() << "\n";
+      std::cerr << "covis bench " << args[1] << ": failed: " << OneLine(e) << "\n";
       return 1;
     }
   }
@@ -66,7 +86,7 @@ int main(int argc, char** argv) {
     std::cerr << "covis " << args[0] << ": error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "covis " << args[0] << ": failed: " << e.what() << "\n";
+    std::cerr << "covis " << args[0] << ": failed: " << OneLine(e) << "\n";
     return 1;
   }
 }

@@ -45,6 +45,13 @@ PinholeIntrinsics ParseIntrinsics(const std::string& text, const std::string& op
   k.cx = values[2];
   k.cy = values[3];
   if (values.size() == 6) {
+    // Range first: casting a double beyond int's range is undefined.
+    for (const double side : {values[4], values[5]}) {
+      if (!(side >= 1 && side <= kMaxImageSide)) {
+        throw InputError("option " + option + ": width and height must be in 1.." + std::to_string(kMaxImageSide) +
+                         ", got '" + text + "'");
+      }
+    }
     if (values[4] != std::floor(values[4]) || values[5] != std::floor(values[5])) {
       throw InputError("option " + option + ": width and height must be whole numbers, got '" + text + "'");
     }

@@ -1,2 +1,11 @@
-# The shared command-line pieces: the --accel option helper.
+# The shared command-line pieces: the --accel option helper, option ranges and the output-file checks.
 covis_add_gtest(accel_option_test SOURCES cli/accel_option_test.cc LIBS covis_cli_accel LABELS unit)
+covis_add_gtest(args_test SOURCES cli/args_test.cc LIBS covis_cli_args LABELS unit)
+
+# Bad input on the command line of every command: one clear error line and exit 2, before any work.
+if(TARGET covis)
+  add_test(NAME covis_cli_bad_input
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_test.sh $<TARGET_FILE:covis> ${CMAKE_CURRENT_BINARY_DIR}/cli_bad_input
+            $<IF:$<BOOL:${COVIS_WITH_TWIN}>,1,0>)
+  set_tests_properties(covis_cli_bad_input PROPERTIES LABELS unit TIMEOUT 300 PASS_REGULAR_EXPRESSION "all [0-9]+ cases passed")
+endif()

@@ -40,15 +40,13 @@ int RunFastCosim(const std::vector<std::string>& argv) {
   const std::filesystem::path dir = args.Get("--data", DataDir().string());
   if (!std::filesystem::is_directory(dir)) throw InputError("--data " + dir.string() + ": not a directory");
   FastOptions fast;
-  fast.threshold = args.GetInt("--threshold", fast.threshold);
+  fast.threshold = args.GetInt("--threshold", fast.threshold, {0, 255});
   fast.Check();
   const int threshold = fast.threshold;
-  const int limit = args.GetInt("--limit", 0);
-  if (limit < 0) throw InputError("--limit " + std::to_string(limit) + ": expected >= 0");
+  const int limit = args.GetInt("--limit", 0, {0, 1000000});
   sim::TwinOptions options;
   if (args.Has("--backpressure")) {
-    const int seed = args.GetInt("--backpressure", 1);
-    if (seed < 0) throw InputError("--backpressure " + std::to_string(seed) + ": expected a seed >= 0");
+    const int seed = args.GetInt("--backpressure", 1, cli::kSeedRange);
     options.valid_gap = 0.3;
     options.backpressure = 0.5;
     options.seed = static_cast<uint64_t>(seed);

@@ -8,6 +8,7 @@
 #include "sw/core/data_dir.h"
 #include "sw/core/error.h"
 #include "sw/cosim/match_cosim.h"
+#include "sw/match/knn_types.h"
 
 namespace covis::cosim {
 namespace {
@@ -35,9 +36,9 @@ int RunMatchCosimCommand(const std::vector<std::string>& argv) {
   if (!args.Positional().empty()) throw InputError("unexpected argument '" + args.Positional()[0] + "'\n" + kUsage);
   MatchCosimOptions options;
   options.data = args.Get("--data", DataDir().string());
-  options.k = args.GetInt("--k", options.k);
-  options.features = args.GetInt("--features", options.features);
-  if (args.Has("--backpressure")) options.backpressure = static_cast<uint64_t>(args.GetInt("--backpressure", 1));
+  options.k = args.GetInt("--k", options.k, {1, match::kMaxK});
+  options.features = args.GetInt("--features", options.features, {1, 100000});
+  if (args.Has("--backpressure")) options.backpressure = static_cast<uint64_t>(args.GetInt("--backpressure", 1, cli::kSeedRange));
   options.shot = !args.Flag("--no-shot");
   return RunMatchCosim(options) ? 1 : 0;
 }

@@ -55,23 +55,19 @@ int RunOrbCosim(const std::vector<std::string>& argv) {
   }
   if (!args.Positional().empty()) throw InputError("unexpected argument '" + args.Positional()[0] + "'\n" + kUsage);
   OrbOptions options;
-  options.nfeatures = args.GetInt("--nfeatures", 1000);
-  options.nlevels = args.GetInt("--nlevels", 8);
+  options.nfeatures = args.GetInt("--nfeatures", 1000, {1, 1000000});
+  options.nlevels = args.GetInt("--nlevels", 8, {1, kOrbMaxLevels});
   options.Check();
-  const int kitti = args.GetInt("--kitti", 20);
-  if (kitti < 0 || kitti > 160) throw InputError("--kitti " + std::to_string(kitti) + ": expected 0..160");
-  const int limit = args.GetInt("--limit", 0);
-  if (limit < 0) throw InputError("--limit " + std::to_string(limit) + ": expected >= 0");
+  const int kitti = args.GetInt("--kitti", 20, {0, 160});
+  const int limit = args.GetInt("--limit", 0, {0, 1000000});
   double stall = 0.0;
   uint64_t seed = 1;
   if (args.Has("--backpressure")) {
-    const int s = args.GetInt("--backpressure", 1);
-    if (s < 0) throw InputError("--backpressure " + std::to_string(s) + ": expected a seed >= 0");
+    const int s = args.GetInt("--backpressure", 1, cli::kSeedRange);
     seed = static_cast<uint64_t>(s);
     stall = 0.3;
     if (args.Has("--stall")) {
-      stall = std::stod(args.Get("--stall", "0.3"));
-      if (!(stall > 0 && stall <= 0.9)) throw InputError("--stall " + args.Get("--stall", "") + ": expected 0 < P <= 0.9");
+      stall = args.GetDouble("--stall", 0.3, {0.01, 0.9});
     }
   } else if (args.Has("--stall")) {
     throw InputError("--stall needs --backpressure SEED");

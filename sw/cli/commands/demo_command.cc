@@ -37,19 +37,6 @@ constexpr const char* kUsage =
     "  --quiet              no progress lines\n"
     "A FAST-only check (golden == HLS == RTL on one generated image) is `covis demo-fast`.\n";
 
-void ParseSize(const std::string& text, int* w, int* h) {
-  const size_t x = text.find('x');
-  try {
-    if (x == std::string::npos) throw std::invalid_argument("no x");
-    size_t used_w = 0, used_h = 0;
-    *w = std::stoi(text.substr(0, x), &used_w);
-    *h = std::stoi(text.substr(x + 1), &used_h);
-    if (used_w != x || used_h != text.size() - x - 1) throw std::invalid_argument("junk");
-  } catch (const std::exception&) {
-    throw InputError("--size '" + text + "': expected WIDTHxHEIGHT, e.g. 640x480");
-  }
-}
-
 int Run(const std::vector<std::string>& argv) {
   for (const auto& a : argv) {
     if (a == "--help" || a == "-h") {
@@ -62,10 +49,11 @@ int Run(const std::vector<std::string>& argv) {
   DemoOptions o;
   o.out = args.Get("--out", o.out.string());
   o.force = args.Flag("--force");
-  o.frames = args.GetInt("--frames", o.frames);
-  ParseSize(args.Get("--size", "640x480"), &o.width, &o.height);
-  const int seed = args.GetInt("--seed", static_cast<int>(o.seed));
-  if (seed < 0) throw InputError("--seed must be >= 0");
+  o.frames = args.GetInt("--frames", o.frames, {10, 2000});
+  const cli::Size2 size = args.GetSize("--size", {o.width, o.height}, {120, 2048});
+  o.width = size.width;
+  o.height = size.height;
+  const int seed = args.GetInt("--seed", static_cast<int>(o.seed), cli::kSeedRange);
   o.seed = static_cast<uint64_t>(seed);
   const bool accel_given = args.Has("--accel") || args.Has("--backend");
   const accel::Backend fallback = o.accel.backend;

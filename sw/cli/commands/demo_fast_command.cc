@@ -21,6 +21,7 @@ namespace {
 std::string Usage() {
   return
     "usage: covis demo-fast [--size WxH] [--threshold T] [--seed S] [--backpressure SEED] [--out overlay.png]\n"
+    "                      [--force]\n"
     "Draws a scene (shapes on a shaded background, noise; no file needed), runs FAST-9 with NMS through the\n"
     "golden model, the HLS C-simulation and the RTL on the Verilator twin, and prints whether all three agree\n"
     "bit-exactly, with the twin's cycle count. Exit code 1 on a mismatch.\n"
@@ -28,42 +29,31 @@ std::string Usage() {
     "  --threshold T        FAST threshold 0..255 (default " + std::to_string(FastOptions{}.threshold) + ")\n"
     "  --seed S             scene seed (default 1)\n"
     "  --backpressure SEED  seeded random TVALID gaps (30%) and TREADY back-pressure (50%) on the twin's streams\n"
-    "  --out FILE           write the scene with the corners drawn (PNG)\n"
+    "  --out FILE           write the scene with the corners drawn (PNG); an existing FILE needs --force\n"
+    "  --force              overwrite an existing --out file\n"
     "The main demo (synthetic sequence through SfM with the kernels on the twin) is `covis demo`.\n";
 }
 
-cv::Size ParseSize(const std::string& text) {
-  const size_t x = text.find('x');
-  try {
-    if (x == std::string::npos) throw std::invalid_argument("no x");
-    size_t used_w = 0, used_h = 0;
-    const int w = std::stoi(text.substr(0, x), &used_w);
-    const int h = std::stoi(text.substr(x + 1), &used_h);
-    if (used_w != x || used_h != text.size() - x - 1) throw std::invalid_argument("junk");
-    return {w, h};
-  } catch (const std::exception&) {
-    throw InputError("--size '" + text + "': expected WIDTHxHEIGHT, e.g. 640x480");
-  }
-}
-
 int RunDemo(const std::vector<std::string>& argv) {
-  const cli::Args args(argv, {"--size", "--threshold", "--seed", "--backpressure", "--out"}, {"--help"});
+  const cli::Args args(argv, {"--size", "--threshold", "--seed", "--backpressure", "--out"}, {"--help", "--force"});
   if (args.Flag("--help")) {
     std::cout << Usage();
     return 0;
   }
   if (!args.Positional().empty()) throw InputError("unexpected argument '" + args.Positional()[0] + "'\n" + Usage());
-  const cv::Size size = ParseSize(args.Get("--size", "640x480"));
+  const cli::Size2 given = args.GetSize("--size", {640, 480}, {16, static_cast<int>(regs::fast::kMaxHeight)});
+  const cv::Size size(given.width, given.height);
+  cli::FileClaims(args.Flag("--force")).Output("--out", args.Get("--out", "")).Check();
   FastOptions fast;
-  fast.threshold = args.GetInt("--threshold", fast.threshold);
+  fast.threshold = args.GetInt("--threshold", fast.threshold, {0, 255});
   fast.Check();
   const int threshold = fast.threshold;
-  const int seed = args.GetInt("--seed", 1);
+  const int seed = args.GetInt("--seed", 1, cli::kSeedRange);
   sim::TwinOptions options;
   if (args.Has("--backpressure")) {
     options.valid_gap = 0.3;
     options.backpressure = 0.5;
-    options.seed = static_cast<uint64_t>(args.GetInt("--backpressure", 1));
+    options.seed = static_cast<uint64_t>(args.GetInt("--backpressure", 1, cli::kSeedRange));
   }
   const cv::Mat scene = sim::DrawDemoScene(size, static_cast<uint64_t>(seed));
 
@@ -92,7 +82,13 @@ int RunDemo(const std::vector<std::string>& argv) {
     cv::cvtColor(scene, overlay, cv::COLOR_GRAY2BGR);
     for (const auto& c : DetectFast9(scene, fast)) cv::circle(overlay, {c.x, c.y}, 3, {0, 0, 255}, 1);
     const std::string out = args.Get("--out", "");
-    if (!cv::imwrite(out, overlay)) throw InputError("--out " + out + ": cannot write the image");
+    bool written = false;
+    try {
+      written = cv::imwrite(out, overlay);
+    } catch (const cv::Exception& e) {
+      throw InputError("--out " + out + ": cannot write the image (" + e.err + ")");
+    }
+    if (!written) throw InputError("--out " + out + ": cannot write the image (unknown extension or unwritable folder)");
     std::cout << "overlay written to " << out << "\n";
   }
   std::cout << (rc == 0 ? "PASS: golden, HLS and RTL agree bit-exactly\n" : "FAIL: the models disagree\n");

@@ -12,7 +12,8 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: covis eval ate|rpe --est FILE --ref FILE [options]\n"
-    "  FILE is TUM (stamp tx ty tz qx qy qz qw) or KITTI (3x4 per line; times.txt beside it gives the stamps)\n"
+    "  FILE is TUM (stamp tx ty tz qx qy qz qw) or KITTI (3x4 per line; times.txt beside it gives the stamps;\n"
+    "  without one, both files must be KITTI with as many poses, paired frame by frame, and --delta is in frames)\n"
     "  --align se3|sim3      ATE alignment: rigid Horn/SVD (TUM definition, default) or Sim(3) Umeyama (monocular)\n"
     "  --delta S             RPE time delta in seconds (default 1.0)\n"
     "  --max-dt S            association tolerance |t_est - t_ref| (default 0.02)\n"
@@ -30,11 +31,14 @@ int Run(const std::vector<std::string>& argv) {
   if (args.Positional().size() != 1 || (args.Positional()[0] != "ate" && args.Positional()[0] != "rpe")) {
     throw InputError(std::string("expected 'ate' or 'rpe'\n") + kUsage);
   }
-  const Trajectory est = ReadTrajectory(args.Require("--est"), args.Get("--est-times", ""));
-  const Trajectory ref = ReadTrajectory(args.Require("--ref"), args.Get("--ref-times", ""));
+  const TrajectoryFile est_file = ReadTrajectoryFile(args.Require("--est"), args.Get("--est-times", ""));
+  const TrajectoryFile ref_file = ReadTrajectoryFile(args.Require("--ref"), args.Get("--ref-times", ""));
+  CheckAssociable(est_file, ref_file);
+  const Trajectory& est = est_file.poses;
+  const Trajectory& ref = ref_file.poses;
   AteOptions ate_options;
   ate_options.align = args.GetChoice("--align", {"se3", "sim3"}, "se3") == "sim3" ? AlignmentKind::kSim3 : AlignmentKind::kSe3;
-  ate_options.max_time_difference = args.GetDouble("--max-dt", 0.02);
+  ate_options.max_time_difference = args.GetDouble("--max-dt", 0.02, {1e-6, 1e6});
   std::cout << std::fixed;
   if (args.Positional()[0] == "ate") {
     const AteResult ate = ComputeAte(est, ref, ate_options);
@@ -46,7 +50,7 @@ int Run(const std::vector<std::string>& argv) {
     return 0;
   }
   RpeOptions rpe_options;
-  rpe_options.delta = args.GetDouble("--delta", 1.0);
+  rpe_options.delta = args.GetDouble("--delta", 1.0, {1e-6, 1e9});
   if (ate_options.align == AlignmentKind::kSim3) rpe_options.scale = ComputeAte(est, ref, ate_options).alignment.scale;
   const RpeResult rpe = ComputeRpe(est, ref, rpe_options);
   std::cout << "pairs " << rpe.pairs << "\n"

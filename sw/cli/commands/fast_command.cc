@@ -46,16 +46,16 @@ int RunFastCommand(const std::vector<std::string>& argv) {
   if (!args.Positional().empty()) throw InputError("unexpected argument '" + args.Positional()[0] + "' (see --help)");
   const std::string image_path = args.Require("--image");
   FastDetectorOptions options;
-  options.fast.threshold = args.GetInt("--threshold", options.fast.threshold);
+  options.fast.threshold = args.GetInt("--threshold", options.fast.threshold, {0, 255});
   options.accel = cli::AccelFrom(args);
   const std::unique_ptr<FastDetector> fast = FastDetector::Create(options);
   const std::string out_path = args.Get("--out", "");
   const std::string csv_path = args.Get("--csv", "");
   const bool force = args.Flag("--force");
   // Refuse bad output paths before any work is done.
+  cli::FileClaims(force).Input("--image", image_path).Output("--out", out_path).Output("--csv", csv_path).Check();
   if (!out_path.empty()) CheckOutputPath(out_path, force);
   if (!csv_path.empty()) CheckOutputPath(csv_path, force);
-  if (!out_path.empty() && out_path == csv_path) throw InputError("--out and --csv name the same file: " + out_path);
 
   const cv::Mat gray = LoadGray8(image_path);
   const std::vector<FastCorner> corners = fast->Detect(gray);

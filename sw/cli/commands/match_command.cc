@@ -53,16 +53,25 @@ bool IsFeatureFile(const std::string& path) {
   return false;
 }
 
+// cv::ORB keeps keypoints 31 pixels (its edge threshold) from every border, so a smaller image has none.
+constexpr int kOrbMinSide = 2 * 31 + 1;
+
 // The one place that decides which ORB the command runs on images (cv::ORB until covis::Orb is the default).
-Features ComputeOrb(const cv::Mat& gray, int nfeatures) {
+Features ComputeOrb(const cv::Mat& gray, int nfeatures, const std::string& path) {
+  if (gray.cols < kOrbMinSide || gray.rows < kOrbMinSide) {
+    throw InputError(path + ": " + std::to_string(gray.cols) + "x" + std::to_string(gray.rows) +
+                     " is too small for ORB (at least " + std::to_string(kOrbMinSide) + "x" +
+                     std::to_string(kOrbMinSide) + ": 31-pixel borders)");
+  }
   Features f;
   cv::ORB::create(nfeatures)->detectAndCompute(gray, cv::noArray(), f.keypoints, f.descriptors);
+  if (f.descriptors.empty()) throw InputError(path + ": ORB found no features (a flat image?)");
   return f;
 }
 
 Features LoadFeatures(const std::string& path, int nfeatures) {
   if (!std::filesystem::exists(path)) throw InputError("file " + path + " does not exist");
-  if (!IsFeatureFile(path)) return ComputeOrb(LoadGray8(path), nfeatures);
+  if (!IsFeatureFile(path)) return ComputeOrb(LoadGray8(path), nfeatures, path);
   Features f;
   try {
     cv::FileStorage fs(path, cv::FileStorage::READ);
@@ -87,28 +96,6 @@ Features LoadFeatures(const std::string& path, int nfeatures) {
   return f;
 }
 
-std::vector<int> ParseIntList(const std::string& text, size_t count, const std::string& option) {
-  std::vector<int> out;
-  size_t start = 0;
-  while (start <= text.size()) {
-    const size_t comma = text.find(',', start);
-    const std::string part = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    try {
-      size_t used = 0;
-      out.push_back(std::stoi(part, &used));
-      if (used != part.size()) throw std::invalid_argument(part);
-    } catch (const std::exception&) {
-      throw InputError(option + ": expected " + std::to_string(count) + " comma-separated integers, got '" + text + "'");
-    }
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  if (out.size() != count) {
-    throw InputError(option + ": expected " + std::to_string(count) + " comma-separated integers, got '" + text + "'");
-  }
-  return out;
-}
-
 int RunMatchCommand(const std::vector<std::string>& argv) {
   for (const auto& a : argv) {
     if (a == "--help" || a == "-h") {
@@ -124,32 +111,29 @@ int RunMatchCommand(const std::vector<std::string>& argv) {
   if (!args.Positional().empty()) throw InputError("unexpected argument '" + args.Positional()[0] + "'");
   const std::string query_path = args.Require("--query");
   const std::string train_path = args.Require("--train");
-  const int k = args.GetInt("--k", 2);
+  const int k = args.GetInt("--k", 2, {1, match::kMaxK});
   match::CheckK(k);
   const bool has_ratio = args.Has("--ratio");
-  const double ratio = args.GetDouble("--ratio", 0.8);
+  const double ratio = args.GetDouble("--ratio", 0.8, {0.0, 1.0});
   if (has_ratio) {
     match::Ratio::FromDouble(ratio);  // range check
     if (k < 2) throw InputError("--ratio needs --k 2 or more");
   }
   const bool cross_check = args.Flag("--cross-check");
   const std::string csv_path = args.Get("--csv", "");
-  if (!csv_path.empty() && !args.Flag("--force") && std::filesystem::exists(csv_path)) {
-    throw InputError("output file " + csv_path + " exists (use --force to overwrite)");
-  }
-  const int nfeatures = args.GetInt("--nfeatures", 1000);
-  if (nfeatures < 1 || nfeatures > 100000) throw InputError("--nfeatures must be in 1..100000, got " + std::to_string(nfeatures));
+  cli::FileClaims(args.Flag("--force")).Input("--query", query_path).Input("--train", train_path).Output("--csv", csv_path).Check();
+  const int nfeatures = args.GetInt("--nfeatures", 1000, {1, 100000});
 
   match::MatcherOptions options;
   // --accel picks the accelerator (auto|board|sim) or none (off -> the --search software engine, bf or flann);
   // --backend auto|board|sim|bf|flann is its alias.
   options.accel = cli::AccelFrom(args);
   options.search = match::ParseSoftwareSearch(cli::SoftwareSearchFrom(args));
-  options.quantize.scale = args.GetDouble("--scale", options.quantize.scale);
-  options.flann.checks = args.GetInt("--checks", options.flann.checks);
-  options.flann.kdtree_trees = args.GetInt("--trees", options.flann.kdtree_trees);
+  options.quantize.scale = args.GetDouble("--scale", options.quantize.scale, {1e-6, 1e9});
+  options.flann.checks = args.GetInt("--checks", options.flann.checks, {-1, 1000000});
+  options.flann.kdtree_trees = args.GetInt("--trees", options.flann.kdtree_trees, {1, 64});
   if (args.Has("--lsh")) {
-    const std::vector<int> lsh = ParseIntList(args.Get("--lsh", ""), 3, "--lsh");
+    const std::vector<int> lsh = args.GetIntList("--lsh", 3, {0, 64});
     options.flann.lsh_table_number = lsh[0];
     options.flann.lsh_key_size = lsh[1];
     options.flann.lsh_multi_probe_level = lsh[2];

@@ -33,12 +33,6 @@ constexpr const char* kUsage =
     "                      'descriptors' (.yml, .yml.gz, .xml, .json); read back with cv::read\n"
     "  --force             overwrite existing --out / --save files\n";
 
-void RefuseOverwrite(const std::string& path, bool force) {
-  if (!force && std::filesystem::exists(path)) {
-    throw InputError("output file " + path + " exists (use --force to overwrite)");
-  }
-}
-
 int RunOrbCommand(const std::vector<std::string>& argv) {
   for (const auto& a : argv) {
     if (a == "--help" || a == "-h") {
@@ -52,18 +46,24 @@ int RunOrbCommand(const std::vector<std::string>& argv) {
   if (!args.Positional().empty()) throw InputError("unexpected argument '" + args.Positional()[0] + "'");
   const std::string image_path = args.Require("--image");
   OrbOptions options;
-  options.nfeatures = args.GetInt("--nfeatures", options.nfeatures);
-  options.fast_threshold = args.GetInt("--fast-threshold", options.fast_threshold);
-  options.nlevels = args.GetInt("--nlevels", options.nlevels);
+  options.nfeatures = args.GetInt("--nfeatures", options.nfeatures, {1, 1000000});
+  options.fast_threshold = args.GetInt("--fast-threshold", options.fast_threshold, {0, 255});
+  options.nlevels = args.GetInt("--nlevels", options.nlevels, {1, kOrbMaxLevels});
   options.accel = cli::AccelFrom(args);
   options.Check();
   const bool force = args.Flag("--force");
   const std::string out_path = args.Get("--out", "");
   const std::string save_path = args.Get("--save", "");
-  if (!out_path.empty()) RefuseOverwrite(out_path, force);
-  if (!save_path.empty()) RefuseOverwrite(save_path, force);
+  cli::FileClaims(force).Input("--image", image_path).Output("--out", out_path).Output("--save", save_path).Check();
 
   const cv::Mat gray = LoadGray8(image_path);
+  // Before the backend is chosen (and logged), so that a too small image gets its one error line alone.
+  for (const cv::Size& level : OrbLevelSizes(gray.size(), options)) {
+    if (level.width < 1 || level.height < 1) {
+      throw InputError(image_path + ": " + std::to_string(gray.cols) + "x" + std::to_string(gray.rows) +
+                       " is too small for " + std::to_string(options.nlevels) + " pyramid levels (see --nlevels)");
+    }
+  }
   const cv::Ptr<Orb> orb = Orb::create(options);
   std::vector<cv::KeyPoint> keypoints;
   cv::Mat descriptors;
@@ -98,7 +98,7 @@ int RunOrbCommand(const std::vector<std::string>& argv) {
     try {
       ok = cv::imwrite(out_path, overlay);
     } catch (const cv::Exception& e) {
-      throw InputError("cannot write " + out_path + ": " + e.what());
+      throw InputError("cannot write " + out_path + ": " + e.err);
     }
     if (!ok) throw InputError("cannot write " + out_path + " (unknown image extension or unwritable folder)");
     std::cout << "  drew the overlay into " << out_path << "\n";

@@ -44,6 +44,12 @@ const char* kPipelineHelp =
     "  --own-shot-searches   let PCL's SHOT estimate its reference frames with its own second kd-tree and searches\n"
     "                        (the default shares them with the descriptor; for A/B timing)\n";
 
+// Radii and sizes in metres, or in cloud resolutions with --resolution: from a tenth of a millimetre (finer
+// grids overflow PCL's voxel indices) to a kilometre.
+constexpr cli::Range<double> kRadiusRange{1e-4, 1e3};
+// OpenMP threads: each costs a stack, and tens of thousands crash libgomp.
+constexpr int kMaxThreads = 256;
+
 const std::set<std::string> kPipelineOptions = cli::WithAccelOptions({"--params", "--grouping", "--search", "--model-ss",
                                                                     "--scene-ss", "--descr-rad", "--rf-rad", "--cg-size",
                                                                     "--cg-thresh", "--threads"});
@@ -82,23 +88,18 @@ RecognizerOptions ParsePipeline(const cli::Args& args) {
     o.cg_threshold = 5;
   }
   o.search = SearchFrom(args);
-  o.model.sampling_radius = args.GetDouble("--model-ss", o.model.sampling_radius);
-  o.scene.sampling_radius = args.GetDouble("--scene-ss", o.scene.sampling_radius);
-  o.model.shot_radius = o.scene.shot_radius = args.GetDouble("--descr-rad", o.model.shot_radius);
-  o.rf_radius = args.GetDouble("--rf-rad", o.rf_radius);
-  o.cg_size = args.GetDouble("--cg-size", o.cg_size);
-  o.cg_threshold = args.GetDouble("--cg-thresh", o.cg_threshold);
-  o.model.threads = o.scene.threads = args.GetInt("--threads", 0);
+  o.model.sampling_radius = args.GetDouble("--model-ss", o.model.sampling_radius, kRadiusRange);
+  o.scene.sampling_radius = args.GetDouble("--scene-ss", o.scene.sampling_radius, kRadiusRange);
+  o.model.shot_radius = o.scene.shot_radius = args.GetDouble("--descr-rad", o.model.shot_radius, kRadiusRange);
+  o.rf_radius = args.GetDouble("--rf-rad", o.rf_radius, kRadiusRange);
+  o.cg_size = args.GetDouble("--cg-size", o.cg_size, kRadiusRange);
+  o.cg_threshold = args.GetDouble("--cg-thresh", o.cg_threshold, {1.0, 1e6});
+  o.model.threads = o.scene.threads = args.GetInt("--threads", 0, {0, kMaxThreads});
   o.use_cloud_resolution = args.Flag("--resolution");
   o.model.share_neighbourhoods = o.scene.share_neighbourhoods = !args.Flag("--own-shot-searches");
   o.icp = args.Flag("--icp");
   o.Check();
   return o;
-}
-
-void RefuseOverwrite(const fs::path& path, bool force) {
-  if (!path.empty() && fs::exists(path) && !force)
-    throw InputError("'" + path.string() + "' exists; pass --force to overwrite it");
 }
 
 void WriteText(const fs::path& path, const std::string& text) {
@@ -150,8 +151,12 @@ int RunRecognize(const std::vector<std::string>& argv) {
   const RecognizerOptions o = ParsePipeline(args);
   const fs::path model_file = args.Require("--model"), scene_file = args.Require("--scene");
   const fs::path out = args.Get("--out", ""), json = args.Get("--json", "");
-  RefuseOverwrite(out, args.Flag("--force"));
-  RefuseOverwrite(json, args.Flag("--force"));
+  cli::FileClaims(args.Flag("--force"))
+      .Input("--model", model_file)
+      .Input("--scene", scene_file)
+      .Output("--out", out)
+      .Output("--json", json)
+      .Check();
   const Cloud model = LoadCloud(model_file), scene = LoadCloud(scene_file);
   // The accel search with the board / twin settings of the command line (--accel-timeout-ms, --uio-root, ...).
   const std::unique_ptr<CorrespondenceSearch> search = CreateCorrespondenceSearch(o.search, cli::AccelFrom(args));
@@ -193,10 +198,8 @@ int RunBenchRecognize(const std::vector<std::string>& argv) {
   RecognizerOptions o = ParsePipeline(args);
   const fs::path model_file = args.Get("--model", (DataDir() / "pcl/milk.pcd").string());
   const fs::path scene_file = args.Get("--scene", (DataDir() / "pcl/milk_cartoon_all_small_clorox.pcd").string());
-  const int runs = args.GetInt("--runs", 3);
-  if (runs < 1 || runs > 100) throw InputError("--runs must be in 1..100");
-  const int accel_runs = args.GetInt("--accel-runs", 1);
-  if (accel_runs < 1 || accel_runs > 100) throw InputError("--accel-runs must be in 1..100");
+  const int runs = args.GetInt("--runs", 3, {1, 100});
+  const int accel_runs = args.GetInt("--accel-runs", 1, {1, 100});
   std::vector<std::string> paths;
   if (args.Has("--paths")) {
     std::stringstream ss(args.Get("--paths", ""));
@@ -212,9 +215,12 @@ int RunBenchRecognize(const std::vector<std::string>& argv) {
   if (paths.empty() || paths[0] != "flann") paths.insert(paths.begin(), "flann");  // the reference column
   const fs::path out = args.Get("--out", "");
   if (!out.empty()) {
-    fs::create_directories(out);
+    cli::FileClaims claims(args.Flag("--force"));
+    claims.Input("--model", model_file).Input("--scene", scene_file).OutputDir("--out", out);
     for (const char* f : {"recognize_stages.md", "recognize_stages.csv", "recognize_stages.json", "recognize_stages.png"})
-      RefuseOverwrite(out / f, args.Flag("--force"));
+      claims.Output("--out", out / f);
+    claims.Check();
+    fs::create_directories(out);
   }
   const Cloud model = LoadCloud(model_file), scene = LoadCloud(scene_file);
   std::vector<StageColumn> columns;

@@ -41,15 +41,15 @@ RunOptions Parse(const cli::Args& args) {
   o.vo.front_end.accel = cli::AccelFrom(args);
   o.vo.front_end.backend = FromAccel(o.vo.front_end.accel.backend);  // the board / twin settings of the front end's matcher
   o.compare_software = !args.Flag("--no-software-path");
-  o.max_frames = args.GetInt("--frames", 0);
-  o.vo.front_end.num_features = args.GetInt("--features", o.vo.front_end.num_features);
+  o.max_frames = args.GetInt("--frames", 0, cli::kFrameCountRange);
+  o.vo.front_end.num_features = args.GetInt("--features", o.vo.front_end.num_features, {1, 100000});
   o.vo.two_view.essential = args.GetChoice("--essential", {"five-point", "fundamental"}, "five-point") == "five-point"
                                 ? geometry::EssentialMethod::kFivePoint
                                 : geometry::EssentialMethod::kFromFundamental;
   o.vo.two_view.triangulation = args.GetChoice("--triangulation", {"optimal", "linear"}, "optimal") == "optimal"
                                     ? geometry::TriangulationMethod::kOptimal
                                     : geometry::TriangulationMethod::kLinear;
-  o.vo.window_keyframes = args.GetInt("--ba-window", o.vo.window_keyframes);
+  o.vo.window_keyframes = args.GetInt("--ba-window", o.vo.window_keyframes, {2, 100});
   o.vo.reinitialise = !args.Flag("--no-reinit");
   o.progress = !args.Flag("--quiet");
   return o;
@@ -81,6 +81,7 @@ int RunSfmCommand(const std::vector<std::string>& argv) {
   RunOptions o = Parse(args);
   o.out = args.Require("--out");
   o.force = args.Flag("--force");
+  cli::FileClaims(o.force).Input("--data", o.data).Input("--calib", o.calibration).OutputDir("--out", o.out).Check();
   o.colmap = args.Flag("--colmap");
   const RunReport report = RunSfm(o);
   std::cout << FormatReport(report) << "outputs in " << o.out.string() << "\n";
@@ -100,6 +101,7 @@ int RunBenchCommand(const std::vector<std::string>& argv) {
   RunOptions o = Parse(args);
   o.out = args.Get("--out", "");
   o.force = args.Flag("--force");
+  cli::FileClaims(o.force).Input("--data", o.data).Input("--calib", o.calibration).OutputDir("--out", o.out).Check();
   const RunReport report = RunSfm(o);
   std::cout << FormatReport(report);
   return report.lost > 0 || report.failed ? 3 : 0;

@@ -1,7 +1,7 @@
 // covis slam: RGB-D SLAM over a TUM-style folder, with its trajectory, pose graph, maps and per-stage table.
 #include <iostream>
 #include <sstream>
-#include <tuple>
+#include <vector>
 
 #include "sw/cli/accel_option.h"
 #include "sw/cli/args.h"
@@ -40,38 +40,17 @@ constexpr const char* kHelp =
     "  --force                    overwrite files in a non-empty OUT\n"
     "  --quiet                    no progress lines\n";
 
-std::pair<double, double> ParsePair(const std::string& text, const std::string& option) {
-  const size_t comma = text.find(',');
-  try {
-    if (comma == std::string::npos) throw std::invalid_argument("no comma");
-    size_t a = 0, b = 0;
-    const double x = std::stod(text.substr(0, comma), &a);
-    const double y = std::stod(text.substr(comma + 1), &b);
-    if (a != comma || b != text.size() - comma - 1) throw std::invalid_argument("trailing text");
-    return {x, y};
-  } catch (const std::exception&) {
-    throw InputError("option " + option + " expects MIN,MAX, got '" + text + "'");
-  }
-}
-
-Eigen::Vector3d ParseVector(const std::string& text, const std::string& option) {
-  Eigen::Vector3d v;
+// Comma-separated numbers, `count` of them, each in `range`; `form` spells them for the message ("MIN,MAX").
+std::vector<double> ParseNumbers(const std::string& text, std::size_t count, cli::Range<double> range,
+                                 const std::string& option, const std::string& form) {
+  std::vector<std::string> items;
   std::stringstream in(text);
-  std::string item;
-  int n = 0;
-  while (std::getline(in, item, ',')) {
-    try {
-      size_t used = 0;
-      if (n >= 3) throw std::invalid_argument("too many");
-      v[n++] = std::stod(item, &used);
-      if (used != item.size()) throw std::invalid_argument("trailing text");
-    } catch (const std::exception&) {
-      n = -1;
-      break;
-    }
-  }
-  if (n != 3) throw InputError("option " + option + " expects tx,ty,tz, got '" + text + "'");
-  return v;
+  for (std::string item; std::getline(in, item, ',');) items.push_back(item);
+  if (!text.empty() && text.back() == ',') items.push_back("");
+  if (items.size() != count) throw InputError("option " + option + " expects " + form + ", got '" + text + "'");
+  std::vector<double> values;
+  for (const std::string& item : items) values.push_back(cli::ParseDouble(item, range, "option " + option));
+  return values;
 }
 
 RunOptions Parse(const cli::Args& args) {
@@ -81,30 +60,36 @@ RunOptions Parse(const cli::Args& args) {
   o.force = args.Flag("--force");
   o.progress_every = args.Flag("--quiet") ? 0 : 50;
   o.compare_software = !args.Flag("--no-software-path");
-  o.list.first_frame = args.GetInt("--first", 0);
-  o.list.max_frames = args.GetInt("--frames", 0);
+  o.list.first_frame = args.GetInt("--first", 0, cli::kFrameCountRange);
+  o.list.max_frames = args.GetInt("--frames", 0, cli::kFrameCountRange);
   SlamOptions& s = o.slam;
   s.front_end.accel = cli::AccelFrom(args);
-  s.camera.depth_scale = args.GetDouble("--depth-scale", s.camera.depth_scale);
+  s.camera.depth_scale = args.GetDouble("--depth-scale", s.camera.depth_scale, {1e-3, 1e6});
   if (args.Has("--color-intrinsics")) s.camera.color = ParseIntrinsics(args.Get("--color-intrinsics", ""), "--color-intrinsics");
   s.camera.depth = args.Has("--depth-intrinsics") ? ParseIntrinsics(args.Get("--depth-intrinsics", ""), "--depth-intrinsics")
                                                   : s.camera.color;
-  if (args.Has("--color-from-depth")) s.camera.color_from_depth.translation() = ParseVector(args.Get("--color-from-depth", ""), "--color-from-depth");
-  if (args.Has("--depth-range")) std::tie(s.camera.min_depth, s.camera.max_depth) = ParsePair(args.Get("--depth-range", ""), "--depth-range");
-  s.front_end.features = args.GetInt("--features", s.front_end.features);
-  s.registration.ransac.inlier_threshold = args.GetDouble("--inlier-threshold", s.registration.ransac.inlier_threshold);
-  s.loops.count = args.GetInt("--loop-candidates", s.loops.count);
+  if (args.Has("--color-from-depth")) {
+    const std::vector<double> t = ParseNumbers(args.Get("--color-from-depth", ""), 3, {-100.0, 100.0}, "--color-from-depth", "tx,ty,tz");
+    s.camera.color_from_depth.translation() = Eigen::Vector3d(t[0], t[1], t[2]);
+  }
+  if (args.Has("--depth-range")) {
+    const std::vector<double> range = ParseNumbers(args.Get("--depth-range", ""), 2, {0.0, 1000.0}, "--depth-range", "MIN,MAX");
+    s.camera.min_depth = range[0];
+    s.camera.max_depth = range[1];
+  }
+  s.front_end.features = args.GetInt("--features", s.front_end.features, {1, 100000});
+  s.registration.ransac.inlier_threshold = args.GetDouble("--inlier-threshold", s.registration.ransac.inlier_threshold, {1e-5, 10.0});
+  s.loops.count = args.GetInt("--loop-candidates", s.loops.count, {0, 1000});
   s.loop_search = args.GetChoice("--loop-search", {"keyframes", "frames"}, "keyframes") == "keyframes"
                       ? SlamOptions::LoopSearch::kKeyframes
                       : SlamOptions::LoopSearch::kEveryFrame;
   s.registration.refine = args.GetChoice("--refine", {"noise", "none"}, "noise") == "noise";
   if (args.Has("--seed")) {
-    const int seed = args.GetInt("--seed", 1);
-    if (seed < 0) throw InputError("option --seed must be >= 0, got " + std::to_string(seed));
+    const int seed = args.GetInt("--seed", 1, cli::kSeedRange);
     s.seed = s.registration.ransac.seed = static_cast<uint64_t>(seed);
   }
-  s.map.voxel = args.GetDouble("--map-voxel", s.map.voxel);
-  s.map.octomap_resolution = args.GetDouble("--octomap-resolution", s.map.octomap_resolution);
+  s.map.voxel = args.GetDouble("--map-voxel", s.map.voxel, {1e-4, 100.0});
+  s.map.octomap_resolution = args.GetDouble("--octomap-resolution", s.map.octomap_resolution, {1e-3, 100.0});
   return o;
 }
 
@@ -124,6 +109,7 @@ int RunSlamCommand(const std::vector<std::string>& argv) {
   const cli::Args args(argv, kOptions, {"--force", "--quiet", "--no-software-path"});
   if (!args.Positional().empty()) throw InputError("unexpected argument " + args.Positional()[0]);
   const RunOptions options = Parse(args);
+  cli::FileClaims(options.force).Input("--data", options.data).OutputDir("--out", options.out).Check();
   const RunReport report = RunSlam(options);
   std::cout << FormatReport(report) << "outputs in " << options.out.string() << "\n";
   return report.lost > 0 ? 3 : 0;

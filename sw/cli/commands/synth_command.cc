@@ -21,12 +21,11 @@ int Run(const std::vector<std::string>& argv) {
   }
   cli::Args args(argv, {"--out", "--frames", "--seed", "--width", "--height"}, {"--force"});
   SynthOptions o;
-  o.frames = args.GetInt("--frames", o.frames);
-  const int seed = args.GetInt("--seed", 1);
-  if (seed < 0) throw InputError("--seed must be >= 0");
+  o.frames = args.GetInt("--frames", o.frames, {2, 100000});
+  const int seed = args.GetInt("--seed", 1, cli::kSeedRange);
   o.seed = static_cast<uint64_t>(seed);
-  o.intrinsics.width = args.GetInt("--width", 640);
-  o.intrinsics.height = args.GetInt("--height", 480);
+  o.intrinsics.width = args.GetInt("--width", 640, {16, 8192});
+  o.intrinsics.height = args.GetInt("--height", 480, {16, 8192});
   o.intrinsics.cx = (o.intrinsics.width - 1) / 2.0;
   o.intrinsics.cy = (o.intrinsics.height - 1) / 2.0;
   o.intrinsics.fx = o.intrinsics.fy = 525.0 * o.intrinsics.width / 640.0;

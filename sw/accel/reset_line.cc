@@ -8,16 +8,26 @@
 
 namespace covis::accel {
 
+namespace {
+constexpr unsigned long kMaxGpioLine = 65535;
+}  // namespace
+
 std::function<bool()> GpioResetLine(const std::string& spec) {
   const size_t colon = spec.rfind(':');
   drivers::gpio::ResetLineOptions r;
   try {
     if (colon == std::string::npos || colon == 0) throw std::invalid_argument("no colon");
     r.chip = spec.substr(0, colon);
+    const std::string digits = spec.substr(colon + 1);
+    if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) throw std::invalid_argument("not a count");
     size_t used = 0;
-    r.line = static_cast<unsigned>(std::stoul(spec.substr(colon + 1), &used));
-    if (used != spec.size() - colon - 1) throw std::invalid_argument("trailing text");
-  } catch (const std::exception&) {
+    const unsigned long value = std::stoul(digits, &used);
+    // A gpiochip numbers its lines in 16 bits; a larger value would be truncated to another line.
+    if (value > kMaxGpioLine) {
+      throw InputError("option --reset-gpio: line " + digits + " must be in 0.." + std::to_string(kMaxGpioLine));
+    }
+    r.line = static_cast<unsigned>(value);
+  } catch (const std::logic_error&) {
     throw InputError("option --reset-gpio expects CHIP:LINE (e.g. gpiochip0:54), got '" + spec + "'");
   }
   r.Check();

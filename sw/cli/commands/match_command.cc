@@ -1,5 +1,6 @@
 // covis match: k-NN descriptor matching of two images or two saved feature files, on any matcher backend.
 #include <chrono>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -53,6 +54,8 @@ bool IsFeatureFile(const std::string& path) {
   return false;
 }
 
+constexpr std::uintmax_t kMaxFeatureFileBytes = std::uintmax_t{1} << 30;
+
 // cv::ORB keeps keypoints 31 pixels (its edge threshold) from every border, so a smaller image has none.
 constexpr int kOrbMinSide = 2 * 31 + 1;
 
@@ -72,6 +75,13 @@ Features ComputeOrb(const cv::Mat& gray, int nfeatures, const std::string& path)
 Features LoadFeatures(const std::string& path, int nfeatures) {
   if (!std::filesystem::exists(path)) throw InputError("file " + path + " does not exist");
   if (!IsFeatureFile(path)) return ComputeOrb(LoadGray8(path), nfeatures, path);
+  // cv::FileStorage reads the whole file into memory: a device or an oversized file is refused first.
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw InputError("feature file " + path + " is not a regular file");
+  if (std::filesystem::file_size(path, ec) > kMaxFeatureFileBytes) {
+    throw InputError("feature file " + path + " is larger than " + std::to_string(kMaxFeatureFileBytes >> 20) +
+                     " MiB (a million ORB descriptors take about 150 MB)");
+  }
   Features f;
   try {
     cv::FileStorage fs(path, cv::FileStorage::READ);

@@ -48,7 +48,9 @@ unchanged() {
 # times.txt beside them, a sequence folder.
 printf 'P5\n128 128\n255\n' >img.pgm && head -c 16384 /dev/urandom >>img.pgm
 printf 'P5\n1 1\n255\n\200' >tiny.pgm
-printf '\211PNG\r\n\032\n\000\000\000\015IHDR\000\000\234\100\000\000\234\100\010\000\000\000\000\000\000\000\000' >huge.png
+# huge.png: a valid PNG (CRCs right, one IDAT) whose IHDR says 40000x40000, which OpenCV meets with its
+# CV_IO_MAX_IMAGE_PIXELS assertion.
+printf '\211PNG\015\012\032\012\000\000\000\015IHDR\000\000\234\100\000\000\234\100\010\000\000\000\000tgQ\331\000\000\000\014IDATx\234c\140\240\075\000\000\000d\000\001\206d\0745\000\000\000\000IEND\256B\140\202' >huge.png
 mkdir -p stamped unstamped seq
 i=0
 while [ $i -lt 10 ]; do
@@ -86,6 +88,8 @@ expect "option --frames must be in 2\.\.100000" synth --out o --frames 1
 expect "option --max-dt must be in" eval ate --est stamped/poses.txt --ref stamped/poses.txt --max-dt 0
 expect "option --delta must be in" eval rpe --est stamped/poses.txt --ref stamped/poses.txt --delta inf
 expect "option --accel-timeout-ms must be in 1\.\.600000" info --accel-timeout-ms 0
+expect "option --reset-gpio: line 4294967350 must be in 0\.\.65535" info --reset-gpio gpiochip0:4294967350
+expect "option --reset-gpio expects CHIP:LINE" info --reset-gpio gpiochip0:-1
 if [ "$twin" = 1 ]; then
   expect "option --size width must be in" demo-fast --size 100000x100000
   expect "option --threshold must be in 0\.\.255" cosim fast --threshold 999
@@ -126,6 +130,8 @@ expect "header declares 40000x40000 pixels" match --query huge.png --train img.p
 expect "tiny.pgm: 1x1 is too small for ORB" match --query tiny.pgm --train img.pgm
 expect "tiny.pgm: 1x1 is too small for 8 pyramid levels" orb --image tiny.pgm --accel off
 expect "/dev/zero:1: line longer than" eval ate --est /dev/zero --ref stamped/poses.txt
+ln -s /dev/zero zero.yml
+expect "feature file zero.yml is not a regular file" match --query zero.yml --train img.pgm
 
 echo "$cases cases, $failed failed"
 [ "$failed" -eq 0 ] && echo "all $cases cases passed"

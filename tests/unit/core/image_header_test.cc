@@ -34,12 +34,23 @@ void PutLittleEndian(std::vector<uchar>& b, size_t at, uint32_t v) {
   for (int i = 0; i < 4; ++i, v >>= 8) b[at + i] = static_cast<uchar>(v & 0xFF);
 }
 
+// PNG's chunk CRC (ISO 3309), so that the patched header is a valid one and reaches OpenCV's size check.
+uint32_t Crc32(const uchar* data, size_t n) {
+  uint32_t crc = 0xFFFFFFFFu;
+  for (size_t i = 0; i < n; ++i) {
+    crc ^= data[i];
+    for (int bit = 0; bit < 8; ++bit) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+  }
+  return ~crc;
+}
+
 // Each format written by OpenCV, then its header patched to claim 40000x40000 (OpenCV's decoder would hit its
 // CV_IO_MAX_IMAGE_PIXELS assertion or allocate 1.6 GB).
 std::vector<std::pair<std::string, std::vector<uchar>>> Huge() {
   std::vector<uchar> png = Encode(".png");
   PutBigEndian(png, 16, 40000, 4);
   PutBigEndian(png, 20, 40000, 4);
+  PutBigEndian(png, 29, Crc32(png.data() + 12, 17), 4);  // over "IHDR" and its 13 data bytes
   std::vector<uchar> jpg = Encode(".jpg");
   for (size_t i = 2; i + 8 < jpg.size(); ++i) {
     if (jpg[i] == 0xFF && jpg[i + 1] == 0xC0) {

@@ -13,7 +13,7 @@ void WriteOrbFeatures(const std::filesystem::path& path, const std::vector<cv::K
   try {
     fs.open(path.string(), cv::FileStorage::WRITE);
   } catch (const cv::Exception& e) {
-    throw InputError("cannot write " + path.string() + ": " + e.what());
+    throw InputError("cannot write " + path.string() + ": " + e.err);
   }
   if (!fs.isOpened()) throw InputError("cannot write " + path.string() + " (use .yml, .yml.gz, .xml or .json)");
   cv::write(fs, "keypoints", keypoints);
@@ -27,7 +27,7 @@ void ReadOrbFeatures(const std::filesystem::path& path, std::vector<cv::KeyPoint
   try {
     fs.open(path.string(), cv::FileStorage::READ);
   } catch (const cv::Exception& e) {
-    throw InputError("cannot read " + path.string() + ": " + e.what());
+    throw InputError("cannot read " + path.string() + ": " + e.err);
   }
   if (!fs.isOpened()) throw InputError("cannot read " + path.string());
   const cv::FileNode k = fs["keypoints"], d = fs["descriptors"];

@@ -61,7 +61,7 @@ Camera ReadOpenCvCalib(const std::filesystem::path& path) {
   try {
     if (!fs.open(path.string(), cv::FileStorage::READ)) throw InputError("cannot open calibration file " + path.string());
   } catch (const cv::Exception& e) {
-    throw InputError("calibration file " + path.string() + " is not OpenCV YAML/XML: " + e.what());
+    throw InputError("calibration file " + path.string() + " is not OpenCV YAML/XML: " + e.err);
   }
   cv::Mat K, dist;
   fs["camera_matrix"] >> K;

@@ -92,7 +92,7 @@ Features LoadFeatures(const std::string& path, int nfeatures) {
     const cv::FileNode kps = fs["keypoints"];
     if (!kps.empty() && !kps.isNone()) cv::read(kps, f.keypoints);
   } catch (const cv::Exception& e) {
-    throw InputError("feature file " + path + " is corrupt or not a cv::FileStorage file: " + e.what());
+    throw InputError("feature file " + path + " is corrupt or not a cv::FileStorage file: " + e.err);
   }
   if (f.descriptors.empty()) throw InputError("feature file " + path + ": 'descriptors' is empty or not a matrix");
   if (f.descriptors.type() != CV_8UC1 && f.descriptors.type() != CV_32FC1) {

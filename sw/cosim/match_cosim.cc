@@ -11,6 +11,7 @@
 #include "sim/match/match_csim.h"
 #include "sim/match/match_twin.h"
 #include "sw/core/error.h"
+#include "sw/core/image_io.h"
 #include "sw/match/knn_golden.h"
 #include "sw/match/match_accel_engine.h"
 #include "sw/match/quantize.h"
@@ -27,8 +28,7 @@ struct Search {
 };
 
 cv::Mat Orb(const std::filesystem::path& path, int features) {
-  const cv::Mat grey = cv::imread(path.string(), cv::IMREAD_GRAYSCALE);
-  if (grey.empty()) throw InputError("cannot read image " + path.string());
+  const cv::Mat grey = ReadImage(path, cv::IMREAD_GRAYSCALE);
   std::vector<cv::KeyPoint> kps;
   cv::Mat desc;
   cv::ORB::create(features)->detectAndCompute(grey, cv::noArray(), kps, desc);

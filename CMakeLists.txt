@@ -36,9 +36,9 @@ set(COVIS_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
 file(MAKE_DIRECTORY ${COVIS_GENERATED_DIR})
 
 if(COVIS_BUILD_TESTS AND NOT COVIS_WITH_TWIN)
-  # The suites cosimulate on the twin throughout; a twin-less build is the board's (ARM) build.
-  message(STATUS "COVIS_WITH_TWIN=OFF: the test suite needs the twin and is not built")
-  set(COVIS_BUILD_TESTS OFF)
+  # The board's (ARM) build: the suites that run on the twin (cosimulation, --accel sim, the RTL harnesses) are
+  # left out; everything else (golden models, HLS C-simulation, drivers on fakes, pipelines, CLI) is built.
+  message(STATUS "COVIS_WITH_TWIN=OFF: the suites that need the twin are not built")
 endif()
 if(COVIS_BUILD_TESTS)
   enable_testing()

@@ -21,6 +21,19 @@ function(covis_add_gtest name)
                ENVIRONMENT "COVIS_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endfunction()
 
+# What a shell or Python test runs to start covis: the binary itself, or in a cross build with an emulator
+# (CMAKE_CROSSCOMPILING_EMULATOR, e.g. qemu-arm) a wrapper that starts it through the emulator. CMake puts the
+# emulator in front of a test command that names an executable target, not in front of what a script starts.
+if(CMAKE_CROSSCOMPILING_EMULATOR)
+  list(JOIN CMAKE_CROSSCOMPILING_EMULATOR "' '" _covis_emulator_words)
+  file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/covis-emulated
+       CONTENT "#!/bin/sh\nexec '${_covis_emulator_words}' '$<TARGET_FILE:covis>' \"$@\"\n"
+       FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+  set(COVIS_CLI_FOR_SCRIPTS ${CMAKE_CURRENT_BINARY_DIR}/covis-emulated)
+else()
+  set(COVIS_CLI_FOR_SCRIPTS $<TARGET_FILE:covis>)
+endif()
+
 add_library(covis_test_support STATIC support/test_data.cc)
 target_link_libraries(covis_test_support PUBLIC covis_core GTest::gtest)
 covis_target_defaults(covis_test_support)

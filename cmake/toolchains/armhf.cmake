@@ -40,3 +40,11 @@ set(MPI_C_COMPILER "${CMAKE_C_COMPILER}" CACHE FILEPATH "")
 set(MPI_C_HEADER_DIR "${COVIS_ARMHF_SYSROOT}/usr/lib/arm-linux-gnueabihf/openmpi/include" CACHE PATH "")
 set(MPI_C_LIB_NAMES mpi CACHE STRING "")
 set(MPI_mpi_LIBRARY "${COVIS_ARMHF_SYSROOT}/usr/lib/arm-linux-gnueabihf/libmpi.so.40" CACHE FILEPATH "")
+
+# The armhf binaries run on the build machine under user-mode QEMU as the Zynq's CPU, with the tree's loader and
+# libraries: ctest puts this in front of every test command that names a target, and gtest_discover_tests lists
+# the tests through it (scripts/test-armhf).
+find_program(COVIS_QEMU_ARM qemu-arm)
+if(COVIS_QEMU_ARM)
+  set(CMAKE_CROSSCOMPILING_EMULATOR "${COVIS_QEMU_ARM};-cpu;cortex-a9;-L;${COVIS_ARMHF_SYSROOT}")
+endif()

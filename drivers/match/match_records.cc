@@ -3,7 +3,15 @@
 namespace covis::drivers::match {
 
 std::string RequestError(Metric metric, int dims, int k) {
-  if (k < 1 || k > kMaxK) return "k must be 1.." + std::to_string(kMaxK) + ", got " + std::to_string(k);
+  if (k < 1 || k > kMaxK) {
+    // Appended rather than "literal" + std::string: GCC 12 for armhf warns (-Wrestrict) about the inlined
+    // insert-at-front of that operator+ (GCC bug 105651).
+    std::string text = "k must be 1..";
+    text += std::to_string(kMaxK);
+    text += ", got ";
+    text += std::to_string(k);
+    return text;
+  }
   const bool hamming = metric == Metric::kHamming;
   const int max_dims = hamming ? kMaxHammingBytes : kMaxL2Dims;
   if (dims < 1 || dims > max_dims) {

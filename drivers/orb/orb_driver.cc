@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <type_traits>
 
 #include "drivers/device/errors.h"
 #include "drivers/device/hex.h"
@@ -20,8 +21,12 @@ namespace {
 
 constexpr uint64_t kAlign = 8;  // every address and stride the IPs take is a multiple of one 64-bit beat
 
-uint32_t RoundUp8(uint32_t v) { return (v + 7) / 8 * 8; }
-size_t RoundUp8(size_t v) { return (v + 7) / 8 * 8; }
+// For the IPs' 32-bit fields and for buffer sizes alike (size_t is 32 bits on armhf, 64 on x86-64).
+template <typename Unsigned>
+Unsigned RoundUp8(Unsigned v) {
+  static_assert(std::is_unsigned_v<Unsigned>);
+  return (v + 7) / 8 * 8;
+}
 
 std::string SizeText(uint32_t width, uint32_t height) { return std::to_string(width) + "x" + std::to_string(height); }
 

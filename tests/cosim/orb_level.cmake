@@ -1,7 +1,7 @@
 # orb_level_accel RTL against the golden model, standalone (the IP on a DdrModel, no PL top). Default suite: graf1
 # and one KITTI frame with all 8 levels chained, odd synthetic sizes, error paths, with and without random DDR
 # stalls; the whole real data set is the slow sweep.
-if(COVIS_ORB_LEVEL_RTL_SOURCES)
+if(COVIS_ORB_LEVEL_RTL_SOURCES AND COVIS_WITH_TWIN)
   add_library(covis_orb_level_vmodel STATIC)
   verilate(covis_orb_level_vmodel SOURCES ${COVIS_ORB_LEVEL_RTL_SOURCES} TOP_MODULE orb_level_accel
            PREFIX Vorb_level_accel OPT_SLOW ${COVIS_VERILATOR_OPT_SLOW}

@@ -1,7 +1,7 @@
 # orb_patch_accel RTL alone (hw/ip/orb/rtl/orb_patch_*.sv), Verilated, on sim::DdrModel with random back-pressure:
 # == the golden model per mode and through the whole per-level ORB flow. Default suite: graf1 + one KITTI frame +
 # edge cases (label cosim); all real images at 500 and 1000 features: label slow.
-if(COVIS_ORB_PATCH_RTL_SOURCES)
+if(COVIS_ORB_PATCH_RTL_SOURCES AND COVIS_WITH_TWIN)
   add_library(covis_orb_patch_vmodel STATIC)
   verilate(covis_orb_patch_vmodel OPT_SLOW ${COVIS_VERILATOR_OPT_SLOW}
     SOURCES ${COVIS_ORB_PATCH_LINT_WAIVERS} ${COVIS_ORB_PATCH_RTL_SOURCES}

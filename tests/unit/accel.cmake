@@ -13,11 +13,15 @@ set_tests_properties(layers_checker PROPERTIES LABELS unit)
 
 # The board's build: without the twin (and without Verilator: find_package(verilator) would fail) the library,
 # drivers, pipelines and CLI configure and build, and the CLI says `--accel sim` is not in it. Slow: a second build.
-add_test(NAME twin_less_build
-         COMMAND bash -c "set -e; b='${CMAKE_CURRENT_BINARY_DIR}/twin-less'; \
+# A twin-less tree is that build already (its covis_info_sim_absent checks the CLI).
+if(COVIS_WITH_TWIN)
+  add_test(NAME twin_less_build
+           COMMAND bash -c "set -e; b='${CMAKE_CURRENT_BINARY_DIR}/twin-less'; \
 cmake -S '${PROJECT_SOURCE_DIR}' -B \"$b\" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCOVIS_WITH_TWIN=OFF \
--DCMAKE_DISABLE_FIND_PACKAGE_verilator=ON >/dev/null; cmake --build \"$b\" --parallel 2 >/dev/null; \
+-DCOVIS_BUILD_TESTS=OFF -DCMAKE_DISABLE_FIND_PACKAGE_verilator=ON >/dev/null; \
+cmake --build \"$b\" --parallel 2 >/dev/null; \
 \"$b/sw/cli/covis\" info --accel sim 2>&1 | grep -q 'built without the Verilator twin'; \
 \"$b/sw/cli/covis\" info --accel off")
-set_tests_properties(twin_less_build PROPERTIES LABELS slow TIMEOUT 5400
-                     PASS_REGULAR_EXPRESSION "every kernel runs in software")
+  set_tests_properties(twin_less_build PROPERTIES LABELS slow TIMEOUT 5400
+                       PASS_REGULAR_EXPRESSION "every kernel runs in software")
+endif()

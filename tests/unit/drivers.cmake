@@ -39,20 +39,25 @@ add_test(NAME deploy_needs_board COMMAND ${PROJECT_SOURCE_DIR}/scripts/deploy --
 set_tests_properties(deploy_needs_board PROPERTIES LABELS unit WILL_FAIL TRUE)
 
 # covis info on the twin and on a machine without a board.
-if(EXISTS ${PROJECT_SOURCE_DIR}/hw/top/rtl/pl_fast_top.sv AND TARGET covis_fast_regs)
+if(COVIS_WITH_TWIN AND EXISTS ${PROJECT_SOURCE_DIR}/hw/top/rtl/pl_fast_top.sv AND TARGET covis_fast_regs)
   add_test(NAME covis_info_sim COMMAND covis info --accel sim)
   set_tests_properties(covis_info_sim PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION
     "fast_accel +0x40000000.*fast_dma +0x40010000.*fast_framer +0x40020000.*fast_accel: FAST \\(ID 0x46415354\\), identified by ID \\+ VERSION 0x0001[0-9a-f]+, device-tree compatible; MAX_WIDTH [0-9]+.*usable")
 endif()
-if(EXISTS ${PROJECT_SOURCE_DIR}/hw/top/rtl/pl_match_top.sv AND TARGET covis_match_driver)
+if(COVIS_WITH_TWIN AND EXISTS ${PROJECT_SOURCE_DIR}/hw/top/rtl/pl_match_top.sv AND TARGET covis_match_driver)
   add_test(NAME covis_info_sim_match COMMAND covis info --accel sim)
   set_tests_properties(covis_info_sim_match PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION
     "'match' top.*match_accel +0x40000000.*match_dma +0x40010000.*match_accel: MATC \\(ID 0x4d415443\\), identified by ID \\+ VERSION 0x0002[0-9a-f]+, device-tree compatible; LANES [0-9]+, TRAIN_WORDS [0-9]+.*usable")
 endif()
-if(EXISTS ${PROJECT_SOURCE_DIR}/hw/top/rtl/pl_orb_top.sv AND TARGET covis_orb_driver)
+if(COVIS_WITH_TWIN AND EXISTS ${PROJECT_SOURCE_DIR}/hw/top/rtl/pl_orb_top.sv AND TARGET covis_orb_driver)
   add_test(NAME covis_info_sim_orb COMMAND covis info --accel sim)
   set_tests_properties(covis_info_sim_orb PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION
     "'orb' top.*orb_level_accel 0x40000000.*orb_patch_accel 0x40010000.*orb_level_accel \\+ orb_patch_accel: ORB, identified by ID \\+ VERSION 0x0001[0-9a-f]+, device-tree compatible / ID \\+ VERSION 0x0001[0-9a-f]+, device-tree compatible; MAX_WIDTH [0-9]+, MAX_HEIGHT [0-9]+.*usable")
+endif()
+if(NOT COVIS_WITH_TWIN)
+  add_test(NAME covis_info_sim_absent COMMAND covis info --accel sim)
+  set_tests_properties(covis_info_sim_absent PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION
+    "--accel sim: this covis was built without the Verilator twin")
 endif()
 add_test(NAME covis_info_no_board COMMAND covis info --uio-root ${CMAKE_CURRENT_BINARY_DIR}/no-board)
 set_tests_properties(covis_info_no_board PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "auto -> software \\(no UIO devices")

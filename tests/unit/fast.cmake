@@ -38,6 +38,6 @@ covis_add_gtest(fast_output_test SOURCES fast_output_test.cc LIBS covis_fast LAB
 
 # `covis fast` end to end (exit codes, messages, CSV/overlay output, --force, sw == hls [== rtl]).
 add_test(NAME fast_command_test
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fast_command_test.py $<TARGET_FILE:covis>
-                 ${COVIS_DATA_DIR})
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fast_command_test.py
+                 $<IF:$<BOOL:${COVIS_WITH_TWIN}>,--twin,--no-twin> ${COVIS_CLI_FOR_SCRIPTS} ${COVIS_DATA_DIR})
 set_tests_properties(fast_command_test PROPERTIES LABELS unit TIMEOUT 300)

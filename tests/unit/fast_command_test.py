@@ -3,7 +3,8 @@
 --force, the shared --accel option (and its --backend alias), and software == the FAST accelerator in the PL twin
 (through the driver layer) on the same image, with the fallback of a too-wide image.
 
-usage: fast_command_test.py COVIS_BINARY [DATA_DIR]
+usage: fast_command_test.py [--twin|--no-twin] COVIS_BINARY [DATA_DIR]
+--no-twin: a build without the twin (COVIS_WITH_TWIN=OFF), where --accel sim must be refused with a clear message.
 Images are generated here (PNG written with zlib) plus graf1 from DATA_DIR when it exists. Exit 0 = all pass.
 """
 
@@ -61,8 +62,12 @@ def read_csv(path):
 
 
 def main():
-    covis = sys.argv[1]
-    data_dir = sys.argv[2] if len(sys.argv) > 2 else ""
+    argv = sys.argv[1:]
+    twin = True
+    if argv and argv[0] in ("--twin", "--no-twin"):
+        twin = argv.pop(0) == "--twin"
+    covis = argv[0]
+    data_dir = argv[1] if len(argv) > 1 else ""
     with tempfile.TemporaryDirectory(prefix="covis_fast_cli_") as tmp:
         rng = random.Random(11)
         noise = os.path.join(tmp, "noise.png")
@@ -93,15 +98,22 @@ def main():
                      "disagree")
         rc, out = run(covis, "--image", wide, "--accel", "off")
         expect("too wide is fine in software", rc == 0 and "ran on software" in out, out)
-        rc, out = run(covis, "--image", wide, "--accel", "sim")
-        expect("too wide for the twin falls back with a warning",
-               rc == 0 and "exceeds the IP's limits" in out and "ran on software" in out, out)
+        if twin:
+            rc, out = run(covis, "--image", wide, "--accel", "sim")
+            expect("too wide for the twin falls back with a warning",
+                   rc == 0 and "exceeds the IP's limits" in out and "ran on software" in out, out)
+        else:
+            for sim_args in (["--accel", "sim"], ["--backend=sim"]):
+                expect_error(covis, "twin-less build refuses " + " ".join(sim_args), ["--image", noise, *sim_args],
+                             "built without the Verilator twin")
         rc, out = run(covis, "--image", noise)
         expect("auto without a board runs in software and says so", rc == 0 and "FAST ran in software" in out, out)
 
         csv = {}
-        for name, args in (("off", ["--accel", "off"]), ("sw alias", ["--backend", "sw"]), ("sim", ["--accel", "sim"]),
-                           ("sim alias", ["--backend=sim"])):
+        backends = [("off", ["--accel", "off"]), ("sw alias", ["--backend", "sw"])]
+        if twin:
+            backends += [("sim", ["--accel", "sim"]), ("sim alias", ["--backend=sim"])]
+        for name, args in backends:
             path = os.path.join(tmp, "noise_%s.csv" % name.replace(" ", "_"))
             rc, out = run(covis, "--image", noise, "--threshold", "30", *args, "--csv", path)
             expect("noise " + name + " runs", rc == 0 and os.path.exists(path), out)
@@ -136,13 +148,13 @@ def main():
                      "does not exist")
 
         graf = os.path.join(data_dir, "oxford-graf", "graf1.png") if data_dir else ""
-        if graf and os.path.exists(graf):
+        if graf and os.path.exists(graf) and twin:
             a, b = os.path.join(tmp, "g_sw.csv"), os.path.join(tmp, "g_sim.csv")
             rc1, out1 = run(covis, "--image", graf, "--accel", "off", "--csv", a)
             rc2, out2 = run(covis, "--image", graf, "--accel", "sim", "--csv", b)
             expect("graf1 software == twin", rc1 == 0 and rc2 == 0 and "ran on sim" in out2 and
                    read_csv(a) == read_csv(b), out1 + out2)
-        else:
+        elif twin:
             print("SKIP graf1: real data not found under " + (data_dir or "(no data dir given)"))
 
     print("fast_command_test: %d failure(s)" % len(failures))

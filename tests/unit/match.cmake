@@ -22,11 +22,11 @@ if(TARGET covis)
   set(_graf ${COVIS_DATA_DIR}/oxford-graf)
   add_test(NAME match_cli_images
     COMMAND sh -c "test -f ${_graf}/graf1.png || exit 77; \"$0\" match --query ${_graf}/graf1.png --train ${_graf}/graf3.png --backend bf --k 2 --ratio 0.8 --cross-check --csv ${CMAKE_CURRENT_BINARY_DIR}/match_cli.csv --force && head -1 ${CMAKE_CURRENT_BINARY_DIR}/match_cli.csv"
-            $<TARGET_FILE:covis>)
+            ${COVIS_CLI_FOR_SCRIPTS})
   set_tests_properties(match_cli_images PROPERTIES LABELS unit SKIP_RETURN_CODE 77
     PASS_REGULAR_EXPRESSION "backend bf, k 2.*kept [1-9][0-9]* matches.*query,rank,train,distance")
   add_test(NAME match_cli_errors
     COMMAND sh -c "\"$0\" match --query /nonexistent.png --train /nonexistent.yml; test $? -eq 2 && \"$0\" match --help"
-            $<TARGET_FILE:covis>)
+            ${COVIS_CLI_FOR_SCRIPTS})
   set_tests_properties(match_cli_errors PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "does not exist.*usage: covis match")
 endif()

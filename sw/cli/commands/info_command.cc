@@ -1,6 +1,7 @@
 // covis info: the accelerators the selected backend has, their identity registers and parameters.
 #include <iostream>
 
+#include "sw/accel/accel_options.h"
 #include "sw/accel/accelerator.h"
 #include "sw/accel/platform_report.h"
 #include "sw/cli/accel_option.h"
@@ -29,8 +30,8 @@ int DescribeBoard(const accel::AccelOptions& options, std::ostream& out) {
   const std::string where = options.board.sysfs_root + "/class/uio";
   if (board.List().empty()) {
     if (options.backend == accel::Backend::kBoard) throw DeviceError("--accel board: no UIO devices under " + where);
-    out << "backend: auto -> software (no UIO devices under " << where
-        << "); `covis info --accel sim` shows the twin\n";
+    out << "backend: auto -> software (no UIO devices under " << where << ")"
+        << (accel::TwinAvailable() ? "; `covis info --accel sim` shows the twin" : "") << "\n";
     return 0;
   }
   out << "backend: board (UIO devices under " << where << ")\n";

@@ -58,11 +58,15 @@ TEST(OrbPatchAccelTest, AngleQuantiserEqualsGolden) {
   for (int i = 0; i < 8; ++i) EXPECT_EQ(kOrbKernelTanQ43[i], kOrbTanQ43[i]);
   // Both sides of every boundary (the exact integer boundary from the golden table) for a spread of |m10|, in all
   // eight octants, plus random vectors and the axes.
+  // |m| <= kOrbMomentBound < 2^20 and every tangent is below 1, so |m| * kOrbTanQ43[b] < 2^63 fits 64 bits (also on
+  // 32-bit ARM, which has no 128-bit integer).
+  static_assert(kOrbMomentBound < (1 << 20) && kOrbTanShift == 43);
   std::mt19937 rng(7);
   for (int trial = 0; trial < 4000; ++trial) {
     const int64_t ax = 1 + static_cast<int64_t>(rng() % static_cast<uint32_t>(kOrbMomentBound));
     for (int b = 0; b < 8; ++b) {
-      const int64_t ay = static_cast<int64_t>((static_cast<unsigned __int128>(ax) * kOrbTanQ43[b]) >> kOrbTanShift);
+      ASSERT_LT(kOrbTanQ43[b], uint64_t{1} << kOrbTanShift);
+      const int64_t ay = static_cast<int64_t>((static_cast<uint64_t>(ax) * kOrbTanQ43[b]) >> kOrbTanShift);
       for (int64_t d = -1; d <= 1; ++d) {
         const int64_t y = std::clamp<int64_t>(ay + d, 0, kOrbMomentBound);
         for (int s = 0; s < 8; ++s) {

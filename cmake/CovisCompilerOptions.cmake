@@ -29,6 +29,17 @@ if(COVIS_SANITIZE)
   set(COVIS_VERILATOR_OPT_SLOW -fno-sanitize=all)
 endif()
 
+# A 32-bit glibc (armhf) aligns malloc to 8 bytes only, so Eigen hands out its 16-byte aligned objects from its own
+# allocator (handmade_aligned_malloc: the block's start stored just before it) through the class operator new /
+# delete of EIGEN_MAKE_ALIGNED_OPERATOR_NEW, but only before C++17: under C++17 the macro is empty and the
+# language's aligned new takes over. Debian's PCL is compiled as C++14, covis as C++20, so a PCL object made in our
+# code and deleted inside libpcl (or the reverse) went back to the other allocator ("double free or corruption" in
+# every SHOT estimation on armhf). Eigen's pre-C++17 operators in our code make both sides one allocator. 64-bit
+# glibc aligns to 16 and Eigen uses malloc there, which both sides agree on.
+if(CMAKE_SIZEOF_VOID_P EQUAL 4)
+  target_compile_definitions(covis_compile_options INTERFACE EIGEN_HAS_CXX17_OVERALIGN=0)
+endif()
+
 # covis_target_defaults(target): warnings on for code we own (not for generated Verilator sources).
 function(covis_target_defaults target)
   target_link_libraries(${target} PRIVATE covis_compile_options)

@@ -1,6 +1,9 @@
 # Driver layer without hardware: the board backend against a fake sysfs/dev tree, the DMA region allocator,
 # backend selection, GPIO (fake + the real backend's error paths), deployment artefacts.
 covis_add_gtest(uio_platform_test SOURCES drivers/uio_platform_test.cc LIBS covis_device LABELS unit)
+if(CMAKE_CROSSCOMPILING_EMULATOR)
+  target_compile_definitions(uio_platform_test PRIVATE COVIS_TEST_UNDER_EMULATOR=1)
+endif()
 covis_add_gtest(region_allocator_test SOURCES drivers/region_allocator_test.cc LIBS covis_device LABELS unit)
 covis_add_gtest(accel_test SOURCES drivers/accel_test.cc LIBS covis_fast_detector LABELS unit)
 covis_add_gtest(ip_identity_test SOURCES drivers/ip_identity_test.cc LIBS covis_device LABELS unit)

@@ -21,6 +21,8 @@ TEST(AccelOptions, CheckNamesTheBadField) {
   AccelOptions o;
   o.timeout = std::chrono::microseconds(0);
   EXPECT_THROW(o.Check(), InputError);
+  // The twin's own fields are checked in a build that has it (without it --accel sim is refused first, see below).
+  if (!TwinAvailable()) return;
   o = AccelOptions{};
   o.backend = Backend::kSim;
   o.sim.twin.clock_hz = 1.0;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "sw/accel/accel_options.h"
 #include "sw/core/error.h"
 
 namespace covis::cli {
@@ -15,16 +16,30 @@ Args Parse(const std::vector<std::string>& argv) {
 
 Backend BackendOf(const std::vector<std::string>& argv) { return AccelFrom(Parse(argv)).backend; }
 
+// --accel sim selects the twin, or is refused by a build without it (COVIS_WITH_TWIN=OFF, the board's build).
+void ExpectSim(const std::vector<std::string>& argv) {
+  if (accel::TwinAvailable()) {
+    EXPECT_EQ(BackendOf(argv), Backend::kSim);
+  } else {
+    try {
+      BackendOf(argv);
+      FAIL() << "a build without the twin accepted the sim backend";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("without the Verilator twin"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(AccelOptionTest, AccelValuesAndDefault) {
   EXPECT_EQ(BackendOf({}), Backend::kAuto);
   EXPECT_EQ(BackendOf({"--accel", "board"}), Backend::kBoard);
-  EXPECT_EQ(BackendOf({"--accel=sim"}), Backend::kSim);
+  ExpectSim({"--accel=sim"});
   EXPECT_EQ(BackendOf({"--accel", "off"}), Backend::kOff);
   EXPECT_THROW(BackendOf({"--accel", "gpu"}), InputError);
 }
 
 TEST(AccelOptionTest, BackendIsAnAlias) {
-  EXPECT_EQ(BackendOf({"--backend", "sim"}), Backend::kSim);
+  ExpectSim({"--backend", "sim"});
   EXPECT_EQ(BackendOf({"--backend", "auto"}), Backend::kAuto);
   for (const char* software : {"off", "sw", "bf", "flann"}) {
     EXPECT_EQ(BackendOf({"--backend", software}), Backend::kOff) << software;
@@ -62,7 +77,9 @@ TEST(AccelOptionTest, KernelBackendNames) {
   const accel::AccelOptions a = AccelFrom(off);
   EXPECT_EQ(KernelBackendName(a, SoftwareSearchFrom(off)), "flann");
   EXPECT_EQ(KernelBackendName(a, "sw"), "sw");
-  EXPECT_EQ(KernelBackendName(AccelFrom(Parse({"--accel", "sim"})), "sw"), "sim");
+  if (accel::TwinAvailable()) {
+    EXPECT_EQ(KernelBackendName(AccelFrom(Parse({"--accel", "sim"})), "sw"), "sim");
+  }
   EXPECT_EQ(KernelBackendName(AccelFrom(Parse({})), "bf"), "auto");
   EXPECT_EQ(KernelBackendName(AccelFrom(Parse({"--backend", "board"})), "bf"), "board");
 }
@@ -85,8 +102,9 @@ TEST(AccelOptionTest, TimeoutRootAndResetLine) {
 }
 
 TEST(AccelOptionTest, ParsingLeavesNoProcessDefaultBehind) {
-  const accel::AccelOptions first = AccelFrom(Parse({"--accel", "sim", "--accel-timeout-ms", "1234"}));
-  EXPECT_EQ(first.backend, Backend::kSim);
+  // off rather than sim: a non-default backend every build has.
+  const accel::AccelOptions first = AccelFrom(Parse({"--accel", "off", "--accel-timeout-ms", "1234"}));
+  EXPECT_EQ(first.backend, Backend::kOff);
   EXPECT_EQ(first.timeout, std::chrono::milliseconds(1234));
   const accel::AccelOptions second = AccelFrom(Parse({}));
   EXPECT_EQ(second.backend, Backend::kAuto);

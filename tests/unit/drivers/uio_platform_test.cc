@@ -328,12 +328,13 @@ TEST(UioPlatform, BoardDevMemMapsAddrPlusOffsetAboveTwoGiB) {
   const int fd = ::open(board.devmem().c_str(), O_RDWR);
   ASSERT_GE(fd, 0);
   uint32_t v = 0;
-  ASSERT_EQ(::pread(fd, &v, 4, static_cast<off_t>(addr + offset + 0x10)), 4);
+  // pread64 / pwrite64: off_t is 32 bits on armhf (no _FILE_OFFSET_BITS=64), too small for these addresses.
+  ASSERT_EQ(::pread64(fd, &v, 4, static_cast<off64_t>(addr + offset + 0x10)), 4);
   EXPECT_EQ(v, 0xA5A5'0001u) << "the write did not land at addr + offset + 0x10";
-  ASSERT_EQ(::pread(fd, &v, 4, static_cast<off_t>(addr + 0x10)), 4);
+  ASSERT_EQ(::pread64(fd, &v, 4, static_cast<off64_t>(addr + 0x10)), 4);
   EXPECT_EQ(v, 0u) << "the write landed at addr + 0x10, ignoring map0/offset";
   v = 0x4750'3121;
-  ASSERT_EQ(::pwrite(fd, &v, 4, static_cast<off_t>(addr + offset + 0x20)), 4);
+  ASSERT_EQ(::pwrite64(fd, &v, 4, static_cast<off64_t>(addr + offset + 0x20)), 4);
   ::close(fd);
   EXPECT_EQ(dev->Read32(0x20), 0x4750'3121u);
 }
@@ -497,7 +498,14 @@ TEST(UioPlatform, BoardBusErrorOnARegisterIsADeviceErrorNamingTheAddress) {
 
 // The handler acts only inside a register access: any other SIGBUS ends the process as it would without it.
 TEST(UioPlatformDeathTest, BoardSigbusOutsideARegisterAccessStillEndsTheProcess) {
+#if COVIS_TEST_UNDER_EMULATOR
+  // Under a user-mode emulator (qemu-arm running the armhf tests) the binary cannot run itself again: without
+  // binfmt_misc the kernel does not know an ARM executable. ctest runs every test in a process of its own, so the
+  // forked child starts from the same state the re-executed one would.
+  GTEST_FLAG_SET(death_test_style, "fast");
+#else
   GTEST_FLAG_SET(death_test_style, "threadsafe");
+#endif
   FakeBoard board;
   board.AddUio(0, "fast_accel", 0x4000'0000, 0x1'0000);
   EXPECT_EXIT(

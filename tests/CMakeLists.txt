@@ -14,6 +14,11 @@ function(covis_add_gtest name)
     # ASan/UBSan code runs 3-5x slower; the timeouts guard against hangs, not against slowness.
     math(EXPR T_TIMEOUT "${T_TIMEOUT} * 5")
   endif()
+  if(CMAKE_CROSSCOMPILING_EMULATOR)
+    # Likewise under user-mode QEMU (scripts/test-armhf): the translated armhf code takes about 12x the native CPU
+    # time (covis sfm, 20 KITTI frames), more on a loaded machine.
+    math(EXPR T_TIMEOUT "${T_TIMEOUT} * 10")
+  endif()
   gtest_discover_tests(${name}
     DISCOVERY_MODE PRE_TEST
     PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}

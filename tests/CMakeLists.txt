@@ -14,13 +14,16 @@ function(covis_add_gtest name)
     # ASan/UBSan code runs 3-5x slower; the timeouts guard against hangs, not against slowness.
     math(EXPR T_TIMEOUT "${T_TIMEOUT} * 5")
   endif()
+  set(_discovery_timeout 5)  # gtest_discover_tests' default
   if(CMAKE_CROSSCOMPILING_EMULATOR)
     # Likewise under user-mode QEMU (scripts/test-armhf): the translated armhf code takes about 12x the native CPU
-    # time (covis sfm, 20 KITTI frames), more on a loaded machine.
+    # time (covis sfm, 20 KITTI frames), more on a loaded machine; listing a binary's tests starts QEMU too.
     math(EXPR T_TIMEOUT "${T_TIMEOUT} * 10")
+    set(_discovery_timeout 60)
   endif()
   gtest_discover_tests(${name}
     DISCOVERY_MODE PRE_TEST
+    DISCOVERY_TIMEOUT ${_discovery_timeout}
     PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
                SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]"
                ENVIRONMENT "COVIS_SOURCE_DIR=${PROJECT_SOURCE_DIR}")

@@ -26,14 +26,23 @@ Scene MakeScene(double baseline, double noise_px, double focal, int n, unsigned 
   Scene s;
   s.R = Eigen::AngleAxisd(5 * M_PI / 180, Eigen::Vector3d(0.2, 1, 0.1).normalized()).toRotationMatrix();
   s.t = Eigen::Vector3d(baseline, 0.1 * baseline, 0.3 * baseline);
+  // One draw per statement: the order in which function arguments are evaluated is unspecified (GCC takes them
+  // right to left on x86-64, left to right on armhf), and the scene must be the same on every machine. y before x
+  // is the x86-64 order.
+  auto pair = [&rng](auto& dist) {
+    const double second = dist(rng);
+    const double first = dist(rng);
+    return Eigen::Vector2d(first, second);
+  };
   for (int i = 0; i < n; ++i) {
     const double z = depth(rng);
-    const Eigen::Vector3d X(u(rng) * 0.5 * z, u(rng) * 0.4 * z, z);
+    const Eigen::Vector2d xy = pair(u);
+    const Eigen::Vector3d X(xy.x() * 0.5 * z, xy.y() * 0.4 * z, z);
     const Eigen::Vector3d c1 = s.R * X + s.t;
     if (c1.z() <= 0.5) continue;
     s.X.push_back(X);
-    s.x0.push_back(X.hnormalized() + Eigen::Vector2d(noise(rng), noise(rng)));
-    s.x1.push_back(c1.hnormalized() + Eigen::Vector2d(noise(rng), noise(rng)));
+    s.x0.push_back(X.hnormalized() + pair(noise));
+    s.x1.push_back(c1.hnormalized() + pair(noise));
   }
   return s;
 }

@@ -12,7 +12,12 @@ if(TARGET covis_pipeline)
     set_tests_properties(covis_demo_cli PROPERTIES LABELS cosim TIMEOUT 600
                          PASS_REGULAR_EXPRESSION "PASS: every hardware result equalled the golden software")
   endif()
-  add_test(NAME covis_demo_cli_refuses_nonempty_out COMMAND covis demo --out ${PROJECT_SOURCE_DIR}/docs --quiet)
+  set(_covis_demo_accel)
+  if(NOT COVIS_WITH_TWIN)
+    set(_covis_demo_accel --accel off)  # without it the demo asks for the twin first
+  endif()
+  add_test(NAME covis_demo_cli_refuses_nonempty_out
+           COMMAND covis demo --out ${PROJECT_SOURCE_DIR}/docs --quiet ${_covis_demo_accel})
   set_tests_properties(covis_demo_cli_refuses_nonempty_out PROPERTIES LABELS unit
                        PASS_REGULAR_EXPRESSION "is not empty; pass --force")
 endif()

@@ -11,7 +11,8 @@ function(covis_regtool kernel json)
   get_filename_component(json ${json} ABSOLUTE)
   set(out_rtl ${COVIS_GENERATED_DIR}/rtl)
   set(out_regs ${COVIS_GENERATED_DIR}/regs)
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${json} ${COVIS_REGTOOL})
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${json} ${COVIS_REGTOOL}
+                                                                 ${PROJECT_SOURCE_DIR}/hw/util/desc_json.py)
   execute_process(
     COMMAND ${Python3_EXECUTABLE} ${COVIS_REGTOOL} ${json} --sv-out ${out_rtl} --header-out ${out_regs}
     RESULT_VARIABLE rc ERROR_VARIABLE err)

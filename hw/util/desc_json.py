@@ -27,3 +27,17 @@ def load_object(path, known_keys, required_keys=()):
         if k not in raw:
             raise DescError(f"{path}: missing key '{k}'")
     return raw
+
+
+def parse_int(value, where):
+    """A JSON number or a "0x..." / decimal string as an int; DescError naming `where` otherwise (booleans too)."""
+    if isinstance(value, bool):
+        raise DescError(f"{where}: expected a number, got {value!r}")
+    if isinstance(value, int):
+        return value
+    if isinstance(value, str):
+        try:
+            return int(value, 0)
+        except ValueError:
+            pass
+    raise DescError(f"{where}: expected a number or a '0x...' string, got {value!r}")

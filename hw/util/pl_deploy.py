@@ -44,7 +44,7 @@ import os
 import re
 import sys
 
-from desc_json import DescError, load_object
+from desc_json import DescError, load_object, parse_int
 
 NAME_RE = re.compile(r"^[a-z][a-z0-9_]*$")
 # Device-tree compatible strings and property names with a vendor prefix (devicetree specification, 2.3.1).
@@ -54,17 +54,6 @@ IDENT_RE = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 GP0 = (0x4000_0000, 0x8000_0000)
 DTSO = "covis-pl.dtso"
 SLOTS_TCL = "covis_pl_slots.tcl"
-
-
-def parse_int(value, where):
-    if isinstance(value, int) and not isinstance(value, bool):
-        return value
-    if isinstance(value, str):
-        try:
-            return int(value, 0)
-        except ValueError:
-            pass
-    raise DescError(f"{where}: expected a number or a '0x...' string, got {value!r}")
 
 
 def interrupt_id(bit):

@@ -78,7 +78,7 @@ import os
 import re
 import sys
 
-from desc_json import DescError, load_object
+from desc_json import DescError, load_object, parse_int
 
 CTRL, GIE, IER, ISR = 0x00, 0x04, 0x08, 0x0C
 ARG_BASE = 0x10
@@ -98,19 +98,6 @@ FIXED_CXX_NAMES = {"kAddressSpan", "kAddressBits", "kIdValue", "kVersionValue", 
 
 def camel(name):
     return "".join(p[:1].upper() + p[1:].lower() for p in re.split(r"_+", name) if p)
-
-
-def parse_int(value, where):
-    if isinstance(value, bool):
-        raise DescError(f"{where}: expected a number, got {value!r}")
-    if isinstance(value, int):
-        return value
-    if isinstance(value, str):
-        try:
-            return int(value, 0)
-        except ValueError:
-            pass
-    raise DescError(f"{where}: expected a number or a '0x...' string, got {value!r}")
 
 
 def check_u32(value, where):

@@ -5,7 +5,7 @@ covis_add_gtest(args_test SOURCES cli/args_test.cc LIBS covis_cli_args LABELS un
 # Bad input on the command line of every command: one clear error line and exit 2, before any work.
 if(TARGET covis)
   add_test(NAME covis_cli_bad_input
-    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_test.sh $<TARGET_FILE:covis> ${CMAKE_CURRENT_BINARY_DIR}/cli_bad_input
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_test.sh ${COVIS_CLI_FOR_SCRIPTS} ${CMAKE_CURRENT_BINARY_DIR}/cli_bad_input
             $<IF:$<BOOL:${COVIS_WITH_TWIN}>,1,0>)
   set_tests_properties(covis_cli_bad_input PROPERTIES LABELS unit TIMEOUT 300 PASS_REGULAR_EXPRESSION "all [0-9]+ cases passed")
 endif()

@@ -1,5 +1,6 @@
 #include "sw/accel/reset_line.h"
 
+#include <algorithm>
 #include <memory>
 #include <stdexcept>
 
@@ -20,10 +21,12 @@ std::function<bool()> GpioResetLine(const std::string& spec) {
     r.chip = spec.substr(0, colon);
     const std::string digits = spec.substr(colon + 1);
     if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) throw std::invalid_argument("not a count");
-    size_t used = 0;
-    const unsigned long value = std::stoul(digits, &used);
-    // A gpiochip numbers its lines in 16 bits; a larger value would be truncated to another line.
-    if (value > kMaxGpioLine) {
+    // A gpiochip numbers its lines in 16 bits; a larger value would be truncated to another line. Past five
+    // significant digits it is out of range whatever the width of unsigned long (32 bits on the ARM).
+    const size_t first = std::min(digits.find_first_not_of('0'), digits.size() - 1);
+    const bool too_long = digits.size() - first > 5;
+    const unsigned long value = too_long ? 0 : std::stoul(digits.substr(first));
+    if (too_long || value > kMaxGpioLine) {
       throw InputError("option --reset-gpio: line " + digits + " must be in 0.." + std::to_string(kMaxGpioLine));
     }
     r.line = static_cast<unsigned>(value);

@@ -25,7 +25,37 @@ DdrModel::DdrModel(const DdrOptions& options) : options_(options) {
     stall_threshold_[i] = static_cast<uint64_t>(static_cast<long double>(stalls[i]) * 18446744073709551616.0L);
   }
   rng_ = options_.stall_seed * 0x9E3779B97F4A7C15ull + 1;
+  const double faults[3] = {options_.fault_slverr, options_.fault_decerr, options_.fault_hang};
+  for (int i = 0; i < 3; ++i) {
+    fault_threshold_[i] = static_cast<uint64_t>(static_cast<long double>(faults[i]) * 18446744073709551616.0L);
+  }
+  fault_rng_ = options_.fault_seed * 0xD1B54A32D192ED03ull + 7;
   Reset();
+}
+
+uint8_t DdrModel::InjectFault(uint8_t resp, bool* hang) {
+  if (resp != kOkay || !options_.InjectsFaults()) return resp;
+  fault_rng_ ^= fault_rng_ >> 12;
+  fault_rng_ ^= fault_rng_ << 25;
+  fault_rng_ ^= fault_rng_ >> 27;
+  const uint64_t draw = fault_rng_ * 0x2545F4914F6CDD1Dull;
+  // One draw split into three disjoint ranges (each probability is at most 0.5, their sum may reach 1.5: clamp).
+  uint64_t edge = fault_threshold_[0];
+  if (draw < edge) {
+    ++injected_.slverr;
+    return kSlvErr;
+  }
+  const uint64_t room = ~0ull - edge;
+  edge += std::min<uint64_t>(fault_threshold_[1], room);
+  if (draw < edge) {
+    ++injected_.decerr;
+    return kDecErr;
+  }
+  if (draw - edge < std::min<uint64_t>(fault_threshold_[2], ~0ull - edge)) {
+    ++injected_.hang;
+    *hang = true;
+  }
+  return resp;
 }
 
 bool DdrModel::Stall(uint64_t threshold) {
@@ -44,6 +74,7 @@ void DdrModel::Reset() {
   out_.arready = true;
   out_.awready = true;
   tokens_ = 0.0;
+  random_hang_reads_ = random_hang_writes_ = false;
 }
 
 uint8_t DdrModel::ResponseFor(uint64_t address, int beats) const {
@@ -61,7 +92,8 @@ void DdrModel::Step(const AxiMasterOut& in) {
   // Handshakes of the edge that just happened, against the outputs the PL saw.
   if (in.arvalid && out_.arready) {
     const int beats = in.arlen + 1;
-    reads_.push(Burst{in.araddr, beats, cycle_ + options_.read_latency_cycles, ResponseFor(in.araddr, beats)});
+    reads_.push(Burst{in.araddr, beats, cycle_ + options_.read_latency_cycles,
+                      InjectFault(ResponseFor(in.araddr, beats), &random_hang_reads_)});
   }
   if (out_.rvalid && in.rready) {
     Burst& b = reads_.front();
@@ -71,7 +103,7 @@ void DdrModel::Step(const AxiMasterOut& in) {
   }
   if (in.awvalid && out_.awready) {
     const int beats = in.awlen + 1;
-    writes_.push(Burst{in.awaddr, beats, 0, ResponseFor(in.awaddr, beats)});
+    writes_.push(Burst{in.awaddr, beats, 0, InjectFault(ResponseFor(in.awaddr, beats), &random_hang_writes_)});
   }
   if (in.wvalid && out_.wready) {
     Burst& b = writes_.front();
@@ -108,7 +140,7 @@ void DdrModel::Step(const AxiMasterOut& in) {
   out_.awready = !writes_.full() && !stall_aw;
   out_.rvalid = false;
   out_.wready = false;
-  if (reads_.count != 0 && !faults_.hang_reads && reads_.front().ready_cycle <= cycle_ &&
+  if (reads_.count != 0 && !faults_.hang_reads && !random_hang_reads_ && reads_.front().ready_cycle <= cycle_ &&
       (r_pending || (tokens_ >= 8.0 && !stall_r))) {
     const Burst& b = reads_.front();
     out_.rvalid = true;
@@ -127,7 +159,7 @@ void DdrModel::Step(const AxiMasterOut& in) {
     out_.wready = true;
     tokens_ -= 8.0;
   }
-  out_.bvalid = responses_.count != 0 && !faults_.hang_writes && responses_.front().ready_cycle <= cycle_ &&
+  out_.bvalid = responses_.count != 0 && !faults_.hang_writes && !random_hang_writes_ && responses_.front().ready_cycle <= cycle_ &&
                 (b_pending || !stall_b);
   if (out_.bvalid) out_.bresp = responses_.front().resp;
 }

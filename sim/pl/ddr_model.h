@@ -65,6 +65,12 @@ class DdrModel {
   void Reset();
 
   DdrFaults& faults() { return faults_; }
+  // The random faults (DdrOptions::fault_*) injected so far.
+  struct Injected {
+    uint64_t slverr = 0, decerr = 0, hang = 0;
+    uint64_t total() const { return slverr + decerr + hang; }
+  };
+  const Injected& injected() const { return injected_; }
   const DdrOptions& options() const { return options_; }
 
   // CPU-side access (the cache sync of a DMA buffer); InputError outside the memory.
@@ -95,6 +101,8 @@ class DdrModel {
   uint8_t ResponseFor(uint64_t address, int beats) const;
   // True with probability `threshold` / 2^64 (xorshift64*; one draw per call).
   bool Stall(uint64_t threshold);
+  // The response of an accepted burst after the random faults; `hang` is set when the port stops answering.
+  uint8_t InjectFault(uint8_t resp, bool* hang);
 
   DdrOptions options_;
   DdrFaults faults_;
@@ -107,6 +115,11 @@ class DdrModel {
   uint64_t rng_ = 1;
   uint64_t stall_threshold_[5] = {0, 0, 0, 0, 0};  // AR, R, AW, W, B as fractions of 2^64
   uint64_t stall_cycles_[5] = {0, 0, 0, 0, 0};
+  // Random faults: their own generator, so that enabling them leaves the stall pattern as it was.
+  uint64_t fault_rng_ = 1;
+  uint64_t fault_threshold_[3] = {0, 0, 0};  // SLVERR, DECERR, hang as fractions of 2^64
+  bool random_hang_reads_ = false, random_hang_writes_ = false;  // cleared by Reset()
+  Injected injected_;
  public:
   // Cycles in which each channel was held back by the random stalls (AR, R, AW, W, B), for test reports.
   uint64_t stall_cycles(int channel) const { return stall_cycles_[channel]; }

@@ -24,6 +24,14 @@ void DdrOptions::Check() const {
   if (max_outstanding < 1 || max_outstanding > 64) {
     throw InputError("DDR max outstanding bursts " + std::to_string(max_outstanding) + " must be in 1..64");
   }
+  const double faults[3] = {fault_slverr, fault_decerr, fault_hang};
+  const char* fault_names[3] = {"fault_slverr", "fault_decerr", "fault_hang"};
+  for (int i = 0; i < 3; ++i) {
+    if (!(faults[i] >= 0.0 && faults[i] <= 0.5)) {
+      throw InputError(std::string("DDR ") + fault_names[i] + " probability " + std::to_string(faults[i]) +
+                       " must be in 0..0.5 per burst");
+    }
+  }
   const double stalls[5] = {stall_ar, stall_r, stall_aw, stall_w, stall_b};
   const char* names[5] = {"stall_ar", "stall_r", "stall_aw", "stall_w", "stall_b"};
   for (int i = 0; i < 5; ++i) {

@@ -22,6 +22,13 @@ struct DdrOptions {
   double stall_ar = 0.0, stall_r = 0.0, stall_aw = 0.0, stall_w = 0.0, stall_b = 0.0;
   uint64_t stall_seed = 1;
 
+  // Seeded random faults (all 0 = off), drawn once for each burst the port accepts: the burst is answered with
+  // SLVERR or DECERR, or the port stops answering (no R beat, or no B response) until the PL reset. What a
+  // fault-injection run of a pipeline survives; DdrModel::injected() counts them.
+  double fault_slverr = 0.0, fault_decerr = 0.0, fault_hang = 0.0;
+  uint64_t fault_seed = 1;
+  bool InjectsFaults() const { return fault_slverr > 0 || fault_decerr > 0 || fault_hang > 0; }
+
   // Sets all five stall probabilities to p (the usual "random back-pressure on" of a test).
   void SetAllStalls(double p, uint64_t seed);
 

@@ -30,8 +30,16 @@ bool TwinAvailable() {
 #endif
 }
 
+bool AccelOptions::FallsBack() const {
+  if (on_fault != OnFault::kDefault) return on_fault == OnFault::kFallBack;
+  return backend == Backend::kAuto || backend == Backend::kOff;
+}
+
 void AccelOptions::Check() const {
   if (timeout.count() <= 0) throw InputError("accelerator timeout must be positive");
+  if (max_faults < 1 || max_faults > 1000000) {
+    throw InputError("accelerator max_faults must be in 1..1000000, got " + std::to_string(max_faults));
+  }
   if (backend == Backend::kBoard || backend == Backend::kAuto) board.Check();
   if (backend == Backend::kSim) {
     if (!TwinAvailable()) {

@@ -86,7 +86,7 @@ std::string Accelerator::TwinTop(const KernelSite& site) const { return Resolved
 
 drivers::Platform* Accelerator::PlatformFor(const KernelSite& site, std::string* why) {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (faults_.count(site.kernel) && faults_.at(site.kernel) > 0) {
+  if (auto it = uses_.find(site.kernel); it != uses_.end() && it->second.gave_up) {
     *why = "accelerator failed";
     return nullptr;
   }
@@ -130,23 +130,95 @@ drivers::Platform* Accelerator::OpenedPlatform(const KernelSite& site) const {
   return board_.get();
 }
 
-void Accelerator::MarkFaulted(const std::string& kernel) {
+int Accelerator::RecordFault(const std::string& kernel, const std::string& what, bool cleared) {
   std::lock_guard<std::mutex> lock(mutex_);
-  ++faults_[kernel];
+  KernelUse& use = uses_[kernel];
+  use.kernel = kernel;
+  ++use.faults;
+  use.last_fault = what;
+  if (!cleared || use.faults >= options_.max_faults) use.gave_up = true;
+  return use.faults;
 }
-
-bool Accelerator::Faulted(const std::string& kernel) const { return FaultCount(kernel) > 0; }
 
 int Accelerator::FaultCount(const std::string& kernel) const {
   std::lock_guard<std::mutex> lock(mutex_);
-  auto it = faults_.find(kernel);
-  return it == faults_.end() ? 0 : it->second;
+  auto it = uses_.find(kernel);
+  return it == uses_.end() ? 0 : it->second.faults;
+}
+
+bool Accelerator::GaveUp(const std::string& kernel) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto it = uses_.find(kernel);
+  return it != uses_.end() && it->second.gave_up;
+}
+
+bool Accelerator::FallsBack() const {
+  if (given_) return options_.on_fault != OnFault::kFail;
+  return options_.FallsBack();
+}
+
+void Accelerator::RecordCall(const std::string& kernel, const std::string& backend,
+                             const std::string& software_reason) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  KernelUse& use = uses_[kernel];
+  use.kernel = kernel;
+  if (backend == "software") {
+    ++use.software_calls;
+    use.software_reason = software_reason;
+  } else {
+    ++use.fabric_calls;
+    use.fabric = backend;
+  }
+}
+
+std::vector<KernelUse> Accelerator::Uses() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::vector<KernelUse> uses;
+  for (const auto& [kernel, use] : uses_) uses.push_back(use);
+  return uses;
+}
+
+namespace {
+
+std::string Calls(int n) { return std::to_string(n) + (n == 1 ? " call" : " calls"); }
+
+}  // namespace
+
+std::string KernelRan(const Accelerator& accelerator, const std::string& kernel, const std::string& uncalled) {
+  for (const KernelUse& use : accelerator.Uses()) {
+    if (use.kernel == kernel && !use.Ran().empty()) return use.Ran();
+  }
+  return uncalled;
+}
+
+std::string KernelUse::Ran() const {
+  if (fabric_calls == 0) return software_calls == 0 ? "" : "software";
+  return software_calls == 0 ? fabric : fabric + "+software";
+}
+
+std::string KernelUse::Describe() const {
+  std::string text = kernel + ": ";
+  if (fabric_calls == 0 && software_calls == 0) return text + "not called";
+  if (software_calls == 0) {
+    text += fabric + ", " + Calls(fabric_calls);
+  } else if (fabric_calls == 0) {
+    text += "software, " + Calls(software_calls) + " (" + software_reason + ")";
+  } else {
+    text += fabric + " for " + Calls(fabric_calls) + ", software for " + Calls(software_calls);
+  }
+  if (faults > 0) {
+    text += "; fell back after " + std::to_string(faults) + (faults == 1 ? " fault" : " faults") +
+            (gave_up ? ", then software for good" : "") + " (last: " + last_fault + ")";
+  }
+  return text;
 }
 
 std::string Accelerator::ResetAfterFault(drivers::Platform* platform, const std::function<void()>& soft_reset,
-                                         const std::string& soft_reset_name) {
+                                         const std::string& soft_reset_name, bool* cleared) {
+  if (cleared) *cleared = true;
   if (options_.reset_line && options_.reset_line()) return "PL reset through the reset line";
   if (platform && platform->ResetFabric()) return "PL reset (" + platform->name() + ")";
+  if (cleared) *cleared = false;
   if (!soft_reset) return "no reset";
   try {
     soft_reset();

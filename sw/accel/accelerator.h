@@ -11,6 +11,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "drivers/device/device.h"
 #include "sw/accel/accel_options.h"
@@ -23,6 +24,24 @@ struct KernelSite {
   std::string subject;   // what "runs in software from now on": "FAST", "ORB extraction", "the matcher"
   std::string device;    // "fast_accel", "orb_level_accel", "match_accel"
   std::string twin_top;  // "fast", "orb", "match"
+};
+
+// What one kernel's calls ran on over an accelerator's life.
+struct KernelUse {
+  std::string kernel;
+  std::string fabric;                 // the platform the fabric calls ran on ("board", "sim"); empty when none did
+  int fabric_calls = 0;
+  int software_calls = 0;
+  int faults = 0;
+  bool gave_up = false;               // in software for good after its faults
+  std::string software_reason;        // why the last software call did not run on the fabric
+  std::string last_fault;             // the last fault's DeviceError text
+
+  // "ORB: sim, 160 calls", "matcher: software, 12 calls (--accel off)", "ORB: sim for 157 calls, software for 3
+  // (fell back after 3 faults; last: ...)".
+  std::string Describe() const;
+  // What ran, in a word for a name: "sim", "software", "sim+software" (fell back part of the time), "" (not called).
+  std::string Ran() const;
 };
 
 class Accelerator {
@@ -44,16 +63,31 @@ class Accelerator {
   // DeviceError when board was asked for explicitly and the device is absent.
   drivers::Platform* PlatformFor(const KernelSite& site, std::string* why);
 
-  // A kernel that faulted once is not trusted again by any engine sharing this accelerator.
-  void MarkFaulted(const std::string& kernel);
-  bool Faulted(const std::string& kernel) const;
+  // A fault of `kernel` (`what` the DeviceError's text). The kernel runs in software for good once its faults
+  // reach options().max_faults, or at once when `cleared` is false (no reset cleared the PL, so retrying would
+  // only wait for the same timeout). Returns the kernel's fault count.
+  int RecordFault(const std::string& kernel, const std::string& what, bool cleared);
+  // The test's shorthand: one fault no reset cleared.
+  void MarkFaulted(const std::string& kernel) { RecordFault(kernel, "marked faulted", false); }
+  bool Faulted(const std::string& kernel) const { return FaultCount(kernel) > 0; }
   int FaultCount(const std::string& kernel) const;
+  // Whether `kernel` runs in software for good after its faults.
+  bool GaveUp(const std::string& kernel) const;
+  // Whether a fault falls back to software (options().FallsBack(); on a platform the caller gave: unless
+  // on_fault is kFail).
+  bool FallsBack() const;
+
+  // What each kernel's calls ran on, for the reports (KernelFallback records every call).
+  void RecordCall(const std::string& kernel, const std::string& backend, const std::string& software_reason);
+  std::vector<KernelUse> Uses() const;
 
   // The reset after a device fault, most thorough first: the reset line, else the platform's fabric reset, else
   // the IP's own soft path (`soft_reset`, may be empty; `soft_reset_name` says what it does). Returns the phrase for
   // the warning ("PL reset (sim)", "no reset", ...). Never throws for a failing soft reset: the phrase says so.
+  // `cleared` (optional) says whether the PL itself was reset (reset line or platform), after which the fabric may
+  // be tried again.
   std::string ResetAfterFault(drivers::Platform* platform, const std::function<void()>& soft_reset,
-                              const std::string& soft_reset_name);
+                              const std::string& soft_reset_name, bool* cleared = nullptr);
 
   // Serialises calls into the fabric: one register window, one DMA memory, one twin.
   std::recursive_mutex& fabric_mutex() { return fabric_mutex_; }
@@ -71,8 +105,11 @@ class Accelerator {
   std::unique_ptr<drivers::Platform> board_;
   std::unique_ptr<drivers::Platform> given_;  // OnPlatform's
   std::map<std::string, std::unique_ptr<drivers::Platform>> twins_;  // by PL top
-  std::map<std::string, int> faults_;                                // by kernel
+  std::map<std::string, KernelUse> uses_;                            // by kernel
 };
+
+// What `kernel` ran on over `accelerator`'s life (KernelUse::Ran), `uncalled` when it was never called.
+std::string KernelRan(const Accelerator& accelerator, const std::string& kernel, const std::string& uncalled);
 
 // The platform `options` selects for one device, owned by the caller (covis info, the cosimulation tools, tests
 // that want a platform of their own); nullptr means software, with the reason in `why`. DeviceError when board

@@ -22,9 +22,14 @@ drivers::Platform* KernelFallback::Platform() {
     if (platform) software_reason_.clear();
     return platform;
   } catch (const DeviceError& e) {
+    if (!accelerator_->FallsBack()) throw;
     Fail(nullptr, e.what());
     return nullptr;
   }
+}
+
+void KernelFallback::Record() {
+  if (accelerator_) accelerator_->RecordCall(site_.kernel, last_backend_, software_reason_);
 }
 
 uint64_t KernelFallback::FabricCycles(const drivers::Platform& platform) {
@@ -51,12 +56,25 @@ void KernelFallback::Log(const std::string& line) const {
 }
 
 void KernelFallback::Fail(drivers::Platform* platform, const std::string& what) {
-  accelerator_->MarkFaulted(site_.kernel);
-  const std::string reset = accelerator_->ResetAfterFault(platform, soft_reset_, soft_reset_name_);
-  Log("warning: " + site_.kernel + " accelerator failed: " + what + "; " + reset + "; " + site_.subject +
-      " runs in software from now on");
-  software_reason_ = "accelerator failed";
+  bool cleared = false;
+  const std::string reset = accelerator_->ResetAfterFault(platform, soft_reset_, soft_reset_name_, &cleared);
+  const int faults = accelerator_->RecordFault(site_.kernel, what, cleared && platform != nullptr);
   last_reason_ = what;
+  if (!accelerator_->FallsBack()) {
+    throw DeviceError(site_.kernel + " accelerator failed: " + what + "; " + reset + "; --accel " +
+                      BackendName(accelerator_->options().backend) +
+                      " does not fall back to software (--accel auto or --on-fault fallback does)");
+  }
+  if (accelerator_->GaveUp(site_.kernel)) {
+    Log("warning: " + site_.kernel + " accelerator failed: " + what + "; " + reset + "; " + site_.subject +
+        " runs in software from now on");
+    software_reason_ = "accelerator failed";
+  } else {
+    Log("warning: " + site_.kernel + " accelerator failed: " + what + "; " + reset + "; this call runs in " +
+        "software, the next one on the fabric again (fault " + std::to_string(faults) + " of at most " +
+        std::to_string(accelerator_->options().max_faults) + ")");
+    software_reason_ = "after a fault";
+  }
   announced_ = true;  // the warning said which runs
 }
 

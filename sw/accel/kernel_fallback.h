@@ -1,7 +1,8 @@
 #pragma once
 // The fallback every accelerated kernel engine (FAST, ORB, the matcher) uses, written once: run on the fabric
-// when the kernel's platform is there, in the software model otherwise, and after a DeviceError warn once, reset
-// the PL, and run that kernel in software from then on (in every engine sharing the Accelerator). The engine keeps
+// when the kernel's platform is there, in the software model otherwise, and after a DeviceError reset the PL and
+// either fall back (--accel auto: warn, answer the call in software, and after options.max_faults faults run that
+// kernel in software from then on in every engine sharing the Accelerator) or rethrow it (board, sim). The engine keeps
 // its driver and says how to call it; this keeps the decisions and the words the same for every kernel.
 //
 //   KernelFallback fallback(accelerator, {"FAST", "FAST", "fast_accel", "fast"});
@@ -26,8 +27,9 @@ class KernelFallback {
   KernelFallback(std::shared_ptr<Accelerator> accelerator, KernelSite site);
 
   // `on_fabric(platform)` under the fabric lock when the kernel's platform is usable, else `in_software()`; a
-  // DeviceError thrown by `on_fabric` (or by opening the platform) is the fault above, and `in_software()` answers
-  // the call. InputError passes through: bad input is bad on every backend.
+  // DeviceError thrown by `on_fabric` (or by opening the platform) is the fault above: `in_software()` answers
+  // the call when the accelerator falls back, else a DeviceError naming the kernel and the reset leaves. InputError
+  // passes through: bad input is bad on every backend. Every call is recorded (Accelerator::Uses).
   template <class Fabric, class Software>
   auto Run(Fabric&& on_fabric, Software&& in_software) -> decltype(in_software()) {
     last_reason_.clear();
@@ -39,6 +41,7 @@ class KernelFallback {
         last_backend_ = platform->name();
         last_cycles_ = FabricCycles(*platform) - before;
         Announce(*platform);
+        Record();
         return result;
       } catch (const DeviceError& e) {
         Fail(platform, e.what());
@@ -47,6 +50,7 @@ class KernelFallback {
     last_backend_ = "software";
     last_cycles_ = 0;
     AnnounceSoftware();
+    Record();
     return in_software();
   }
 
@@ -54,7 +58,8 @@ class KernelFallback {
   void set_soft_reset(std::function<void()> soft_reset, std::string name);
 
   // The kernel's platform, opened on first use; nullptr when software runs (software_reason() says why). A
-  // DeviceError on the way (board asked for and absent) is the first fault.
+  // DeviceError on the way (board asked for and absent) is rethrown when the accelerator does not fall back, and
+  // the first fault otherwise.
   drivers::Platform* Platform();
 
   // "board", "sim" or "software" for the last Run.
@@ -70,12 +75,16 @@ class KernelFallback {
   AccelRunStats LastRun() const;
 
   const std::shared_ptr<Accelerator>& accelerator() const { return accelerator_; }
+  // The kernel's faults so far (shared by every engine of the accelerator). A driver opened before the last one
+  // knows a PL that has been reset since: the engine opens a new one.
+  int faults() const { return accelerator_ ? accelerator_->FaultCount(site_.kernel) : 0; }
   const KernelSite& site() const { return site_; }
 
  private:
   static uint64_t FabricCycles(const drivers::Platform& platform);
   void Log(const std::string& line) const;
   void Fail(drivers::Platform* platform, const std::string& what);
+  void Record();
   void Announce(const drivers::Platform& platform);
   void AnnounceSoftware();
 

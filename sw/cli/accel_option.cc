@@ -30,7 +30,8 @@ std::string AccelValue(const Args& args) {
 }  // namespace
 
 std::set<std::string> WithAccelOptions(std::set<std::string> options) {
-  options.insert({"--accel", "--backend", "--accel-timeout-ms", "--reset-gpio", "--uio-root", "--uio-map"});
+  options.insert({"--accel", "--backend", "--accel-timeout-ms", "--reset-gpio", "--uio-root", "--uio-map",
+                  "--on-fault", "--max-faults", "--twin-faults", "--twin-fault-seed"});
   return options;
 }
 
@@ -52,6 +53,24 @@ accel::AccelOptions AccelFrom(const Args& args) {
   }
   o.board.use_devmem = args.GetChoice("--uio-map", {"uio", "devmem"}, "uio") == "devmem";
   if (args.Has("--reset-gpio")) o.reset_line = accel::GpioResetLine(args.Get("--reset-gpio", ""));
+  if (args.Has("--on-fault")) {
+    o.on_fault = args.GetChoice("--on-fault", {"fallback", "fail"}, "fallback") == "fallback" ? accel::OnFault::kFallBack
+                                                                                           : accel::OnFault::kFail;
+  }
+  o.max_faults = args.GetInt("--max-faults", o.max_faults, {1, 1000000});
+  if (args.Has("--twin-faults") || args.Has("--twin-fault-seed")) {
+    if (o.backend != accel::Backend::kSim) {
+      throw InputError("options --twin-faults / --twin-fault-seed inject faults into the twin; they need --accel sim");
+    }
+    // One probability per accepted DDR burst, shared equally by SLVERR, DECERR and a hang until the PL reset.
+    const double p = args.GetDouble("--twin-faults", 0.0, {0.0, 0.5});
+    o.sim.twin.ddr.fault_slverr = o.sim.twin.ddr.fault_decerr = o.sim.twin.ddr.fault_hang = p / 3.0;
+    o.sim.twin.ddr.fault_seed = static_cast<uint64_t>(args.GetInt("--twin-fault-seed", 1, cli::kSeedRange));
+  }
+  if (args.Has("--max-faults") && !o.FallsBack()) {
+    throw InputError("option --max-faults counts faults survived by falling back; --accel " +
+                     std::string(accel::BackendName(o.backend)) + " does not fall back (add --on-fault fallback)");
+  }
   o.Check();
   return o;
 }
@@ -75,9 +94,17 @@ std::string KernelBackendName(const accel::AccelOptions& options, const std::str
 
 const char* AccelUsage() {
   return "  --accel auto|board|sim|off  where accelerated kernels run: auto (default) = the board when its\n"
-         "                              accelerator is present, else software; board = the Zynq PL (error when\n"
-         "                              absent); sim = the Verilator twin of the PL (prints simulated fabric time);\n"
-         "                              off = software. Results are identical; one log line says which ran.\n"
+         "                              accelerator is present, else software, and software after a fault; board =\n"
+         "                              the Zynq PL (an error when it is absent or faults); sim = the Verilator twin\n"
+         "                              of the PL (prints simulated fabric time; a fault is an error); off =\n"
+         "                              software. Results are identical; one log line says which ran.\n"
+         "  --on-fault fallback|fail    what a device fault does: fallback = warn, reset the PL, answer in software\n"
+         "                              (default under auto), fail = an error (default under board and sim)\n"
+         "  --max-faults N              with fallback: faults per kernel survived, each followed by the PL reset\n"
+         "                              and a retry on the fabric, before it runs in software for good (default 1)\n"
+         "  --twin-faults P              sim: each DDR burst of the twin fails with probability P (0..0.5), as\n"
+         "                              SLVERR, DECERR or a hang until the PL reset, a third each (fault injection)\n"
+         "  --twin-fault-seed S          seed of those faults (default 1)\n"
          "  --backend B                 alias of --accel: auto|board|sim, or off|sw|bf|flann = --accel off\n"
          "  --accel-timeout-ms N        per accelerator call (board: wall time; sim: fabric time), default 200\n"
          "  --reset-gpio CHIP:LINE      GPIO line wired to the PL reset, pulsed after an accelerator fault\n"

@@ -30,6 +30,7 @@ std::vector<FastCorner> FastAccelEngine::Detect(const cv::Mat& image) {
 // the cycles of its frame alone, the first one too.
 void FastAccelEngine::OpenDriver() {
   const std::shared_ptr<accel::Accelerator>& accelerator = fallback_.accelerator();
+  if (driver_ && driver_faults_ != fallback_.faults()) driver_.reset();  // the PL was reset after a fault
   if (driver_ || open_error_ || !accelerator) return;
   std::string why;
   drivers::Platform* platform = nullptr;
@@ -41,6 +42,7 @@ void FastAccelEngine::OpenDriver() {
   if (!platform) return;
   std::lock_guard<std::recursive_mutex> lock(accelerator->fabric_mutex());
   try {
+    driver_faults_ = fallback_.faults();
     driver_ = std::make_unique<drivers::FastDriver>(*platform, DriverOptions());
     fallback_.set_soft_reset([this] { driver_->SoftReset(); }, "DMA soft reset");
   } catch (const DeviceError&) {

@@ -53,6 +53,7 @@ class FastAccelEngine final : public FastDetector {
   std::unique_ptr<drivers::FastDriver> driver_;
   // A DeviceError of opening the driver, raised again inside the next call so that the fallback handles it.
   std::exception_ptr open_error_;
+  int driver_faults_ = 0;  // fallback_.faults() when driver_ was opened
 };
 
 }  // namespace covis

@@ -69,7 +69,10 @@ void MatchAccelEngine::SetTrain(Metric metric, const DescriptorView& train) {
 }
 
 drivers::MatchDriver& MatchAccelEngine::DriverOn(drivers::Platform& platform) {
-  if (!driver_ || driver_platform_ != &platform) {
+  // A new driver on a new platform, and after a fault: the PL was reset since this one was opened.
+  if (!driver_ || driver_platform_ != &platform || driver_faults_ != fallback_.faults()) {
+    driver_.reset();
+    driver_faults_ = fallback_.faults();
     driver_ = std::make_unique<drivers::MatchDriver>(platform, driver_options_);
     driver_platform_ = &platform;
     fallback_.set_soft_reset([this] { driver_->SoftReset(); }, "DMA soft reset");

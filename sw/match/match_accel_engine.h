@@ -57,6 +57,7 @@ class MatchAccelEngine final : public KnnEngine {
   drivers::MatchDriverOptions driver_options_;
   std::unique_ptr<drivers::MatchDriver> driver_;
   drivers::Platform* driver_platform_ = nullptr;
+  int driver_faults_ = 0;  // fallback_.faults() when driver_ was opened
   std::unique_ptr<KnnEngine> software_;
   bool software_has_train_ = false;
   Metric metric_ = Metric::kHamming;

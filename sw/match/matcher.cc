@@ -6,6 +6,7 @@
 #include "sw/accel/accelerator.h"
 #include "sw/core/error.h"
 #include "sw/match/knn_golden.h"
+#include "sw/match/match_accel_engine.h"
 
 namespace covis::match {
 
@@ -58,11 +59,20 @@ void MatcherOptions::Check() const {
 Matcher::Matcher(const MatcherOptions& options, std::shared_ptr<accel::Accelerator> accelerator)
     : options_(options), accelerator_(std::move(accelerator)) {
   options_.Check();
-  if (options_.RunsFlann()) return;
+  runs_flann_ = options_.RunsFlann();
+  if (runs_flann_) return;
   if (options_.accel.backend == accel::Backend::kOff) {
     accelerator_.reset();
   } else if (!accelerator_) {
     accelerator_ = accel::Accelerator::Create(options_.accel);
+  }
+  if (options_.search == SoftwareSearch::kFlann && options_.accel.backend == accel::Backend::kAuto) {
+    std::string why;
+    if (!accelerator_->PlatformFor(MatcherSite(), &why)) {
+      runs_flann_ = true;  // no matcher on a board: the software search asked for answers
+      accelerator_.reset();
+      return;
+    }
   }
   engine_ = KnnEngine::Create(options_, accelerator_);
 }
@@ -148,7 +158,7 @@ void Matcher::train() {
   }
   cv::Mat all;
   if (!parts.empty()) cv::vconcat(parts, all);
-  if (options_.RunsFlann()) {
+  if (runs_flann_) {
     if (!all.empty()) {
       cv::Ptr<cv::flann::IndexParams> index;
       if (options_.norm == cv::NORM_HAMMING) {
@@ -178,7 +188,7 @@ void Matcher::train() {
 }
 
 KnnResult Matcher::KnnSearch(const cv::Mat& query, int k) {
-  if (options_.RunsFlann()) {
+  if (runs_flann_) {
     throw InputError("Matcher::KnnSearch: FLANN has no exact integer k-NN; use knnMatch");
   }
   if (k < 1 || k > options_.max_k) {
@@ -219,7 +229,7 @@ void Matcher::knnMatchImpl(cv::InputArray queryDescriptors, std::vector<std::vec
   matches.clear();
   train();
   last_run_ = AccelRunStats{};
-  if (options_.RunsFlann()) {
+  if (runs_flann_) {
     if (k < 1 || k > options_.max_k) {
       throw InputError("matcher: k must be in 1.." + std::to_string(options_.max_k) + ", got " + std::to_string(k));
     }

@@ -42,8 +42,9 @@ struct MatcherOptions {
   // Where the exact search runs (sw/accel/accel_options.h): auto = the board's matcher when present, board, sim =
   // its twin; the exact software engine (bf) answers whenever the fabric does not. off = `search` in software.
   accel::AccelOptions accel;
-  // The software search with accel off. With an accelerator the search is exact (bf behind it): a FLANN answer
-  // could not equal the fabric's.
+  // The software search: with accel off, and under auto when the board has no matcher. Once the fabric has
+  // answered (board, sim, auto with the board) the software behind it is exact (bf) whatever this says: after a
+  // fault a FLANN answer could not equal the fabric's.
   SoftwareSearch search = SoftwareSearch::kBf;
   // cv::NORM_HAMMING for CV_8U binary descriptors; cv::NORM_L2SQR or cv::NORM_L2 for CV_32F descriptors (quantised
   // per `quantize` for the exact engines) or CV_8U vectors (searched as they are).
@@ -54,7 +55,8 @@ struct MatcherOptions {
   BfEngineOptions bf;
 
   void Check() const;  // throws covis::InputError naming the bad field
-  // FLANN searches (accel off, search flann): no exact engine, no integer distances.
+  // FLANN searches for certain (accel off, search flann): no exact engine, no integer distances. Under auto with
+  // search flann the Matcher decides when it is made (FLANN when no matcher is on the board).
   bool RunsFlann() const { return accel.backend == accel::Backend::kOff && search == SoftwareSearch::kFlann; }
 };
 
@@ -86,6 +88,8 @@ class Matcher : public cv::DescriptorMatcher {
 
   // Backend actually searching after train() and after each search: "board", "sim", "bf" (also once the
   // accelerator fell back) or "flann".
+  // Whether the searches are FLANN's (options().RunsFlann(), or auto with search flann and no matcher on a board).
+  bool runs_flann() const { return runs_flann_; }
   std::string ActiveBackend() const { return active_; }
   // What the last knnMatch / match / KnnSearch cost (backend, fabric cycles of the twin, clock). After a flann or
   // bf search, or before any search, backend is "software" and no cycles are counted.
@@ -108,6 +112,7 @@ class Matcher : public cv::DescriptorMatcher {
 
   MatcherOptions options_;
   std::shared_ptr<accel::Accelerator> accelerator_;
+  bool runs_flann_ = false;
   bool trained_ = false;
   int train_type_ = -1;
   int train_cols_ = 0;

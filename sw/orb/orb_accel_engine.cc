@@ -10,8 +10,15 @@ accel::KernelSite OrbKernelSite() { return accel::KernelSite{"ORB", "ORB", "orb_
 OrbAccelEngine::OrbAccelEngine(const OrbOptions& options, std::shared_ptr<accel::Accelerator> accelerator)
     : options_(options), fallback_(std::move(accelerator), OrbKernelSite()) {
   options_.Check();
-  platform_ = fallback_.Platform();  // a board asked for and absent is the first fault: warned about here
+  platform_ = fallback_.Platform();  // a board asked for and absent: the DeviceError, or under auto the warning
+  OpenDriver();
+}
+
+void OrbAccelEngine::OpenDriver() {
   if (!platform_) return;
+  driver_.reset();
+  open_error_.clear();
+  driver_faults_ = fallback_.faults();
   drivers::OrbDriverOptions driver_options;
   driver_options.level_device = OrbKernelSite().device;
   driver_options.timeout = fallback_.accelerator()->options().timeout;
@@ -28,7 +35,7 @@ OrbAccelEngine::OrbAccelEngine(const OrbOptions& options, std::shared_ptr<accel:
 OrbAccelEngine::~OrbAccelEngine() = default;
 
 bool OrbAccelEngine::accelerated() const {
-  return driver_ != nullptr && !fallback_.accelerator()->Faulted(OrbKernelSite().kernel);
+  return driver_ != nullptr && !fallback_.accelerator()->GaveUp(OrbKernelSite().kernel);
 }
 
 std::string OrbAccelEngine::Name() const {
@@ -39,6 +46,7 @@ std::string OrbAccelEngine::Name() const {
 OrbFeatures OrbAccelEngine::Extract(const cv::Mat& gray, const cv::Mat& mask) {
   extracted_ = true;
   described_in_software_ = false;
+  if (driver_faults_ != fallback_.faults() && !fallback_.accelerator()->GaveUp(OrbKernelSite().kernel)) OpenDriver();
   return fallback_.Run(
       [&](drivers::Platform& platform) {
         if (!driver_) {

@@ -273,11 +273,15 @@ class OrbAccelEngine final : public OrbBackend {
   drivers::Platform* platform() const { return platform_; }
 
  private:
+  // Opens the driver on platform_ (identity check, interrupt setup), again after a fault reset the PL.
+  void OpenDriver();
+
   OrbOptions options_;
   accel::KernelFallback fallback_;
   drivers::Platform* platform_ = nullptr;
   std::unique_ptr<drivers::OrbDriver> driver_;
   std::string open_error_;  // why the driver could not open (raised at the first Extract)
+  int driver_faults_ = 0;   // fallback_.faults() when driver_ was opened
   OrbRunStats last_frame_;
   bool extracted_ = false;
   bool described_in_software_ = false;

@@ -15,6 +15,9 @@
 #include "sw/core/error.h"
 #include "sw/core/output_folder.h"
 #include "sw/cosim/cosim_matcher.h"
+#include "sw/fast/fast_accel_engine.h"
+#include "sw/match/match_accel_engine.h"
+#include "sw/orb/orb_accel_engine.h"
 #include "sw/pipeline/cosim_orb.h"
 #include "sw/sfm/front_end.h"
 #include "sw/synth/synth_sequence.h"
@@ -122,6 +125,23 @@ void DrawMatchPicture(const fs::path& sequence, int frames, const DemoOptions& o
   if (!cv::imwrite(png.string(), picture)) throw InputError("demo: cannot write " + png.string());
 }
 
+// The board's devices the demo checks, before anything is written: the matcher and a detector IP (the ORB
+// accelerator, or the FAST IP when the detector allows it). DeviceError naming the missing device.
+void RequireBoardKernels(accel::Accelerator& accelerator, DetectorHardware detector) {
+  std::string why;
+  accelerator.PlatformFor(match::MatcherSite(), &why);
+  if (detector == DetectorHardware::kFastIp) {
+    accelerator.PlatformFor(FastKernelSite(), &why);
+    return;
+  }
+  try {
+    accelerator.PlatformFor(OrbKernelSite(), &why);
+  } catch (const DeviceError&) {
+    if (detector == DetectorHardware::kOrbIp) throw;
+    accelerator.PlatformFor(FastKernelSite(), &why);
+  }
+}
+
 std::string Ms(double seconds) {
   char buf[32];
   std::snprintf(buf, sizeof(buf), "%.3f", seconds * 1e3);
@@ -133,13 +153,14 @@ std::string Ms(double seconds) {
 DemoReport RunDemo(const DemoOptions& options) {
   options.Check();
   const auto t0 = std::chrono::steady_clock::now();
-  PrepareOutputFolder(options.out, options.force);
   DemoReport report;
   report.out = options.out;
   report.cosimulated = options.accel.backend != accel::Backend::kOff;
   // One accelerator for every checked kernel of the run (one board DMA memory, one twin per PL top).
   const std::shared_ptr<accel::Accelerator> accelerator =
       report.cosimulated ? accel::Accelerator::Create(options.accel) : nullptr;
+  if (options.accel.backend == accel::Backend::kBoard) RequireBoardKernels(*accelerator, options.detector);
+  PrepareOutputFolder(options.out, options.force);
 
   // 1. The sequence.
   const fs::path sequence = options.out / "sequence";

@@ -58,16 +58,6 @@ std::shared_ptr<accel::Accelerator> MakeAccelerator(const FrontEndOptions& o) {
   return a.backend == accel::Backend::kOff ? nullptr : accel::Accelerator::Create(a);
 }
 
-accel::Backend AccelKind(FrontEndBackend b) {
-  switch (b) {
-    case FrontEndBackend::kOff: return accel::Backend::kOff;
-    case FrontEndBackend::kAuto: return accel::Backend::kAuto;
-    case FrontEndBackend::kSim: return accel::Backend::kSim;
-    case FrontEndBackend::kBoard: return accel::Backend::kBoard;
-  }
-  return accel::Backend::kOff;
-}
-
 cv::Ptr<Orb> MakeOrb(const FrontEndOptions& o, const std::shared_ptr<accel::Accelerator>& accelerator) {
   OrbOptions orb;
   orb.nfeatures = o.num_features;
@@ -114,11 +104,9 @@ void ProbeMatcher(match::Matcher& matcher, int k) {
 FrontEnd CreateFrontEnd(const FrontEndOptions& options) {
   options.Check();
   FrontEnd fe;
-  // One accelerator for the front end's kernels: on the board they share its DMA memory.
-  accel::AccelOptions accel_options = options.accel;
-  accel_options.backend = AccelKind(options.backend);
-  const std::shared_ptr<accel::Accelerator> accelerator = accel::Accelerator::Create(accel_options);
   const bool wants_accel = options.backend == FrontEndBackend::kSim || options.backend == FrontEndBackend::kBoard;
+  // One accelerator for the front end's kernels: on the board they share its DMA memory, and its record of the
+  // calls says in the reports what ran.
   fe.accelerator = MakeAccelerator(options);
   const cv::Ptr<Orb> orb = MakeOrb(options, fe.accelerator);
   fe.detector = orb;
@@ -130,8 +118,8 @@ FrontEnd CreateFrontEnd(const FrontEndOptions& options) {
     fe.detector_note = "ORB accelerator not available (backend " + orb_backend + ")";
   }
 
-  cv::Ptr<match::Matcher> matcher = MakeMatcher(accelerator);
-  if (options.backend != FrontEndBackend::kOff) {
+  cv::Ptr<match::Matcher> matcher = fe.accelerator ? MakeMatcher(fe.accelerator) : MakeSoftwareMatcher();
+  if (fe.accelerator) {
     ProbeMatcher(*matcher, options.knn);
     // No matcher on the fabric (auto without a board, a board without it, a fault): the run counts as software.
     if (matcher->ActiveBackend() == "bf") matcher = MakeSoftwareMatcher();

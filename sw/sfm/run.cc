@@ -105,6 +105,12 @@ void Summarise(const VisualOdometry& vo, RunReport* report) {
   for (const MapPoint& p : vo.map().points) report->points += !p.bad && p.observations.size() >= 2;
   report->trajectory = TrackedTrajectory(vo);
   report->front_end = vo.front_end().detector_name + " + " + vo.front_end().matcher_name;
+  if (const auto& accelerator = vo.front_end().accelerator) {
+    // The names say what was asked for; after a fallback the calls tell what ran.
+    report->front_end = "covis::Orb(" + accel::KernelRan(*accelerator, "ORB", "sw") + ") + covis::Matcher(" +
+                        accel::KernelRan(*accelerator, "matcher", "bf") + ")";
+    report->kernels = accelerator->Uses();
+  }
 }
 
 // The software path's table first (speed-ups are against it), then the accelerated path's.
@@ -225,7 +231,9 @@ RunReport RunSfm(const RunOptions& options) {
 
 std::string FormatReport(const RunReport& r) {
   std::ostringstream out;
-  out << "front end: " << r.front_end << "\n"
+  out << "front end: " << r.front_end << "\n";
+  for (const accel::KernelUse& k : r.kernels) out << "  " << k.Describe() << "\n";
+  out
       << "frames " << r.frames << ", tracked " << r.tracked << ", without pose " << r.lost << (r.failed ? " (RUN STOPPED)" : "")
       << ", keyframes " << r.keyframes << ", map points " << r.points << ", map segments " << r.segments << "\n";
   if (r.gate.queries > 0) {

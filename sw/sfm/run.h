@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "sw/accel/accelerator.h"
 #include "sw/eval/metrics.h"
 #include "sw/sfm/visual_odometry.h"
 
@@ -39,7 +40,8 @@ struct RunReport {
   std::optional<eval::AteResult> ate;   // Sim(3)-aligned, when ground truth is with the data
   std::optional<eval::RpeResult> rpe_frame;  // one-frame RPE (delta = median frame spacing), Sim(3) scale
   double ground_truth_length = 0;
-  std::string front_end;
+  std::string front_end;            // what ran: "covis::Orb(sim) + covis::Matcher(sim+software)"
+  std::vector<accel::KernelUse> kernels;  // per accelerated kernel: where its calls ran, the faults it survived
 };
 
 // Runs the pipeline over a sequence, evaluates against ground truth found with the data, and writes the outputs

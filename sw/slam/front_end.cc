@@ -31,6 +31,7 @@ FrontEnd CreateFrontEnd(const FrontEndOptions& options) {
   const cv::Ptr<match::Matcher> matcher = match::Matcher::Create(m, accelerator);
 
   FrontEnd fe;
+  fe.accelerator = accelerator;
   fe.detector = detector;
   fe.matcher = matcher;
   fe.detector_name = "covis::Orb(" + detector->backendName() + ")";

@@ -7,6 +7,7 @@
 #include <opencv2/features2d.hpp>
 
 #include "sw/accel/accel_options.h"
+#include "sw/accel/accelerator.h"
 #include "sw/core/accel_stats.h"
 
 namespace covis::slam {
@@ -28,6 +29,8 @@ struct FrontEnd {
   std::string detector_name, matcher_name;
   // What the last detectAndCompute / knnMatch cost and where it ran.
   std::function<AccelRunStats()> detector_run, matcher_run;
+  // The one accelerator both kernels share; its record of the calls says what ran.
+  std::shared_ptr<accel::Accelerator> accelerator;
 };
 
 // covis::Orb and covis::match::Matcher on the backend options.accel names. Throws InputError for bad options.

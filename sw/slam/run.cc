@@ -169,6 +169,11 @@ RunReport RunSlam(const RunOptions& options) {
   }
 
   report.front_end = slam.front_end().detector_name + " + " + slam.front_end().matcher_name;
+  if (const auto& accelerator = slam.front_end().accelerator; accelerator && options.slam.front_end.accel.backend != accel::Backend::kOff) {
+    report.front_end = "covis::Orb(" + accel::KernelRan(*accelerator, "ORB", "sw") + ") + covis::Matcher(" +
+                       accel::KernelRan(*accelerator, "matcher", "bf") + ")";
+    report.kernels = accelerator->Uses();
+  }
   report.frames = static_cast<int>(slam.frames().size());
   for (const FrameResult& f : slam.frames()) {
     report.tracked += f.status == FrameStatus::kTracked;
@@ -217,6 +222,7 @@ std::string FormatReport(const RunReport& r) {
   std::ostringstream out;
   char buf[512];
   out << "data: " << r.sequence << "\nfront end: " << r.front_end << "\n";
+  for (const accel::KernelUse& k : r.kernels) out << "  " << k.Describe() << "\n";
   for (const std::string& n : r.notes) out << "note: " << n << "\n";
   std::snprintf(buf, sizeof(buf),
                 "frames %d: tracked %d, lost %d (posed at their predecessor's pose), re-sent captures %d (not registered: a "

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "sw/accel/accelerator.h"
 #include "sw/eval/metrics.h"
 #include "sw/slam/rgbd_list.h"
 #include "sw/slam/rgbd_slam.h"
@@ -27,6 +28,7 @@ struct RunOptions {
 struct RunReport {
   std::string sequence;   // what was read
   std::string front_end;  // detector + matcher and where they ran
+  std::vector<accel::KernelUse> kernels;  // per accelerated kernel: where its calls ran, the faults it survived
   int frames = 0, tracked = 0, lost = 0, repeated = 0, keyframes = 0;
   std::vector<int> lost_frames;
   LoopStats loops;

@@ -144,8 +144,15 @@ TEST(OrbTwin, PhasesAreReportedPerLevel) {
 
 // One fault after a clean frame: the next call must fall back with `reason_part` in the reason, give identical
 // features, and stay in software.
+accel::AccelOptions FallingBack(accel::AccelOptions o, int max_faults = 1) {
+  o.on_fault = accel::OnFault::kFallBack;
+  o.max_faults = max_faults;
+  return o;
+}
+
 void ExpectFallback(const std::function<void(sim::SimPlatform&)>& inject, const std::string& reason_part) {
-  const auto orb = Engine(Options(200), Sim(2ms));  // a 160x120 frame needs well under 0.5 ms of fabric time
+  // A 160x120 frame needs well under 0.5 ms of fabric time.
+  const auto orb = Engine(Options(200), FallingBack(Sim(2ms)));
   const cv::Mat gray = Texture(160, 120, 5);
   const OrbFeatures golden = ExtractOrbGolden(gray, cv::Mat(), Options(200));
   ASSERT_EQ(cosim::OrbFeaturesDiff(orb->Extract(gray, cv::Mat()), golden), "");
@@ -173,6 +180,28 @@ TEST(OrbTwin, SlaveErrorIsReportedWithTheAddressAndFallsBack) {
       "axi_error");
 }
 
+// With retries allowed, the frame after a survived fault runs on the reset twin again, with a driver opened anew.
+TEST(OrbTwin, AfterASurvivedFaultTheNextFrameRunsOnTheResetTwin) {
+  REQUIRE_ORB_TWIN();
+  const auto orb = Engine(Options(200), FallingBack(Sim(2ms), 2));
+  const cv::Mat gray = Texture(160, 120, 5);
+  const OrbFeatures golden = ExtractOrbGolden(gray, cv::Mat(), Options(200));
+  Twin(*orb).twin().ddr().faults().hang_reads = true;
+  EXPECT_EQ(cosim::OrbFeaturesDiff(orb->Extract(gray, cv::Mat()), golden), "");
+  EXPECT_EQ(orb->fallback().last_backend(), "software");
+  Twin(*orb).twin().ddr().faults().hang_reads = false;
+  EXPECT_EQ(cosim::OrbFeaturesDiff(orb->Extract(gray, cv::Mat()), golden), "");
+  EXPECT_EQ(orb->fallback().last_backend(), "sim") << orb->fallback().last_reason();
+  EXPECT_EQ(orb->fallback().faults(), 1);
+}
+
+TEST(OrbTwin, SimOnATwinWithoutTheOrbIpsIsADeviceError) {
+  accel::AccelOptions o = Sim();
+  o.sim.twin.top = "loopback";
+  const auto orb = Engine(Options(100), o);
+  EXPECT_THROW(orb->Extract(Texture(160, 120, 1), cv::Mat()), DeviceError);
+}
+
 TEST(OrbTwin, UnmappedRegisterIsADecodeErrorWithTheAddress) {
   REQUIRE_ORB_TWIN();
   sim::SimPlatform platform(Sim().sim);
@@ -186,8 +215,8 @@ TEST(OrbTwin, UnmappedRegisterIsADecodeErrorWithTheAddress) {
   }
 }
 
-TEST(OrbTwin, TheTwinWithoutTheOrbIpsFallsBack) {
-  accel::AccelOptions o = Sim();
+TEST(OrbTwin, TheTwinWithoutTheOrbIpsFallsBackWhenSetTo) {
+  accel::AccelOptions o = FallingBack(Sim());
   o.sim.twin.top = "loopback";
   const auto orb = Engine(Options(100), o);
   EXPECT_FALSE(orb->accelerated());
@@ -268,7 +297,9 @@ TEST(OrbTwin, CovisOrbSimBackendRunsTheTwin) {
 // software, and the twin is the same platform for both.
 TEST(OrbTwin, EnginesOfOneAcceleratorShareTheTwinAndTheFaultState) {
   REQUIRE_ORB_TWIN();
-  const auto accelerator = accel::Accelerator::Create(Sim(2ms));
+  accel::AccelOptions options = Sim(2ms);
+  options.on_fault = accel::OnFault::kFallBack;
+  const auto accelerator = accel::Accelerator::Create(options);
   OrbAccelEngine a(Options(200), accelerator), b(Options(100), accelerator);
   ASSERT_NE(a.platform(), nullptr);
   EXPECT_EQ(a.platform(), b.platform());

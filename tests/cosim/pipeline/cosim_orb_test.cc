@@ -108,11 +108,18 @@ TEST(CosimOrbTest, CorruptingDdrIsCaught) {
   auto* sim = dynamic_cast<sim::SimPlatform*>(cosim.fast_platform());
   ASSERT_NE(sim, nullptr);
   // The corner records the IP writes come back with bits flipped: either the driver rejects them (a device
-  // fault; the call ran in software) or they are valid but wrong. Both must stop the cosimulation.
+  // fault, which --accel sim does not fall back from) or they are valid but wrong (a mismatch). Both must stop
+  // the cosimulation.
   sim->twin().ddr().faults().write_xor = 0x0000000100000001ull;
   std::vector<cv::KeyPoint> k;
   cv::Mat d;
-  EXPECT_THROW(cosim.detectAndCompute(img, cv::noArray(), k, d), CosimMismatch);
+  try {
+    cosim.detectAndCompute(img, cv::noArray(), k, d);
+    FAIL() << "the corrupted records were taken";
+  } catch (const CosimMismatch&) {
+  } catch (const DeviceError& e) {
+    EXPECT_NE(std::string(e.what()).find("expected the terminator"), std::string::npos) << e.what();
+  }
 }
 
 TEST(CosimOrbTest, SoftwareAccelIsRejected) {

@@ -130,6 +130,7 @@ TEST(FastDriver, TheDriverReturnsTheRecordsOfAFrame) {
 void ExpectFallback(const std::function<void(sim::SimPlatform&)>& inject, const std::string& reason_part) {
   accel::AccelOptions options = Sim();
   options.timeout = 1ms;  // a 96x64 frame needs about 7,000 cycles = 0.05 ms
+  options.on_fault = accel::OnFault::kFallBack;
   const auto accelerator = accel::Accelerator::Create(options);
   const auto fast = Detector(accelerator, 20);
   const cv::Mat image = Noise(96, 64, 7);
@@ -172,6 +173,7 @@ TEST(FastDriver, CorruptRecordsAreADecodeErrorWithTheAddress) {
 TEST(FastDriver, TooLargeForTheLengthRegisterIsRefusedBeforeHardware) {
   accel::AccelOptions o = Sim();
   o.sim.twin.dma_length_bits = 14;  // the driver's DMA options follow the twin's
+  o.on_fault = accel::OnFault::kFallBack;
   const auto accelerator = accel::Accelerator::Create(o);
   const auto fast = Detector(accelerator, 20);
   const cv::Mat small = Noise(96, 64, 3);  // 6144 bytes
@@ -188,8 +190,11 @@ TEST(FastDriver, TooLargeForTheLengthRegisterIsRefusedBeforeHardware) {
 }
 
 TEST(FastDriver, WiderThanTheIpIsRefusedBeforeHardware) {
-  const auto fast = Detector(accel::Accelerator::Create(Sim()), 20);
+  accel::AccelOptions o = Sim();
   const cv::Mat image = Noise(2100, 9, 5);
+  EXPECT_THROW(Detector(accel::Accelerator::Create(o), 20)->Detect(image), DeviceError);  // sim means the IP
+  o.on_fault = accel::OnFault::kFallBack;
+  const auto fast = Detector(accel::Accelerator::Create(o), 20);
   EXPECT_EQ(fast->Detect(image), Golden(image, 20));
   EXPECT_EQ(fast->last_run().backend, "software");
   EXPECT_NE(fast->last_fallback_reason().find("MAX_WIDTH"), std::string::npos) << fast->last_fallback_reason();
@@ -330,9 +335,11 @@ TEST(FastDriver, BoardInterruptWithoutTheDoneBitIsRefused) {
   }
 }
 
-TEST(FastDriver, TheTwinWithoutTheAcceleratorFallsBack) {
+TEST(FastDriver, TheTwinWithoutTheAcceleratorIsADeviceErrorUnlessSetToFallBack) {
   accel::AccelOptions o = Sim();
   o.sim.twin.top = "loopback";
+  EXPECT_THROW(Detector(accel::Accelerator::Create(o), 20)->Detect(Noise(40, 30, 1)), DeviceError);
+  o.on_fault = accel::OnFault::kFallBack;
   const auto fast = Detector(accel::Accelerator::Create(o), 20);
   const cv::Mat image = Noise(40, 30, 1);
   EXPECT_EQ(fast->Detect(image), Golden(image, 20));
@@ -354,6 +361,7 @@ TEST(FastDriver, BadImagesAreInputErrorsOnEveryBackend) {
 TEST(FastDriver, EnginesFromOneAcceleratorShareOnePlatformAndOneFaultState) {
   accel::AccelOptions o = Sim();
   o.timeout = 1ms;
+  o.on_fault = accel::OnFault::kFallBack;
   const auto accelerator = accel::Accelerator::Create(o);
   const auto a = Detector(accelerator, 20);
   const auto b = Detector(accelerator, 40);
@@ -379,6 +387,60 @@ TEST(FastDriver, EnginesFromOneAcceleratorShareOnePlatformAndOneFaultState) {
   EXPECT_EQ(b->Detect(image), Golden(image, 40));
   EXPECT_EQ(b->last_run().backend, "software");
   EXPECT_EQ(accelerator->FaultCount("FAST"), 1);
+}
+
+// Under sim (as under board) a fault is the caller's error, after the PL reset; the next call runs on the fabric.
+TEST(FastDriver, AFaultUnderSimIsADeviceErrorAfterThePlReset) {
+  accel::AccelOptions o = Sim();
+  o.timeout = 1ms;
+  const auto accelerator = accel::Accelerator::Create(o);
+  const auto fast = Detector(accelerator, 20);
+  const cv::Mat image = Noise(96, 64, 9);
+  EXPECT_EQ(fast->Detect(image), Golden(image, 20));
+  Twin(*accelerator).twin().SetDropTlast(true);
+  try {
+    fast->Detect(image);
+    FAIL() << "no DeviceError";
+  } catch (const DeviceError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("FAST accelerator failed: "), std::string::npos) << what;
+    EXPECT_NE(what.find("PL reset (sim)"), std::string::npos) << what;
+    EXPECT_NE(what.find("--accel sim does not fall back"), std::string::npos) << what;
+  }
+  EXPECT_EQ(accelerator->FaultCount("FAST"), 1);
+}
+
+// With retries allowed, each fault is survived by the reset and one call in software; the fabric answers again
+// until the last allowed fault, and the record of the calls says so.
+TEST(FastDriver, RetriesAfterTheResetUpToMaxFaults) {
+  accel::AccelOptions o = Sim();
+  o.timeout = 1ms;
+  o.on_fault = accel::OnFault::kFallBack;
+  o.max_faults = 3;
+  const auto accelerator = accel::Accelerator::Create(o);
+  const auto fast = Detector(accelerator, 20);
+  const cv::Mat image = Noise(96, 64, 9);
+  for (int fault = 1; fault <= 3; ++fault) {
+    EXPECT_EQ(fast->Detect(image), Golden(image, 20));
+    EXPECT_EQ(fast->last_run().backend, "sim");
+    Twin(*accelerator).twin().SetDropTlast(true);
+    EXPECT_EQ(fast->Detect(image), Golden(image, 20));
+    EXPECT_EQ(fast->last_run().backend, "software");
+    Twin(*accelerator).twin().SetDropTlast(false);
+    EXPECT_EQ(accelerator->FaultCount("FAST"), fault);
+  }
+  EXPECT_TRUE(accelerator->GaveUp("FAST"));
+  EXPECT_EQ(fast->Detect(image), Golden(image, 20));
+  EXPECT_EQ(fast->last_run().backend, "software");
+  const std::vector<accel::KernelUse> uses = accelerator->Uses();
+  ASSERT_EQ(uses.size(), 1u);
+  EXPECT_EQ(uses[0].fabric_calls, 3);
+  EXPECT_EQ(uses[0].software_calls, 4);
+  EXPECT_EQ(uses[0].Ran(), "sim+software");
+  EXPECT_NE(uses[0].Describe().find("FAST: sim for 3 calls, software for 4 calls; fell back after 3 faults, then "
+                                    "software for good (last: "),
+            std::string::npos)
+      << uses[0].Describe();
 }
 
 // The first call's log line counts the cycles of its frame alone (the driver is opened before), so it says what

@@ -27,6 +27,13 @@ accel::AccelOptions Sim(bool log) {
   return o;
 }
 
+// The same, falling back after a fault (what --accel auto does on a board) so that the fault handling shows.
+accel::AccelOptions SimFallingBack(bool log) {
+  accel::AccelOptions o = Sim(log);
+  o.on_fault = accel::OnFault::kFallBack;
+  return o;
+}
+
 cv::Ptr<Matcher> SimMatcher(const std::shared_ptr<accel::Accelerator>& accelerator) {
   MatcherOptions m;
   m.accel = accelerator->options();
@@ -86,7 +93,7 @@ TEST(MatchAccelerator, MatchersOnOneAcceleratorShareOneTwinAndLogOnceEach) {
 // Two engines on one platform drive the same IP: one's search replaces the train set the other left on chip, and
 // neither may search the other's.
 TEST(MatchAccelerator, TwoEnginesOnOneAcceleratorShareOnePlatformAndOneFaultState) {
-  const auto accelerator = accel::Accelerator::Create(Sim(false));
+  const auto accelerator = accel::Accelerator::Create(SimFallingBack(false));
   MatchAccelEngine a(accelerator), b(accelerator);
   const cv::Mat q = test::RandomDescriptors(50, 32, 256, 1);
   const cv::Mat ta = test::RandomDescriptors(80, 32, 256, 2), tb = test::RandomDescriptors(80, 32, 256, 3);
@@ -133,7 +140,7 @@ TEST(MatchAccelerator, OtherOptionsGiveAnAcceleratorOfTheirOwn) {
 }
 
 TEST(MatchAccelerator, AFaultMovesEverySharingEngineToSoftwareWithOneWarning) {
-  const auto accelerator = accel::Accelerator::Create(Sim(true));
+  const auto accelerator = accel::Accelerator::Create(SimFallingBack(true));
   cv::Ptr<Matcher> a = SimMatcher(accelerator), b = SimMatcher(accelerator);
   const cv::Mat q = test::RandomDescriptors(200, 32, 256, 3), t = test::RandomDescriptors(300, 32, 256, 4);
   testing::internal::CaptureStderr();

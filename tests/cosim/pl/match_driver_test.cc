@@ -187,6 +187,7 @@ void ExpectFallback(const std::function<void(SimPlatform&)>& inject, const std::
                     accel::AccelOptions options = Sim()) {
   options.timeout = 1ms;  // 200 x 300 Hamming needs about 3,000 cycles = 0.02 ms
   options.log = true;     // the warning is part of the contract: checked below
+  options.on_fault = accel::OnFault::kFallBack;
   Engine accel(options);
   const cv::Mat q = test::RandomDescriptors(200, 32, 256, 5), t = test::RandomDescriptors(300, 32, 256, 6);
   testing::internal::CaptureStderr();
@@ -292,6 +293,7 @@ TEST(MatchDriver, DecodeErrorOfAMisplacedDeviceNamesTheAddress) {
 TEST(MatchDriver, TransfersTheDmaCannotDoAreRefusedBeforeHardware) {
   accel::AccelOptions o = Sim();
   o.sim.twin.dma_length_bits = 9;  // 511 bytes: not one 352-byte SHOT row plus one query
+  o.on_fault = accel::OnFault::kFallBack;
   Engine accel(o);
   const cv::Mat q = test::RandomDescriptors(4, 352, 256, 1), t = test::RandomDescriptors(6, 352, 256, 2);
   accel.engine.SetTrain(Metric::kSquaredL2U8, View(t));
@@ -474,6 +476,7 @@ TEST(MatchDriver, BoardMm2sThatDidNotFinishIsRefusedAfterACleanStatus) {
 TEST(MatchDriver, ATwinWithoutTheMatcherFallsBack) {
   accel::AccelOptions o = Sim();
   o.sim.twin.top = "loopback";
+  o.on_fault = accel::OnFault::kFallBack;
   Engine accel(o);
   const cv::Mat q = test::RandomDescriptors(20, 32, 256, 1), t = test::RandomDescriptors(30, 32, 256, 2);
   EXPECT_EQ(Accelerated(accel, Metric::kHamming, q, t, 2), Golden(Metric::kHamming, q, t, 2));

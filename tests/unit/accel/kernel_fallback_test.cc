@@ -14,11 +14,13 @@ namespace {
 const KernelSite kSite{"loopback", "the loopback", "loopback_dma", "loopback"};
 const KernelSite kOtherKernel{"other", "the other", "loopback_dma", "loopback"};
 
-std::shared_ptr<Accelerator> Twin(bool log = true) {
+std::shared_ptr<Accelerator> Twin(bool log = true, OnFault on_fault = OnFault::kFallBack, int max_faults = 1) {
   AccelOptions o;
   o.backend = Backend::kSim;
   o.sim.twin.top = "loopback";
   o.log = log;
+  o.on_fault = on_fault;
+  o.max_faults = max_faults;
   return Accelerator::Create(o);
 }
 
@@ -94,10 +96,95 @@ TEST(KernelFallback, TheSoftResetIsUsedWhenNothingElseResets) {
   EXPECT_EQ(soft_resets, 1);
 }
 
-TEST(KernelFallback, BoardAskedForAndAbsentIsTheFirstFault) {
+TEST(KernelFallback, BoardAskedForAndAbsentIsADeviceErrorAndNothingRuns) {
   drivers::test::FakeBoard board;  // no devices
   AccelOptions o;
   o.backend = Backend::kBoard;
+  o.board = board.options();
+  KernelFallback f(Accelerator::Create(o), kSite);
+  int runs = 0;
+  testing::internal::CaptureStderr();
+  try {
+    f.Run([&](drivers::Platform&) { return ++runs; }, [&] { return ++runs; });
+    FAIL() << "no DeviceError";
+  } catch (const DeviceError& e) {
+    EXPECT_NE(std::string(e.what()).find("--accel board: no UIO device named 'loopback_dma'"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+  EXPECT_EQ(runs, 0);
+}
+
+TEST(KernelFallback, AFaultUnderAnExplicitBackendIsADeviceErrorAfterTheReset) {
+  if (!TwinAvailable()) GTEST_SKIP() << "built without the twin";
+  auto accelerator = Twin(true, OnFault::kDefault);
+  KernelFallback f(accelerator, kSite);
+  int software_runs = 0;
+  testing::internal::CaptureStderr();
+  try {
+    f.Run([](drivers::Platform&) -> int { throw DeviceError("no ap_done within 20 ms"); },
+          [&] { return ++software_runs; });
+    FAIL() << "no DeviceError";
+  } catch (const DeviceError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "loopback accelerator failed: no ap_done within 20 ms; PL reset (sim); --accel sim does not fall back "
+              "to software (--accel auto or --on-fault fallback does)");
+  }
+  testing::internal::GetCapturedStderr();
+  EXPECT_EQ(software_runs, 0);
+  EXPECT_EQ(accelerator->FaultCount("loopback"), 1);
+}
+
+TEST(KernelFallback, RetriesTheFabricAfterEachResetUntilMaxFaults) {
+  if (!TwinAvailable()) GTEST_SKIP() << "built without the twin";
+  auto accelerator = Twin(true, OnFault::kFallBack, 2);
+  KernelFallback f(accelerator, kSite);
+  auto fault = [](drivers::Platform&) -> int { throw DeviceError("bus error"); };
+  auto fine = [](drivers::Platform&) { return 1; };
+  auto software = [] { return 2; };
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(f.Run(fault, software), 2);
+  std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(err,
+            "covis: warning: loopback accelerator failed: bus error; PL reset (sim); this call runs in software, the "
+            "next one on the fabric again (fault 1 of at most 2)\n");
+  EXPECT_EQ(f.Run(fine, software), 1);
+  EXPECT_EQ(f.last_backend(), "sim");
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(f.Run(fault, software), 2);
+  err = testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("the loopback runs in software from now on"), std::string::npos) << err;
+  EXPECT_EQ(f.Run(fine, software), 2);
+  EXPECT_TRUE(accelerator->GaveUp("loopback"));
+  const std::vector<KernelUse> uses = accelerator->Uses();
+  ASSERT_EQ(uses.size(), 1u);
+  EXPECT_EQ(uses[0].fabric_calls, 1);
+  EXPECT_EQ(uses[0].software_calls, 3);
+  EXPECT_EQ(uses[0].faults, 2);
+  EXPECT_EQ(uses[0].Describe(),
+            "loopback: sim for 1 call, software for 3 calls; fell back after 2 faults, then software for good (last: "
+            "bus error)");
+}
+
+TEST(KernelFallback, WithoutAPlResetTheFirstFaultEndsTheRetries) {
+  drivers::test::FakeBoard board;
+  board.AddUio(0, "loopback_dma", 0x4001'0000, 0x1'0000);
+  AccelOptions o;
+  o.backend = Backend::kAuto;
+  o.board = board.options();
+  o.log = false;
+  o.max_faults = 5;
+  auto accelerator = Accelerator::Create(o);
+  KernelFallback f(accelerator, kSite);
+  EXPECT_EQ(f.Run([](drivers::Platform&) -> int { throw DeviceError("bus error"); }, [] { return 0; }), 0);
+  EXPECT_TRUE(accelerator->GaveUp("loopback"));
+}
+
+TEST(KernelFallback, BoardAskedForAndAbsentSetToFallBackIsTheFirstFault) {
+  drivers::test::FakeBoard board;  // no devices
+  AccelOptions o;
+  o.backend = Backend::kBoard;
+  o.on_fault = OnFault::kFallBack;
   o.board = board.options();
   auto accelerator = Accelerator::Create(o);
   KernelFallback f(accelerator, kSite);

@@ -52,10 +52,26 @@ TEST(Accel, OffNeverTouchesAnything) {
   EXPECT_EQ(accelerator->OpenedPlatform(FastKernelSite()), nullptr);
 }
 
-TEST(Accel, ExplicitBoardThatIsAbsentWarnsAndFallsBack) {
+TEST(Accel, ExplicitBoardThatIsAbsentIsADeviceError) {
   test::FakeBoard board;
   accel::AccelOptions o;
   o.backend = accel::Backend::kBoard;
+  o.board = board.options();
+  const auto fast = Fast(o);
+  try {
+    fast->Detect(Pattern());
+    FAIL() << "no DeviceError";
+  } catch (const DeviceError& e) {
+    EXPECT_NE(std::string(e.what()).find("--accel board: no UIO device named 'fast_accel'"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(Accel, ExplicitBoardThatIsAbsentSetToFallBackWarnsAndRunsInSoftware) {
+  test::FakeBoard board;
+  accel::AccelOptions o;
+  o.backend = accel::Backend::kBoard;
+  o.on_fault = accel::OnFault::kFallBack;
   o.board = board.options();
   testing::internal::CaptureStderr();
   const auto fast = Fast(o);

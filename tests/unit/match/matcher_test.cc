@@ -125,10 +125,46 @@ TEST(Matcher, AutoResolvesToSoftwareWithoutAccelerator) {
   EXPECT_EQ(BackendName(m->options()), "auto");
 }
 
-TEST(Matcher, BoardAskedForAndAbsentWarnsAndRunsInSoftware) {
+TEST(Matcher, BoardAskedForAndAbsentIsADeviceError) {
+  const NoBoard board;
+  MatcherOptions o = OnBoard(board, accel::Backend::kBoard);
+  const cv::Mat query = test::RandomDescriptors(20, 32, 256, 2), train = test::RandomDescriptors(30, 32, 256, 3);
+  auto m = Matcher::Create(o);
+  m->add(std::vector<cv::Mat>{train});
+  Knn got;
+  try {
+    m->train();
+    m->knnMatch(query, got, 2);
+    FAIL() << "no DeviceError";
+  } catch (const DeviceError& e) {
+    EXPECT_NE(std::string(e.what()).find("--accel board: no UIO device named 'match_accel'"), std::string::npos)
+        << e.what();
+  }
+}
+
+// auto without a matcher on a board: the software search asked for answers (FLANN here), as the help says.
+TEST(Matcher, AutoWithoutABoardRunsTheSoftwareSearchAskedFor) {
+  const NoBoard board;
+  MatcherOptions o = OnBoard(board, accel::Backend::kAuto);
+  o.search = SoftwareSearch::kFlann;
+  auto m = Matcher::Create(o);
+  EXPECT_TRUE(m->runs_flann());
+  EXPECT_FALSE(m->accelerator());
+  const cv::Mat query = test::RandomDescriptors(20, 32, 256, 2), train = test::RandomDescriptors(300, 32, 256, 3);
+  m->add(std::vector<cv::Mat>{train});
+  m->train();
+  Knn got;
+  m->knnMatch(query, got, 2);
+  EXPECT_EQ(m->ActiveBackend(), "flann");
+  o.search = SoftwareSearch::kBf;
+  EXPECT_FALSE(Matcher::Create(o)->runs_flann());
+}
+
+TEST(Matcher, BoardAskedForAndAbsentSetToFallBackWarnsAndRunsInSoftware) {
   const NoBoard board;
   MatcherOptions o = OnBoard(board, accel::Backend::kBoard);
   o.accel.log = true;
+  o.accel.on_fault = accel::OnFault::kFallBack;
   const cv::Mat query = test::RandomDescriptors(20, 32, 256, 2), train = test::RandomDescriptors(30, 32, 256, 3);
   auto m = Matcher::Create(o);
   m->add(std::vector<cv::Mat>{train});

@@ -1,6 +1,7 @@
 // covis::Orb's one factory (OrbBackend::Create): off is the golden model, every other choice the accelerated engine
-// (sw/orb/orb_accel_engine.h); auto without a board and every backend whose accelerator is absent run the golden
-// model with identical results and say so; a shared accelerator's options decide where a kernel runs.
+// (sw/orb/orb_accel_engine.h); auto without a board, and board / sim set to fall back, run the golden model with
+// identical results when the accelerator is absent and say so; board and sim otherwise fail with a DeviceError; a
+// shared accelerator's options decide where a kernel runs.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -25,9 +26,10 @@ cv::Mat Texture(int w, int h) {
 }
 
 // No board: an empty sysfs tree; a twin without the ORB IPs.
-accel::AccelOptions NoBoard(accel::Backend backend) {
+accel::AccelOptions NoBoard(accel::Backend backend, accel::OnFault on_fault = accel::OnFault::kDefault) {
   accel::AccelOptions a;
   a.backend = backend;
+  a.on_fault = on_fault;
   const auto root = std::filesystem::temp_directory_path() / "covis_orb_accel_backend_test_no_board";
   std::filesystem::create_directories(root);
   a.board.sysfs_root = (root / "sys").string();
@@ -73,18 +75,41 @@ TEST(OrbAccelBackend, OffIsTheGoldenModelAndEveryOtherChoiceTheEngine) {
   o.accel = NoBoard(accel::Backend::kOff);
   EXPECT_EQ(dynamic_cast<OrbAccelEngine*>(OrbBackend::Create(o).get()), nullptr);
   EXPECT_EQ(OrbBackend::Create(o)->Name(), "sw");
-  for (accel::Backend b : {accel::Backend::kAuto, accel::Backend::kBoard}) {
-    o.accel = NoBoard(b);
-    EXPECT_NE(dynamic_cast<OrbAccelEngine*>(OrbBackend::Create(o).get()), nullptr) << accel::BackendName(b);
+  o.accel = NoBoard(accel::Backend::kAuto);
+  EXPECT_NE(dynamic_cast<OrbAccelEngine*>(OrbBackend::Create(o).get()), nullptr);
+  o.accel = NoBoard(accel::Backend::kBoard, accel::OnFault::kFallBack);
+  EXPECT_NE(dynamic_cast<OrbAccelEngine*>(OrbBackend::Create(o).get()), nullptr);
+}
+
+TEST(OrbAccelBackend, BoardAskedForAndAbsentIsADeviceError) {
+  OrbOptions o;
+  o.accel = NoBoard(accel::Backend::kBoard);
+  try {
+    OrbBackend::Create(o);
+    FAIL() << "no DeviceError";
+  } catch (const DeviceError& e) {
+    EXPECT_NE(std::string(e.what()).find("--accel board: no UIO device named 'orb_level_accel'"), std::string::npos)
+        << e.what();
   }
 }
 
-TEST(OrbAccelBackend, EveryBackendWithoutItsAcceleratorRunsTheGoldenModel) {
-  std::vector<accel::Backend> backends = {accel::Backend::kAuto, accel::Backend::kBoard};
+TEST(OrbAccelBackend, SimOnATwinWithoutTheOrbIpsIsADeviceErrorAtTheFirstExtraction) {
+  if (!accel::TwinAvailable()) GTEST_SKIP() << "built without the twin";
+  OrbOptions o;
+  o.accel = NoBoard(accel::Backend::kSim);
+  cv::Ptr<Orb> orb = Orb::create(o);
+  std::vector<cv::KeyPoint> k;
+  cv::Mat d;
+  EXPECT_THROW(orb->detectAndCompute(Texture(320, 240), cv::noArray(), k, d), DeviceError);
+}
+
+TEST(OrbAccelBackend, EveryBackendWithoutItsAcceleratorRunsTheGoldenModelWhenItFallsBack) {
+  ExpectSameAsSoftware(NoBoard(accel::Backend::kAuto));
+  std::vector<accel::Backend> backends = {accel::Backend::kBoard};
   if (accel::TwinAvailable()) backends.push_back(accel::Backend::kSim);
   for (accel::Backend b : backends) {
     SCOPED_TRACE(accel::BackendName(b));
-    ExpectSameAsSoftware(NoBoard(b));
+    ExpectSameAsSoftware(NoBoard(b, accel::OnFault::kFallBack));
   }
 }
 
@@ -109,8 +134,8 @@ TEST(OrbAccelBackend, ASharedAcceleratorDecidesWhereItRuns) {
   // The pipeline's accelerator is off: the golden model, whatever the ORB options say.
   const auto off = accel::Accelerator::Create(NoBoard(accel::Backend::kOff));
   EXPECT_EQ(dynamic_cast<OrbAccelEngine*>(OrbBackend::Create(o, off).get()), nullptr);
-  // A board accelerator: the engine, on that accelerator.
-  const auto board = accel::Accelerator::Create(NoBoard(accel::Backend::kBoard));
+  // A board accelerator set to fall back: the engine, on that accelerator.
+  const auto board = accel::Accelerator::Create(NoBoard(accel::Backend::kBoard, accel::OnFault::kFallBack));
   o.accel.backend = accel::Backend::kOff;
   const std::unique_ptr<OrbBackend> backend = OrbBackend::Create(o, board);
   ASSERT_NE(dynamic_cast<OrbAccelEngine*>(backend.get()), nullptr);

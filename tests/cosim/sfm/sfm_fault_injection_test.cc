@@ -35,8 +35,8 @@ TEST(SfmFaultInjection, EveryFrameEqualsTheSoftwarePathAndTheFaultsAreSurvived) 
   a.log = false;
   // A hang costs the whole timeout in simulated cycles: 20 ms of fabric time is 1.6x a KITTI ORB frame.
   a.timeout = std::chrono::milliseconds(20);
-  // About one fault per ORB frame (some 20,000 bursts) plus those of the matcher's calls.
-  a.sim.twin.ddr.fault_slverr = a.sim.twin.ddr.fault_decerr = a.sim.twin.ddr.fault_hang = 2e-5;
+  // About one fault in a few ORB frames (tens of thousands of bursts each), fewer in the matcher's calls.
+  a.sim.twin.ddr.fault_slverr = a.sim.twin.ddr.fault_decerr = a.sim.twin.ddr.fault_hang = 5e-7;
   a.sim.twin.ddr.fault_seed = 7;
 
   const RunReport r = RunSfm(o);

@@ -1,6 +1,8 @@
 add_library(covis_core STATIC
+  atomic_file.cc
   data_dir.cc
   image_io.cc
+  output_folder.cc
   real_images.cc
   stage_table.cc
   text_file.cc

@@ -6,10 +6,12 @@
 #include <cstdlib>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "sw/core/atomic_file.h"
 #include "sw/core/error.h"
 
 namespace covis {
@@ -151,6 +153,23 @@ void CheckGray8(const cv::Mat& image, const char* what) {
     throw InputError(std::string("image too large (") + std::to_string(image.cols) + "x" + std::to_string(image.rows) +
                      ", the limit is " + std::to_string(kMaxImageSide) + " per side): " + what);
   }
+}
+
+void WriteImageFile(const std::filesystem::path& path, const cv::Mat& image) {
+  if (!cv::haveImageWriter(path.string())) {
+    throw InputError("cannot write an image with this extension (use .png or .jpg): " + path.string());
+  }
+  // Encoded in memory, so that the bytes reach the disk through a checked stream (an encoder writing a file
+  // itself may not report a full disk).
+  std::vector<uchar> bytes;
+  try {
+    if (!cv::imencode(path.extension().string(), image, bytes)) throw InputError("could not encode image " + path.string());
+  } catch (const cv::Exception& e) {
+    throw InputError("could not write image " + path.string() + ": " + e.err);
+  }
+  WriteFileAtomically(path, [&](std::ostream& out) {
+    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  });
 }
 
 }  // namespace covis

@@ -27,4 +27,8 @@ cv::Mat LoadGray8(const std::filesystem::path& path);
 // otherwise. `what` names the image in the message.
 void CheckGray8(const cv::Mat& image, const char* what);
 
+// Writes `image` to `path` in the format its extension names, complete or not at all (sw/core/atomic_file.h).
+// Throws InputError naming the file for an extension no encoder takes, an encoder error or a failed write.
+void WriteImageFile(const std::filesystem::path& path, const cv::Mat& image);
+
 }  // namespace covis

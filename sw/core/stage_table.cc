@@ -8,7 +8,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "sw/core/atomic_file.h"
 #include "sw/core/error.h"
+#include "sw/core/image_io.h"
 #include "sw/core/report_text.h"
 
 namespace covis {
@@ -166,51 +168,49 @@ std::string FormatStageTables(const std::vector<StageTable>& tables) {
 
 void WriteStagesCsv(const std::filesystem::path& path, const std::vector<StageTable>& tables) {
   CheckSameStages(tables);
-  std::ofstream out(path);
-  if (!out) throw InputError("cannot write " + path.string());
-  // The speed-up column compares each path with the first one (software), stage by stage.
-  out << "path,stage,kind,mean_ms_per_frame,speedup_vs_software,note\n";
-  for (size_t k = 0; k < tables.size(); ++k) {
-    const StageTable& t = tables[k];
-    for (size_t i = 0; i < t.stages.size(); ++i) {
-      const StageRecord& r = t.stages[i];
-      const double up = k > 0 ? SpeedUp(tables[0].stages[i], r) : 0;
-      out << t.path << "," << CsvField(r.stage) << "," << TimeKindName(r.kind) << ","
-          << (r.kind == TimeKind::kNotAvailable ? "n/a" : MsText(r.mean_seconds)) << "," << (up > 0 ? Ratio(up) : "")
-          << "," << CsvField(r.note) << "\n";
+  WriteFileAtomically(path, [&](std::ostream& out) {
+    // The speed-up column compares each path with the first one (software), stage by stage.
+    out << "path,stage,kind,mean_ms_per_frame,speedup_vs_software,note\n";
+    for (size_t k = 0; k < tables.size(); ++k) {
+      const StageTable& t = tables[k];
+      for (size_t i = 0; i < t.stages.size(); ++i) {
+        const StageRecord& r = t.stages[i];
+        const double up = k > 0 ? SpeedUp(tables[0].stages[i], r) : 0;
+        out << t.path << "," << CsvField(r.stage) << "," << TimeKindName(r.kind) << ","
+            << (r.kind == TimeKind::kNotAvailable ? "n/a" : MsText(r.mean_seconds)) << "," << (up > 0 ? Ratio(up) : "")
+            << "," << CsvField(r.note) << "\n";
+      }
+      const double up = k > 0 ? TotalSpeedUp(tables[0], t) : 0;
+      out << t.path << ",total," << TimeKindName(t.total_kind) << ","
+          << (t.total_kind == TimeKind::kNotAvailable ? "n/a" : MsText(t.total_seconds)) << "," << (up > 0 ? Ratio(up) : "")
+          << "," << (t.total_kind == TimeKind::kNotAvailable ? "the other stages only: " + MsText(t.total_seconds) + " ms host CPU" : "")
+          << "\n";
     }
-    const double up = k > 0 ? TotalSpeedUp(tables[0], t) : 0;
-    out << t.path << ",total," << TimeKindName(t.total_kind) << ","
-        << (t.total_kind == TimeKind::kNotAvailable ? "n/a" : MsText(t.total_seconds)) << "," << (up > 0 ? Ratio(up) : "")
-        << "," << (t.total_kind == TimeKind::kNotAvailable ? "the other stages only: " + MsText(t.total_seconds) + " ms host CPU" : "")
-        << "\n";
-  }
-  if (!out) throw InputError("cannot write " + path.string());
+  });
 }
 
 void WriteStagesJson(const std::filesystem::path& path, const std::vector<StageTable>& tables, const std::string& extra_json) {
   CheckSameStages(tables);
-  std::ofstream out(path);
-  if (!out) throw InputError("cannot write " + path.string());
-  out << "{\n  \"tables\": [\n";
-  for (size_t k = 0; k < tables.size(); ++k) {
-    const StageTable& t = tables[k];
-    out << "    {\"path\": \"" << JsonEscape(t.path) << "\", \"frames\": " << t.frames << ", \"stages\": [\n";
-    for (size_t i = 0; i < t.stages.size(); ++i) {
-      const StageRecord& r = t.stages[i];
-      out << "      {\"stage\": \"" << JsonEscape(r.stage) << "\", \"kind\": \"" << TimeKindName(r.kind)
-          << "\", \"mean_ms\": " << (r.kind == TimeKind::kNotAvailable ? "null" : MsText(r.mean_seconds));
-      const double up = k > 0 ? SpeedUp(tables[0].stages[i], r) : 0;
-      if (k > 0) out << ", \"speedup_vs_software\": " << (up > 0 ? Ratio(up) : "null");
-      out << ", \"note\": \"" << JsonEscape(r.note) << "\"}" << (i + 1 < t.stages.size() ? "," : "") << "\n";
+  WriteFileAtomically(path, [&](std::ostream& out) {
+    out << "{\n  \"tables\": [\n";
+    for (size_t k = 0; k < tables.size(); ++k) {
+      const StageTable& t = tables[k];
+      out << "    {\"path\": \"" << JsonEscape(t.path) << "\", \"frames\": " << t.frames << ", \"stages\": [\n";
+      for (size_t i = 0; i < t.stages.size(); ++i) {
+        const StageRecord& r = t.stages[i];
+        out << "      {\"stage\": \"" << JsonEscape(r.stage) << "\", \"kind\": \"" << TimeKindName(r.kind)
+            << "\", \"mean_ms\": " << (r.kind == TimeKind::kNotAvailable ? "null" : MsText(r.mean_seconds));
+        const double up = k > 0 ? SpeedUp(tables[0].stages[i], r) : 0;
+        if (k > 0) out << ", \"speedup_vs_software\": " << (up > 0 ? Ratio(up) : "null");
+        out << ", \"note\": \"" << JsonEscape(r.note) << "\"}" << (i + 1 < t.stages.size() ? "," : "") << "\n";
+      }
+      out << "    ], \"total\": {\"kind\": \"" << TimeKindName(t.total_kind) << "\", \"mean_ms\": "
+          << (t.total_kind == TimeKind::kNotAvailable ? "null" : MsText(t.total_seconds))
+          << ", \"wall_ms\": " << (t.wall_seconds > 0 ? MsText(t.wall_seconds) : "null") << "}}"
+          << (k + 1 < tables.size() ? "," : "") << "\n";
     }
-    out << "    ], \"total\": {\"kind\": \"" << TimeKindName(t.total_kind) << "\", \"mean_ms\": "
-        << (t.total_kind == TimeKind::kNotAvailable ? "null" : MsText(t.total_seconds))
-        << ", \"wall_ms\": " << (t.wall_seconds > 0 ? MsText(t.wall_seconds) : "null") << "}}"
-        << (k + 1 < tables.size() ? "," : "") << "\n";
-  }
-  out << "  ]" << (extra_json.empty() ? "" : ",\n  " + extra_json) << "\n}\n";
-  if (!out) throw InputError("cannot write " + path.string());
+    out << "  ]" << (extra_json.empty() ? "" : ",\n  " + extra_json) << "\n}\n";
+  });
 }
 
 void DrawStagesChart(const std::filesystem::path& path, const std::vector<StageTable>& tables, const std::string& title) {
@@ -242,7 +242,7 @@ void DrawStagesChart(const std::filesystem::path& path, const std::vector<StageT
   }
   cv::putText(img, "ms per frame; host-cpu = host CPU time, fabric-sim = twin cycles / clock", {10, img.rows - 12},
               cv::FONT_HERSHEY_SIMPLEX, 0.42, {80, 80, 80}, 1, cv::LINE_AA);
-  if (!cv::imwrite(path.string(), img)) throw InputError("cannot write " + path.string());
+  WriteImageFile(path, img);
 }
 
 }  // namespace covis

@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "sw/core/atomic_file.h"
 #include "sw/core/error.h"
 #include "sw/core/text_file.h"
 
@@ -170,28 +171,28 @@ void CheckAssociable(const TrajectoryFile& estimate, const TrajectoryFile& refer
 }
 
 void WriteTum(const std::filesystem::path& path, const Trajectory& trajectory) {
-  std::ofstream out(path);
-  if (!out) throw InputError("cannot write " + path.string());
-  out << "# timestamp tx ty tz qx qy qz qw (camera-to-world)\n";
-  for (const StampedPose& p : trajectory) {
-    const Eigen::Quaterniond q(p.pose.linear());
-    const Eigen::Vector3d t = p.pose.translation();
-    out << std::fixed << std::setprecision(6) << p.stamp << std::setprecision(9) << " " << t.x() << " " << t.y()
-        << " " << t.z() << " " << q.x() << " " << q.y() << " " << q.z() << " " << q.w() << "\n";
-  }
+  WriteFileAtomically(path, [&](std::ostream& out) {
+    out << "# timestamp tx ty tz qx qy qz qw (camera-to-world)\n";
+    for (const StampedPose& p : trajectory) {
+      const Eigen::Quaterniond q(p.pose.linear());
+      const Eigen::Vector3d t = p.pose.translation();
+      out << std::fixed << std::setprecision(6) << p.stamp << std::setprecision(9) << " " << t.x() << " " << t.y()
+          << " " << t.z() << " " << q.x() << " " << q.y() << " " << q.z() << " " << q.w() << "\n";
+    }
+  });
 }
 
 void WriteKitti(const std::filesystem::path& path, const Trajectory& trajectory) {
-  std::ofstream out(path);
-  if (!out) throw InputError("cannot write " + path.string());
-  out << std::scientific << std::setprecision(9);
-  for (const StampedPose& p : trajectory) {
-    const Eigen::Matrix<double, 3, 4> m = p.pose.matrix().topRows<3>();
-    for (int row = 0; row < 3; ++row) {
-      for (int col = 0; col < 4; ++col) out << (row || col ? " " : "") << m(row, col);
+  WriteFileAtomically(path, [&](std::ostream& out) {
+    out << std::scientific << std::setprecision(9);
+    for (const StampedPose& p : trajectory) {
+      const Eigen::Matrix<double, 3, 4> m = p.pose.matrix().topRows<3>();
+      for (int row = 0; row < 3; ++row) {
+        for (int col = 0; col < 4; ++col) out << (row || col ? " " : "") << m(row, col);
+      }
+      out << "\n";
     }
-    out << "\n";
-  }
+  });
 }
 
 double PathLength(const Trajectory& trajectory) {

@@ -7,6 +7,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "sw/core/atomic_file.h"
 #include "sw/core/error.h"
 #include "sw/core/image_io.h"
 
@@ -31,11 +32,7 @@ void WriteCornersCsv(const std::vector<FastCorner>& corners, std::ostream& out) 
 }
 
 void WriteCornersCsv(const std::vector<FastCorner>& corners, const std::filesystem::path& path) {
-  std::ofstream out(path);
-  if (!out) throw InputError("cannot open for writing: " + path.string());
-  WriteCornersCsv(corners, out);
-  out.flush();
-  if (!out) throw InputError("write failed: " + path.string());
+  WriteFileAtomically(path, [&](std::ostream& out) { WriteCornersCsv(corners, out); });
 }
 
 cv::Mat DrawCornerOverlay(const cv::Mat& gray, const std::vector<FastCorner>& corners) {
@@ -50,17 +47,6 @@ cv::Mat DrawCornerOverlay(const cv::Mat& gray, const std::vector<FastCorner>& co
   return bgr;
 }
 
-void WriteImage(const cv::Mat& image, const std::filesystem::path& path) {
-  if (!cv::haveImageWriter(path.string())) {
-    throw InputError("cannot write an image with this extension (use .png or .jpg): " + path.string());
-  }
-  bool ok = false;
-  try {
-    ok = cv::imwrite(path.string(), image);
-  } catch (const cv::Exception& e) {
-    throw InputError("could not write image " + path.string() + ": " + e.err);
-  }
-  if (!ok) throw InputError("could not write image: " + path.string());
-}
+void WriteImage(const cv::Mat& image, const std::filesystem::path& path) { WriteImageFile(path, image); }
 
 }  // namespace covis

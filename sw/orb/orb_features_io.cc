@@ -1,5 +1,6 @@
 #include "sw/orb/orb_features_io.h"
 
+#include "sw/core/atomic_file.h"
 #include "sw/core/error.h"
 
 namespace covis {
@@ -9,16 +10,26 @@ void WriteOrbFeatures(const std::filesystem::path& path, const std::vector<cv::K
   if (!overwrite && std::filesystem::exists(path)) {
     throw InputError("output file " + path.string() + " exists (use --force to overwrite)");
   }
+  // A compressed file is written by FileStorage itself (into the temporary, whose name keeps ".gz"); any other is
+  // formatted in memory and written through a checked stream, which reports a full disk.
+  const bool compressed = path.extension() == ".gz";
+  AtomicFile file(path);
   cv::FileStorage fs;
   try {
-    fs.open(path.string(), cv::FileStorage::WRITE);
+    fs.open(compressed ? file.temporary().string() : path.filename().string(),
+            cv::FileStorage::WRITE | (compressed ? 0 : cv::FileStorage::MEMORY));
   } catch (const cv::Exception& e) {
     throw InputError("cannot write " + path.string() + ": " + e.err);
   }
   if (!fs.isOpened()) throw InputError("cannot write " + path.string() + " (use .yml, .yml.gz, .xml or .json)");
   cv::write(fs, "keypoints", keypoints);
   cv::write(fs, "descriptors", descriptors);
-  fs.release();
+  if (compressed) {
+    fs.release();
+    file.Commit();
+  } else {
+    WriteTextFileAtomically(path, fs.releaseAndGetString());
+  }
 }
 
 void ReadOrbFeatures(const std::filesystem::path& path, std::vector<cv::KeyPoint>* keypoints, cv::Mat* descriptors) {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <fstream>
+#include <set>
 #include <iostream>
 #include <sstream>
 
@@ -12,7 +12,9 @@
 #include <opencv2/imgproc.hpp>
 
 #include "sw/accel/accelerator.h"
+#include "sw/core/atomic_file.h"
 #include "sw/core/error.h"
+#include "sw/core/image_io.h"
 #include "sw/core/output_folder.h"
 #include "sw/cosim/cosim_matcher.h"
 #include "sw/pipeline/cosim_orb.h"
@@ -65,8 +67,13 @@ void Accumulate(CosimTotals* sum, const CosimTotals& part) {
   if (part.clock_hz > 0) sum->clock_hz = part.clock_hz;
 }
 
-// Frame 0 against a later frame through the same checked hardware, ratio test, drawn side by side.
-void DrawMatchPicture(const fs::path& sequence, int frames, const DemoOptions& options, const sfm::FrontEndOptions& fo,
+// Every name a run writes in its folder (what --force may replace in a folder without manifest).
+const std::set<std::string> kOutputNames = {"demo.md",        "sequence",   "matches.png", "trajectory.tum", "trajectory.kitti",
+                                            "map.ply",        "stages.csv", "stages.json", "stages.png",     "trajectory.png",
+                                            "frames.csv",     "report.txt"};
+
+// Frame 0 against a later frame through the same checked hardware, ratio test, drawn side by side into `folder`.
+void DrawMatchPicture(const fs::path& sequence, const fs::path& folder, int frames, const DemoOptions& options, const sfm::FrontEndOptions& fo,
                       const std::shared_ptr<accel::Accelerator>& accelerator,
                       const std::shared_ptr<accel::Accelerator>& matcher_accelerator, DemoReport* report) {
   const int later = std::max(1, std::min(frames - 1, frames / 10));  // about the baseline a keyframe spans
@@ -118,8 +125,7 @@ void DrawMatchPicture(const fs::path& sequence, int frames, const DemoOptions& o
   std::snprintf(caption, sizeof(caption), "frame 0 vs frame %d: %zu ratio-test matches (best %zu drawn), %zu / %zu keypoints",
                 later, total, good.size(), k1.size(), k2.size());
   cv::putText(picture, caption, {10, 24}, cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(0, 255, 255), 2);
-  const fs::path png = options.out / "matches.png";
-  if (!cv::imwrite(png.string(), picture)) throw InputError("demo: cannot write " + png.string());
+  WriteImageFile(folder / "matches.png", picture);
 }
 
 std::string Ms(double seconds) {
@@ -133,7 +139,9 @@ std::string Ms(double seconds) {
 DemoReport RunDemo(const DemoOptions& options) {
   options.Check();
   const auto t0 = std::chrono::steady_clock::now();
-  PrepareOutputFolder(options.out, options.force);
+  // `out` is checked before any work and replaced only once the run is complete.
+  ReportFolder folder(options.out, options.force, kOutputNames, "demo");
+  const fs::path& staging = folder.Stage();
   DemoReport report;
   report.out = options.out;
   report.cosimulated = options.accel.backend != accel::Backend::kOff;
@@ -142,7 +150,7 @@ DemoReport RunDemo(const DemoOptions& options) {
       report.cosimulated ? accel::Accelerator::Create(options.accel) : nullptr;
 
   // 1. The sequence.
-  const fs::path sequence = options.out / "sequence";
+  const fs::path sequence = staging / "sequence";
   synth::SynthOptions so;
   so.frames = options.frames;
   so.seed = options.seed;
@@ -151,20 +159,19 @@ DemoReport RunDemo(const DemoOptions& options) {
   so.intrinsics.cx = (options.width - 1) / 2.0;
   so.intrinsics.cy = (options.height - 1) / 2.0;
   so.intrinsics.fx = so.intrinsics.fy = 525.0 * options.width / 640.0;
-  so.force = true;  // a folder of our own inside `out`
   if (options.progress) {
     std::cerr << "[1/3] rendering " << options.frames << " frames " << options.width << "x" << options.height
-              << " (seed " << options.seed << ") into " << sequence.string() << "\n";
+              << " (seed " << options.seed << ") into " << (options.out / "sequence").string() << "\n";
   }
-  fs::remove_all(sequence);
-  synth::WriteSynthSequence(sequence, so);
+  synth::WriteSynthFiles(sequence, so);
   report.synth_seconds = Since(t0);
 
   // 2. SfM with the checked hardware front end.
   sfm::RunOptions run;
   run.data = sequence.string();
-  run.out = options.out;
-  run.force = true;  // `out` was checked above; it now holds sequence/
+  run.data_shown_as = options.out / "sequence";
+  run.out = staging;
+  run.out_is_staged = true;
   run.progress = options.progress;
   // Every front end the pipeline asks for (it may build more than one), kept to read their totals afterwards.
   std::vector<cv::Ptr<CosimOrb>> orbs;
@@ -215,9 +222,10 @@ DemoReport RunDemo(const DemoOptions& options) {
 
   // 3. The match picture and the summary.
   if (options.progress) std::cerr << "[3/3] match picture and summary\n";
-  DrawMatchPicture(sequence, options.frames, options, run.vo.front_end, accelerator, matcher_accelerator, &report);
+  DrawMatchPicture(sequence, staging, options.frames, options, run.vo.front_end, accelerator, matcher_accelerator, &report);
   report.total_seconds = Since(t0);
-  std::ofstream(options.out / "demo.md") << FormatDemoSummary(report);
+  WriteTextFileAtomically(staging / "demo.md", FormatDemoSummary(report));
+  folder.Commit();
   return report;
 }
 

@@ -14,6 +14,7 @@
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
 
+#include "sw/core/atomic_file.h"
 #include "sw/core/error.h"
 #include "sw/core/text_file.h"
 #include "sw/recognize/cloud.h"
@@ -218,19 +219,18 @@ void SaveColoredPly(const std::filesystem::path& path, const std::vector<Eigen::
                     const std::vector<std::array<std::uint8_t, 3>>& colors) {
   if (!colors.empty() && colors.size() != points.size())
     throw InputError("SaveColoredPly: " + std::to_string(colors.size()) + " colours for " + std::to_string(points.size()) + " points");
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw InputError("cannot write '" + path.string() + "'");
-  out << "ply\nformat binary_little_endian 1.0\ncomment covis recognize\nelement vertex " << points.size()
-      << "\nproperty float x\nproperty float y\nproperty float z\nproperty uchar red\nproperty uchar green\n"
-         "property uchar blue\nend_header\n";
-  std::vector<char> record(15);
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    std::memcpy(record.data(), points[i].data(), 12);
-    const std::array<std::uint8_t, 3> c = colors.empty() ? std::array<std::uint8_t, 3>{160, 160, 160} : colors[i];
-    std::memcpy(record.data() + 12, c.data(), 3);
-    out.write(record.data(), static_cast<std::streamsize>(record.size()));
-  }
-  if (!out) throw InputError("failed writing '" + path.string() + "'");
+  WriteFileAtomically(path, [&](std::ostream& out) {
+    out << "ply\nformat binary_little_endian 1.0\ncomment covis recognize\nelement vertex " << points.size()
+        << "\nproperty float x\nproperty float y\nproperty float z\nproperty uchar red\nproperty uchar green\n"
+           "property uchar blue\nend_header\n";
+    std::vector<char> record(15);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      std::memcpy(record.data(), points[i].data(), 12);
+      const std::array<std::uint8_t, 3> c = colors.empty() ? std::array<std::uint8_t, 3>{160, 160, 160} : colors[i];
+      std::memcpy(record.data() + 12, c.data(), 3);
+      out.write(record.data(), static_cast<std::streamsize>(record.size()));
+    }
+  });
 }
 
 }  // namespace covis

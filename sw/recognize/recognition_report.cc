@@ -5,10 +5,10 @@
 #include <cstdio>
 #include <sstream>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "sw/core/error.h"
+#include "sw/core/image_io.h"
 
 namespace covis {
 namespace {
@@ -194,7 +194,7 @@ void SaveStageChart(const std::filesystem::path& png, const std::vector<StageCol
     cv::putText(img, cols[c].path + " (search: " + cols[c].search_label + "; other stages: host CPU)", {left + 22, y + 12},
                 cv::FONT_HERSHEY_SIMPLEX, 0.42, {0, 0, 0}, 1, cv::LINE_AA);
   }
-  if (!cv::imwrite(png.string(), img)) throw InputError("cannot write chart '" + png.string() + "'");
+  WriteImageFile(png, img);
 }
 
 }  // namespace covis

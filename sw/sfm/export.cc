@@ -1,12 +1,13 @@
 #include "sw/sfm/export.h"
 
-#include <fstream>
 #include <iomanip>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "sw/core/atomic_file.h"
 #include "sw/core/error.h"
+#include "sw/core/image_io.h"
 
 namespace covis::sfm {
 
@@ -29,27 +30,25 @@ void WritePly(const std::filesystem::path& path, const Map& map) {
   for (const MapPoint& p : map.points) {
     if (!p.bad && p.observations.size() >= 2) points.push_back(&p);
   }
-  std::ofstream out(path);
-  if (!out) throw InputError("cannot write " + path.string());
-  out << "ply\nformat ascii 1.0\ncomment covis sfm map: points and keyframe centres (red)\nelement vertex "
-      << points.size() + map.keyframes.size() << "\nproperty float x\nproperty float y\nproperty float z\n"
-      << "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n";
-  out << std::setprecision(7);
-  for (const MapPoint* p : points) out << p->X.x() << " " << p->X.y() << " " << p->X.z() << " 200 200 200\n";
-  for (const Keyframe& k : map.keyframes) {
-    const Eigen::Vector3d c = k.pose.Center();
-    out << c.x() << " " << c.y() << " " << c.z() << " 255 0 0\n";
-  }
+  WriteFileAtomically(path, [&](std::ostream& out) {
+    out << "ply\nformat ascii 1.0\ncomment covis sfm map: points and keyframe centres (red)\nelement vertex "
+        << points.size() + map.keyframes.size() << "\nproperty float x\nproperty float y\nproperty float z\n"
+        << "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n";
+    out << std::setprecision(7);
+    for (const MapPoint* p : points) out << p->X.x() << " " << p->X.y() << " " << p->X.z() << " 200 200 200\n";
+    for (const Keyframe& k : map.keyframes) {
+      const Eigen::Vector3d c = k.pose.Center();
+      out << c.x() << " " << c.y() << " " << c.z() << " 255 0 0\n";
+    }
+  });
 }
 
 void WriteColmap(const std::filesystem::path& dir, const Map& map, const Camera& camera, const std::vector<FrameResult>& frames) {
   std::filesystem::create_directories(dir);
-  {
-    std::ofstream out(dir / "cameras.txt");
-    if (!out) throw InputError("cannot write " + (dir / "cameras.txt").string());
-    out << "# CAMERA_ID, MODEL, WIDTH, HEIGHT, PARAMS[]\n1 PINHOLE " << camera.width << " " << camera.height << " "
-        << std::setprecision(10) << camera.fx << " " << camera.fy << " " << camera.cx << " " << camera.cy << "\n";
-  }
+  WriteFileAtomically(dir / "cameras.txt", [&](std::ostream& out) {
+      out << "# CAMERA_ID, MODEL, WIDTH, HEIGHT, PARAMS[]\n1 PINHOLE " << camera.width << " " << camera.height << " "
+          << std::setprecision(10) << camera.fx << " " << camera.fy << " " << camera.cx << " " << camera.cy << "\n";
+  });
   std::vector<std::string> names(map.keyframes.size());
   for (size_t k = 0; k < map.keyframes.size(); ++k) {
     for (const FrameResult& f : frames) {
@@ -57,31 +56,31 @@ void WriteColmap(const std::filesystem::path& dir, const Map& map, const Camera&
     }
   }
   // COLMAP's POINT2D_IDX is the index into the image's point list, which we write as all keypoints.
-  std::ofstream images(dir / "images.txt");
-  if (!images) throw InputError("cannot write " + (dir / "images.txt").string());
-  images << "# IMAGE_ID, QW, QX, QY, QZ, TX, TY, TZ, CAMERA_ID, NAME\n# POINTS2D[] as (X, Y, POINT3D_ID)\n" << std::setprecision(10);
-  for (size_t k = 0; k < map.keyframes.size(); ++k) {
-    const Keyframe& kf = map.keyframes[k];
-    const Eigen::Quaterniond q(kf.pose.R);
-    images << k + 1 << " " << q.w() << " " << q.x() << " " << q.y() << " " << q.z() << " " << kf.pose.t.x() << " "
-           << kf.pose.t.y() << " " << kf.pose.t.z() << " 1 " << names[k] << "\n";
-    for (size_t i = 0; i < kf.features.pixels.size(); ++i) {
-      const int p = kf.point_of[i];
-      images << (i ? " " : "") << kf.features.pixels[i].x << " " << kf.features.pixels[i].y << " "
-             << (p >= 0 && !map.points[p].bad ? p + 1 : -1);
+  WriteFileAtomically(dir / "images.txt", [&](std::ostream& images) {
+    images << "# IMAGE_ID, QW, QX, QY, QZ, TX, TY, TZ, CAMERA_ID, NAME\n# POINTS2D[] as (X, Y, POINT3D_ID)\n" << std::setprecision(10);
+    for (size_t k = 0; k < map.keyframes.size(); ++k) {
+      const Keyframe& kf = map.keyframes[k];
+      const Eigen::Quaterniond q(kf.pose.R);
+      images << k + 1 << " " << q.w() << " " << q.x() << " " << q.y() << " " << q.z() << " " << kf.pose.t.x() << " "
+             << kf.pose.t.y() << " " << kf.pose.t.z() << " 1 " << names[k] << "\n";
+      for (size_t i = 0; i < kf.features.pixels.size(); ++i) {
+        const int p = kf.point_of[i];
+        images << (i ? " " : "") << kf.features.pixels[i].x << " " << kf.features.pixels[i].y << " "
+               << (p >= 0 && !map.points[p].bad ? p + 1 : -1);
+      }
+      images << "\n";
     }
-    images << "\n";
-  }
-  std::ofstream pts(dir / "points3D.txt");
-  if (!pts) throw InputError("cannot write " + (dir / "points3D.txt").string());
-  pts << "# POINT3D_ID, X, Y, Z, R, G, B, ERROR, TRACK[] as (IMAGE_ID, POINT2D_IDX)\n" << std::setprecision(10);
-  for (size_t p = 0; p < map.points.size(); ++p) {
-    const MapPoint& mp = map.points[p];
-    if (mp.bad || mp.observations.size() < 2) continue;
-    pts << p + 1 << " " << mp.X.x() << " " << mp.X.y() << " " << mp.X.z() << " 200 200 200 0";
-    for (const Observation& o : mp.observations) pts << " " << o.keyframe + 1 << " " << o.keypoint;
-    pts << "\n";
-  }
+  });
+  WriteFileAtomically(dir / "points3D.txt", [&](std::ostream& pts) {
+    pts << "# POINT3D_ID, X, Y, Z, R, G, B, ERROR, TRACK[] as (IMAGE_ID, POINT2D_IDX)\n" << std::setprecision(10);
+    for (size_t p = 0; p < map.points.size(); ++p) {
+      const MapPoint& mp = map.points[p];
+      if (mp.bad || mp.observations.size() < 2) continue;
+      pts << p + 1 << " " << mp.X.x() << " " << mp.X.y() << " " << mp.X.z() << " 200 200 200 0";
+      for (const Observation& o : mp.observations) pts << " " << o.keyframe + 1 << " " << o.keypoint;
+      pts << "\n";
+    }
+  });
 }
 
 void DrawTrajectories(const std::filesystem::path& path, const eval::Trajectory& estimate, const eval::Trajectory* reference,
@@ -112,7 +111,7 @@ void DrawTrajectories(const std::filesystem::path& path, const eval::Trajectory&
   const std::string caption = reference ? "blue: estimate, green: ground truth (x-z, " + alignment + "-aligned)" : "estimate (x-z)";
   cv::putText(img, caption, {10, 20},
               cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0}, 1, cv::LINE_AA);
-  if (!cv::imwrite(path.string(), img)) throw InputError("cannot write " + path.string());
+  WriteImageFile(path, img);
 }
 
 }  // namespace covis::sfm

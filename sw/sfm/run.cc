@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <optional>
+#include <set>
 #include <sstream>
 
+#include "sw/core/atomic_file.h"
 #include "sw/core/error.h"
 #include "sw/core/output_folder.h"
 #include "sw/core/report_text.h"
@@ -24,9 +26,10 @@ void RunOptions::Check() const {
 
 namespace {
 
-void PrepareOut(const RunOptions& options) {
-  if (!options.out.empty()) PrepareOutputFolder(options.out, options.force);
-}
+// Every name a run writes at the top of its folder (what --force may replace in a folder without manifest).
+const std::set<std::string> kOutputNames = {"trajectory.tum", "trajectory.kitti", "map.ply",       "stages.csv",
+                                            "stages.json",    "stages.png",       "trajectory.png", "frames.csv",
+                                            "colmap",         "report.txt"};
 
 Camera CameraFor(const RunOptions& options, const Sequence& sequence) {
   if (!options.calibration.empty()) return ReadCalibration(options.calibration);
@@ -144,9 +147,9 @@ std::optional<eval::Trajectory> EvaluateAgainstGroundTruth(const Sequence& seque
 }
 
 // The run's figures for stages.json, besides the stage table.
-std::string StagesJsonFields(const Sequence& sequence, const RunReport& report) {
+std::string StagesJsonFields(const std::string& sequence, const RunReport& report) {
   std::ostringstream extra;
-  extra << "\"sequence\": \"" << JsonEscape(sequence.Describe()) << "\", \"front_end\": \"" << JsonEscape(report.front_end)
+  extra << "\"sequence\": \"" << JsonEscape(sequence) << "\", \"front_end\": \"" << JsonEscape(report.front_end)
         << "\", \"frames\": " << report.frames << ", \"tracked\": " << report.tracked << ", \"lost\": " << report.lost
         << ", \"failed\": " << (report.failed ? "true" : "false") << ", \"keyframes\": " << report.keyframes
         << ", \"segments\": " << report.segments << ", \"cpu_ms_per_frame\": " << report.tables[0].total_seconds * 1e3
@@ -178,33 +181,45 @@ void DrawTrajectoryFigure(const fs::path& path, const RunReport& report, const e
 }
 
 void WriteFramesCsv(const fs::path& path, const std::vector<FrameResult>& results) {
-  std::ofstream frames(path);
-  frames << "index,stamp,name,status,keyframe,matches,inliers,segment\n";
-  for (const FrameResult& f : results) {
-    frames << f.index << "," << std::fixed << std::setprecision(6) << f.stamp << "," << f.name << "," << ToString(f.status)
-           << "," << f.keyframe << "," << f.matches << "," << f.inliers << "," << f.segment << "\n";
-  }
+  WriteFileAtomically(path, [&](std::ostream& frames) {
+    frames << "index,stamp,name,status,keyframe,matches,inliers,segment\n";
+    for (const FrameResult& f : results) {
+      frames << f.index << "," << std::fixed << std::setprecision(6) << f.stamp << "," << f.name << "," << ToString(f.status)
+             << "," << f.keyframe << "," << f.matches << "," << f.inliers << "," << f.segment << "\n";
+    }
+  });
 }
 
-void WriteOutputs(const RunOptions& options, const Sequence& sequence, const VisualOdometry& vo, const Camera& camera,
-                  const RunReport& report, const eval::Trajectory* reference) {
-  eval::WriteTum(options.out / "trajectory.tum", report.trajectory);
-  eval::WriteKitti(options.out / "trajectory.kitti", report.trajectory);
-  WritePly(options.out / "map.ply", vo.map());
-  WriteStagesCsv(options.out / "stages.csv", report.tables);
-  WriteStagesJson(options.out / "stages.json", report.tables, StagesJsonFields(sequence, report));
-  DrawStagesChart(options.out / "stages.png", report.tables, "covis sfm: " + sequence.Describe());
-  DrawTrajectoryFigure(options.out / "trajectory.png", report, reference);
-  WriteFramesCsv(options.out / "frames.csv", vo.frames());
-  if (options.colmap) WriteColmap(options.out / "colmap", vo.map(), camera, vo.frames());
-  std::ofstream(options.out / "report.txt") << FormatReport(report);
+// The sequence as the outputs name it.
+std::string DataDescription(const RunOptions& options, const Sequence& sequence) {
+  std::string text = sequence.Describe();
+  const std::size_t at = options.data_shown_as.empty() ? std::string::npos : text.find(options.data);
+  if (at != std::string::npos) text.replace(at, options.data.size(), options.data_shown_as.string());
+  return text;
+}
+
+// report.txt last, so that a folder with report.txt is complete also where no manifest is looked at.
+void WriteOutputs(const fs::path& out, const RunOptions& options, const Sequence& sequence, const VisualOdometry& vo,
+                  const Camera& camera, const RunReport& report, const eval::Trajectory* reference) {
+  eval::WriteTum(out / "trajectory.tum", report.trajectory);
+  eval::WriteKitti(out / "trajectory.kitti", report.trajectory);
+  WritePly(out / "map.ply", vo.map());
+  WriteStagesCsv(out / "stages.csv", report.tables);
+  WriteStagesJson(out / "stages.json", report.tables, StagesJsonFields(DataDescription(options, sequence), report));
+  DrawStagesChart(out / "stages.png", report.tables, "covis sfm: " + DataDescription(options, sequence));
+  DrawTrajectoryFigure(out / "trajectory.png", report, reference);
+  WriteFramesCsv(out / "frames.csv", vo.frames());
+  if (options.colmap) WriteColmap(out / "colmap", vo.map(), camera, vo.frames());
+  WriteTextFileAtomically(out / "report.txt", FormatReport(report));
 }
 
 }  // namespace
 
 RunReport RunSfm(const RunOptions& options) {
   options.Check();
-  PrepareOut(options);
+  // `out` is checked before any work and replaced only once the run is complete.
+  std::optional<ReportFolder> folder;
+  if (!options.out.empty() && !options.out_is_staged) folder.emplace(options.out, options.force, kOutputNames, "sfm");
   std::unique_ptr<Sequence> sequence = OpenSequence(options.data, options.max_frames);
   const Camera camera = CameraFor(options, *sequence);
   const Pipelines pipelines = CreatePipelines(options, camera);
@@ -219,7 +234,11 @@ RunReport RunSfm(const RunOptions& options) {
   Summarise(*pipelines.vo, &report);
   report.tables = StageTables(pipelines);
   const std::optional<eval::Trajectory> ground_truth = EvaluateAgainstGroundTruth(*sequence, &report);
-  if (!options.out.empty()) WriteOutputs(options, *sequence, *pipelines.vo, camera, report, ground_truth ? &*ground_truth : nullptr);
+  if (!options.out.empty()) {
+    WriteOutputs(folder ? folder->Stage() : options.out, options, *sequence, *pipelines.vo, camera, report,
+                 ground_truth ? &*ground_truth : nullptr);
+  }
+  if (folder) folder->Commit();
   return report;
 }
 

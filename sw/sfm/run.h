@@ -13,7 +13,13 @@ struct RunOptions {
   std::string data;                  // see OpenSequence
   std::filesystem::path calibration; // empty = the calibration found with the data
   std::filesystem::path out;         // empty = write nothing
-  bool force = false;                // allow writing into a non-empty `out`
+  bool force = false;                // allow replacing the run in a non-empty `out` (see ReportFolder)
+  // `out` is a folder the caller stages and commits (covis demo writes its report folder around the run): the
+  // outputs go straight into it.
+  bool out_is_staged = false;
+  // How the outputs name the data when it is read from elsewhere than where it will be (covis demo reads its
+  // sequence from its staging folder); empty = `data`.
+  std::filesystem::path data_shown_as;
   bool colmap = false;               // also write OUT/colmap/{cameras,images,points3D}.txt
   int max_frames = 0;
   bool progress = false;             // one line per 20 frames on stderr
@@ -44,7 +50,8 @@ struct RunReport {
 
 // Runs the pipeline over a sequence, evaluates against ground truth found with the data, and writes the outputs
 // (trajectory.tum, trajectory.kitti, map.ply, stages.csv, stages.json, stages.png, trajectory.png, report.txt,
-// optional colmap/). Refuses a non-empty `out` without `force` (InputError) before doing any work.
+// optional colmap/) into `out` as one ReportFolder (sw/core/output_folder.h): `out` is checked before any work
+// and holds the old run until the new one is complete.
 RunReport RunSfm(const RunOptions& options);
 
 std::string FormatReport(const RunReport& report);

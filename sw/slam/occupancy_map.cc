@@ -1,9 +1,10 @@
 #include "sw/slam/occupancy_map.h"
 
-#include <fstream>
+#include <ostream>
 
 #include <octomap/OcTree.h>
 
+#include "sw/core/atomic_file.h"
 #include "sw/core/error.h"
 
 namespace covis::slam {
@@ -33,13 +34,13 @@ void OccupancyMap::WriteBinary(const std::filesystem::path& path) {
   tree_->updateInnerOccupancy();
   tree_->toMaxLikelihood();
   tree_->prune();
-  std::ofstream out(path, std::ios::binary);
   // The header OcTree::writeBinary writes, then its node data; written here because the library's own writer
   // prints a progress line on stderr.
-  out << "# Octomap OcTree binary file\n# (feel free to add / change comments, but leave the first line as it is!)\n#\n"
-      << "id " << tree_->getTreeType() << "\nsize " << tree_->size() << "\nres " << tree_->getResolution() << "\ndata\n";
-  tree_->writeBinaryData(out);
-  if (!out) throw InputError("cannot write " + path.string());
+  WriteFileAtomically(path, [&](std::ostream& out) {
+    out << "# Octomap OcTree binary file\n# (feel free to add / change comments, but leave the first line as it is!)\n#\n"
+        << "id " << tree_->getTreeType() << "\nsize " << tree_->size() << "\nres " << tree_->getResolution() << "\ndata\n";
+    tree_->writeBinaryData(out);
+  });
 }
 
 size_t OccupancyMap::leaves() const { return tree_->getNumLeafNodes(); }

@@ -1,8 +1,9 @@
 #include "sw/slam/point_map.h"
 
 #include <cmath>
-#include <fstream>
+#include <ostream>
 
+#include "sw/core/atomic_file.h"
 #include "sw/core/error.h"
 
 namespace covis::slam {
@@ -65,17 +66,16 @@ std::vector<ColoredPoint> FrameCloud(const cv::Mat& depth_in_color, const cv::Ma
 }
 
 void WritePly(const std::filesystem::path& path, const std::vector<ColoredPoint>& points) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw InputError("cannot write " + path.string());
-  out << "ply\nformat binary_little_endian 1.0\nelement vertex " << points.size()
-      << "\nproperty float x\nproperty float y\nproperty float z\nproperty uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n";
-  for (const ColoredPoint& p : points) {
-    const float xyz[3] = {p.position.x(), p.position.y(), p.position.z()};
-    const uint8_t rgb[3] = {p.bgr[2], p.bgr[1], p.bgr[0]};
-    out.write(reinterpret_cast<const char*>(xyz), sizeof(xyz));
-    out.write(reinterpret_cast<const char*>(rgb), sizeof(rgb));
-  }
-  if (!out) throw InputError("cannot write " + path.string());
+  WriteFileAtomically(path, [&](std::ostream& out) {
+    out << "ply\nformat binary_little_endian 1.0\nelement vertex " << points.size()
+        << "\nproperty float x\nproperty float y\nproperty float z\nproperty uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n";
+    for (const ColoredPoint& p : points) {
+      const float xyz[3] = {p.position.x(), p.position.y(), p.position.z()};
+      const uint8_t rgb[3] = {p.bgr[2], p.bgr[1], p.bgr[0]};
+      out.write(reinterpret_cast<const char*>(xyz), sizeof(xyz));
+      out.write(reinterpret_cast<const char*>(rgb), sizeof(rgb));
+    }
+  });
 }
 
 }  // namespace covis::slam

@@ -1,8 +1,9 @@
 #include "sw/slam/pose_graph.h"
 
-#include <fstream>
+#include <ostream>
 #include <iomanip>
 
+#include "sw/core/atomic_file.h"
 #include "sw/core/error.h"
 
 namespace covis::slam {
@@ -59,26 +60,25 @@ void WritePose(std::ostream& out, const Eigen::Isometry3d& t) {
 }  // namespace
 
 void WriteG2o(const std::string& path, const PoseGraph& graph) {
-  std::ofstream out(path);
-  if (!out) throw InputError("cannot write " + path);
-  out << std::setprecision(12);
-  for (size_t i = 0; i < graph.poses.size(); ++i) {
-    out << "VERTEX_SE3:QUAT " << i << " ";
-    WritePose(out, graph.poses[i]);
-    out << "\n";
-  }
-  if (!graph.poses.empty()) out << "FIX 0\n";
-  for (const PoseGraphEdge& e : graph.edges) {
-    if (e.pruned) out << "# pruned (" << EdgeKindName(e.kind) << ", chi2 " << e.chi2 << "): ";
-    out << "EDGE_SE3:QUAT " << e.from << " " << e.to << " ";
-    WritePose(out, e.measurement);
-    const Matrix6d info = G2oInformation(e);
-    for (int r = 0; r < 6; ++r) {
-      for (int c = r; c < 6; ++c) out << " " << info(r, c);
+  WriteFileAtomically(path, [&](std::ostream& out) {
+    out << std::setprecision(12);
+    for (size_t i = 0; i < graph.poses.size(); ++i) {
+      out << "VERTEX_SE3:QUAT " << i << " ";
+      WritePose(out, graph.poses[i]);
+      out << "\n";
     }
-    out << "\n";
-  }
-  if (!out) throw InputError("cannot write " + path);
+    if (!graph.poses.empty()) out << "FIX 0\n";
+    for (const PoseGraphEdge& e : graph.edges) {
+      if (e.pruned) out << "# pruned (" << EdgeKindName(e.kind) << ", chi2 " << e.chi2 << "): ";
+      out << "EDGE_SE3:QUAT " << e.from << " " << e.to << " ";
+      WritePose(out, e.measurement);
+      const Matrix6d info = G2oInformation(e);
+      for (int r = 0; r < 6; ++r) {
+        for (int c = r; c < 6; ++c) out << " " << info(r, c);
+      }
+      out << "\n";
+    }
+  });
 }
 
 }  // namespace covis::slam

@@ -2,11 +2,13 @@
 
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <optional>
+#include <set>
 #include <sstream>
 
+#include "sw/core/atomic_file.h"
 #include "sw/core/cpu_clock.h"
 #include "sw/core/error.h"
 #include "sw/core/output_folder.h"
@@ -25,9 +27,9 @@ void RunOptions::Check() const {
 
 namespace {
 
-void PrepareOut(const RunOptions& options) {
-  if (!options.out.empty()) PrepareOutputFolder(options.out, options.force);
-}
+// Every name a run writes in its folder (what --force may replace in a folder without manifest).
+const std::set<std::string> kOutputNames = {"trajectory.tum", "pose_graph.g2o", "map.ply",        "map.bt",     "stages.csv",
+                                            "stages.json",    "stages.png",     "trajectory.png", "frames.csv", "report.txt"};
 
 bool RanAccelerated(const StageTimer& timer) {
   for (const Stage s : {Stage::kDetection, Stage::kMatching}) {
@@ -67,14 +69,14 @@ Pass RunPass(const RgbdList& list, const SlamOptions& options, int progress_ever
 }
 
 void WriteFramesCsv(const fs::path& path, const RgbdSlam& slam) {
-  std::ofstream out(path);
-  out << "index,stamp,name,status,keyframe,node,detected,lifted,registrations,best_inliers\n";
-  for (const FrameResult& f : slam.frames()) {
-    out << f.index << "," << std::fixed << std::setprecision(6) << f.stamp << "," << f.name << "," << FrameStatusName(f.status)
-        << "," << f.keyframe << "," << f.node << "," << f.detected << "," << f.lifted << "," << f.registrations << ","
-        << f.best_inliers << "\n";
-  }
-  if (!out) throw InputError("cannot write " + path.string());
+  WriteFileAtomically(path, [&](std::ostream& out) {
+    out << "index,stamp,name,status,keyframe,node,detected,lifted,registrations,best_inliers\n";
+    for (const FrameResult& f : slam.frames()) {
+      out << f.index << "," << std::fixed << std::setprecision(6) << f.stamp << "," << f.name << "," << FrameStatusName(f.status)
+          << "," << f.keyframe << "," << f.node << "," << f.detected << "," << f.lifted << "," << f.registrations << ","
+          << f.best_inliers << "\n";
+    }
+  });
 }
 
 // Returns the ground truth over the frames that ran (empty without one).
@@ -140,7 +142,9 @@ std::string ExtraJson(const RunReport& r) {
 
 RunReport RunSlam(const RunOptions& options) {
   options.Check();
-  PrepareOut(options);
+  // `out` is checked before any work and replaced only once the run is complete.
+  std::optional<ReportFolder> folder;
+  if (!options.out.empty()) folder.emplace(options.out, options.force, kOutputNames, "slam");
   const RgbdList list = ReadRgbdList(options.data, options.list);
   RunReport report;
   report.sequence = list.source + " in " + options.data.string() + " (" + std::to_string(list.entries.size()) + " frames)";
@@ -198,17 +202,19 @@ RunReport RunSlam(const RunOptions& options) {
   report.trajectory = slam.Trajectory();
   const eval::Trajectory ground_truth = Evaluate(list, &report);
 
-  if (!options.out.empty()) {
-    eval::WriteTum(options.out / "trajectory.tum", report.trajectory);
-    WriteG2o((options.out / "pose_graph.g2o").string(), slam.graph());
-    WritePly(options.out / "map.ply", slam.map_points());
-    main.slam->occupancy().WriteBinary(options.out / "map.bt");
-    WriteStagesCsv(options.out / "stages.csv", report.tables);
-    WriteStagesJson(options.out / "stages.json", report.tables, ExtraJson(report));
-    DrawStagesChart(options.out / "stages.png", report.tables, "covis slam: " + report.sequence);
-    DrawTrajectoryFigure(options.out / "trajectory.png", report, ground_truth);
-    WriteFramesCsv(options.out / "frames.csv", slam);
-    std::ofstream(options.out / "report.txt") << FormatReport(report);
+  if (folder) {
+    const fs::path& out = folder->Stage();
+    eval::WriteTum(out / "trajectory.tum", report.trajectory);
+    WriteG2o((out / "pose_graph.g2o").string(), slam.graph());
+    WritePly(out / "map.ply", slam.map_points());
+    main.slam->occupancy().WriteBinary(out / "map.bt");
+    WriteStagesCsv(out / "stages.csv", report.tables);
+    WriteStagesJson(out / "stages.json", report.tables, ExtraJson(report));
+    DrawStagesChart(out / "stages.png", report.tables, "covis slam: " + report.sequence);
+    DrawTrajectoryFigure(out / "trajectory.png", report, ground_truth);
+    WriteFramesCsv(out / "frames.csv", slam);
+    WriteTextFileAtomically(out / "report.txt", FormatReport(report));  // last, as in every report folder
+    folder->Commit();
   }
   return report;
 }

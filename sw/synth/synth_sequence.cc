@@ -2,13 +2,15 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iomanip>
+#include <sstream>
 
 #include <opencv2/core/persistence.hpp>
-#include <opencv2/imgcodecs.hpp>
 
+#include "sw/core/atomic_file.h"
 #include "sw/core/error.h"
+#include "sw/core/image_io.h"
+#include "sw/core/output_folder.h"
 #include "sw/synth/scene.h"
 
 namespace covis::synth {
@@ -35,13 +37,18 @@ Eigen::Isometry3d PathPose(int i, int n) {
 
 void WriteSynthSequence(const fs::path& dir, const SynthOptions& options) {
   options.Check();
-  if (fs::exists(dir) && (!fs::is_directory(dir) || (!fs::is_empty(dir) && !options.force))) {
-    throw InputError("--out " + dir.string() + " exists and is not an empty folder; pass --force to overwrite");
-  }
+  ReportFolder folder(dir, options.force,
+                      {"rgb", "gray", "depth", "rgb.txt", "depth.txt", "gray.txt", "groundtruth.txt", "calibration.yaml"},
+                      "synth");
+  WriteSynthFiles(folder.Stage(), options);
+  folder.Commit();
+}
+
+void WriteSynthFiles(const fs::path& dir, const SynthOptions& options) {
+  options.Check();
   for (const char* sub : {"rgb", "gray", "depth"}) fs::create_directories(dir / sub);
   const Scene scene = MakeRoomScene(options.seed);
-  std::ofstream rgb(dir / "rgb.txt"), depth(dir / "depth.txt"), gray(dir / "gray.txt"), gt(dir / "groundtruth.txt");
-  if (!rgb || !depth || !gray || !gt) throw InputError("cannot write into " + dir.string());
+  std::ostringstream rgb, depth, gray, gt;
   rgb << "# covis synth: colour images\n# timestamp filename\n";
   depth << "# covis synth: depth images (16-bit PNG, metres * 5000)\n# timestamp filename\n";
   gray << "# covis synth: grey images\n# timestamp filename\n";
@@ -54,10 +61,9 @@ void WriteSynthSequence(const fs::path& dir, const SynthOptions& options) {
     std::snprintf(name, sizeof(name), "%06d.png", i);
     cv::Mat depth16;
     v.depth.convertTo(depth16, CV_16U, 5000.0);  // saturates beyond 13.1 m (the room is 12 m deep)
-    if (!cv::imwrite((dir / "rgb" / name).string(), v.color) || !cv::imwrite((dir / "gray" / name).string(), v.gray) ||
-        !cv::imwrite((dir / "depth" / name).string(), depth16)) {
-      throw InputError("cannot write frame " + std::string(name) + " into " + dir.string());
-    }
+    WriteImageFile(dir / "rgb" / name, v.color);
+    WriteImageFile(dir / "gray" / name, v.gray);
+    WriteImageFile(dir / "depth" / name, depth16);
     char stamp_text[32];
     std::snprintf(stamp_text, sizeof(stamp_text), "%.6f", stamp);
     rgb << stamp_text << " rgb/" << name << "\n";
@@ -67,12 +73,18 @@ void WriteSynthSequence(const fs::path& dir, const SynthOptions& options) {
     gt << stamp_text << std::setprecision(9) << " " << pose.translation().x() << " " << pose.translation().y() << " "
        << pose.translation().z() << " " << q.x() << " " << q.y() << " " << q.z() << " " << q.w() << "\n";
   }
-  cv::FileStorage fs((dir / "calibration.yaml").string(), cv::FileStorage::WRITE);
+  WriteTextFileAtomically(dir / "rgb.txt", rgb.str());
+  WriteTextFileAtomically(dir / "depth.txt", depth.str());
+  WriteTextFileAtomically(dir / "gray.txt", gray.str());
+  WriteTextFileAtomically(dir / "groundtruth.txt", gt.str());
+  // FileStorage into memory, so that the file is written through a checked stream as every other.
+  cv::FileStorage fs(".yaml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
   const Intrinsics& in = options.intrinsics;
   fs << "image_width" << in.width << "image_height" << in.height;
   fs << "camera_matrix" << (cv::Mat_<double>(3, 3) << in.fx, 0, in.cx, 0, in.fy, in.cy, 0, 0, 1);
   fs << "distortion_coefficients" << cv::Mat::zeros(1, 5, CV_64F);
   fs << "depth_scale" << 5000.0;
+  WriteTextFileAtomically(dir / "calibration.yaml", fs.releaseAndGetString());
 }
 
 }  // namespace covis::synth

@@ -15,7 +15,7 @@ struct SynthOptions {
   uint64_t seed = 1;
   double fps = 30;
   Intrinsics intrinsics;
-  bool force = false;  // allow writing into a non-empty folder
+  bool force = false;  // allow replacing an earlier sequence in the folder (see ReportFolder)
   void Check() const;
 };
 
@@ -25,7 +25,12 @@ Eigen::Isometry3d PathPose(int i, int n);
 
 // Writes a TUM-layout RGB-D sequence: rgb/ (BGR PNG), gray/ (PNG), depth/ (16-bit PNG, metres * 5000, 0 = none),
 // rgb.txt, depth.txt, gray.txt, groundtruth.txt (camera-to-world, TUM), calibration.yaml (OpenCV camera_matrix,
-// zero distortion_coefficients). Deterministic from the seed. Refuses a non-empty folder without `force`.
+// zero distortion_coefficients). Deterministic from the seed. `dir` is written as one ReportFolder
+// (sw/core/output_folder.h): a non-empty folder is refused without `force`, and holds the old sequence until the new
+// one is complete.
 void WriteSynthSequence(const std::filesystem::path& dir, const SynthOptions& options);
+
+// The same files written straight into `dir` (created if needed), for a caller that stages the folder itself.
+void WriteSynthFiles(const std::filesystem::path& dir, const SynthOptions& options);
 
 }  // namespace covis::synth

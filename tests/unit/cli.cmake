@@ -9,3 +9,11 @@ if(TARGET covis)
             $<IF:$<BOOL:${COVIS_WITH_TWIN}>,1,0>)
   set_tests_properties(covis_cli_bad_input PROPERTIES LABELS unit TIMEOUT 300 PASS_REGULAR_EXPRESSION "all [0-9]+ cases passed")
 endif()
+
+# An interrupted or failing covis sfm leaves its --out folder as it was; --force replaces a run as a whole.
+if(TARGET covis)
+  add_test(NAME covis_cli_interrupted_output
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/interrupted_output_test.sh ${COVIS_CLI_FOR_SCRIPTS} ${COVIS_DATA_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/cli_interrupted_output)
+  set_tests_properties(covis_cli_interrupted_output PROPERTIES LABELS unit TIMEOUT 600 PASS_REGULAR_EXPRESSION "all [0-9]+ cases passed")
+endif()

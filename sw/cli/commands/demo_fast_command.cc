@@ -12,6 +12,7 @@
 #include "sw/cli/args.h"
 #include "sw/cli/command.h"
 #include "sw/core/error.h"
+#include "sw/core/image_io.h"
 #include "sw/cosim/fast_report.h"
 #include "sw/fast/fast9.h"
 
@@ -82,13 +83,7 @@ int RunDemo(const std::vector<std::string>& argv) {
     cv::cvtColor(scene, overlay, cv::COLOR_GRAY2BGR);
     for (const auto& c : DetectFast9(scene, fast)) cv::circle(overlay, {c.x, c.y}, 3, {0, 0, 255}, 1);
     const std::string out = args.Get("--out", "");
-    bool written = false;
-    try {
-      written = cv::imwrite(out, overlay);
-    } catch (const cv::Exception& e) {
-      throw InputError("--out " + out + ": cannot write the image (" + e.err + ")");
-    }
-    if (!written) throw InputError("--out " + out + ": cannot write the image (unknown extension or unwritable folder)");
+    WriteImageFile(out, overlay);
     std::cout << "overlay written to " << out << "\n";
   }
   std::cout << (rc == 0 ? "PASS: golden, HLS and RTL agree bit-exactly\n" : "FAIL: the models disagree\n");

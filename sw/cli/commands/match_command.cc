@@ -2,7 +2,6 @@
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -12,6 +11,7 @@
 #include "sw/cli/accel_option.h"
 #include "sw/cli/args.h"
 #include "sw/cli/command.h"
+#include "sw/core/atomic_file.h"
 #include "sw/core/error.h"
 #include "sw/core/image_io.h"
 #include "sw/match/knn_filters.h"
@@ -205,19 +205,18 @@ int RunMatchCommand(const std::vector<std::string>& argv) {
   }
 
   if (!csv_path.empty()) {
-    std::ofstream csv(csv_path);
-    if (!csv) throw InputError("cannot write " + csv_path);
-    csv << "query,rank,train,distance\n";
-    if (filtered) {
-      for (const cv::DMatch& m : kept) csv << m.queryIdx << ",0," << m.trainIdx << "," << m.distance << "\n";
-    } else {
-      for (const auto& list : knn) {
-        for (size_t r = 0; r < list.size(); ++r) {
-          csv << list[r].queryIdx << "," << r << "," << list[r].trainIdx << "," << list[r].distance << "\n";
+    WriteFileAtomically(csv_path, [&](std::ostream& csv) {
+      csv << "query,rank,train,distance\n";
+      if (filtered) {
+        for (const cv::DMatch& m : kept) csv << m.queryIdx << ",0," << m.trainIdx << "," << m.distance << "\n";
+      } else {
+        for (const auto& list : knn) {
+          for (size_t r = 0; r < list.size(); ++r) {
+            csv << list[r].queryIdx << "," << r << "," << list[r].trainIdx << "," << list[r].distance << "\n";
+          }
         }
       }
-    }
-    if (!csv) throw InputError("error while writing " + csv_path);
+    });
     std::cout << "wrote " << csv_path << "\n";
   }
   return 0;

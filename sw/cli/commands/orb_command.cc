@@ -94,13 +94,7 @@ int RunOrbCommand(const std::vector<std::string>& argv) {
   if (!out_path.empty()) {
     cv::Mat overlay;
     cv::drawKeypoints(gray, keypoints, overlay, cv::Scalar(0, 255, 0), cv::DrawMatchesFlags::DRAW_RICH_KEYPOINTS);
-    bool ok = false;
-    try {
-      ok = cv::imwrite(out_path, overlay);
-    } catch (const cv::Exception& e) {
-      throw InputError("cannot write " + out_path + ": " + e.err);
-    }
-    if (!ok) throw InputError("cannot write " + out_path + " (unknown image extension or unwritable folder)");
+    WriteImageFile(out_path, overlay);
     std::cout << "  drew the overlay into " << out_path << "\n";
   }
   return 0;

@@ -1,7 +1,6 @@
 // covis recognize / covis bench recognize: correspondence grouping of a model in a scene, and its per-stage table
 // for the software (FLANN) and accelerated (twin) search.
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <set>
 #include <sstream>
@@ -9,6 +8,7 @@
 #include "sw/cli/accel_option.h"
 #include "sw/cli/args.h"
 #include "sw/cli/command.h"
+#include "sw/core/atomic_file.h"
 #include "sw/core/data_dir.h"
 #include "sw/core/error.h"
 #include "sw/recognize/recognition_report.h"
@@ -102,12 +102,6 @@ RecognizerOptions ParsePipeline(const cli::Args& args) {
   return o;
 }
 
-void WriteText(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  if (!out) throw InputError("cannot write '" + path.string() + "'");
-}
-
 std::string Summary(const RecognitionResult& r) {
   std::ostringstream o;
   o << "model " << r.model_points << " points -> " << r.model_keypoints << " keypoints; scene " << r.scene_points
@@ -167,7 +161,7 @@ int RunRecognize(const std::vector<std::string>& argv) {
     std::cout << "wrote " << out.string() << "\n";
   }
   if (!json.empty()) {
-    WriteText(json, RecognitionJson(r, model_file.string(), scene_file.string()));
+    WriteTextFileAtomically(json, RecognitionJson(r, model_file.string(), scene_file.string()));
     std::cout << "wrote " << json.string() << "\n";
   }
   return r.instances.empty() ? 3 : 0;
@@ -268,9 +262,9 @@ int RunBenchRecognize(const std::vector<std::string>& argv) {
                "process (all threads summed, so it does not grow with the machine's load) except a search column labelled\n"
                "fabric (the twin's counted cycles at the stated clock)\n\n" << table;
   if (!out.empty()) {
-    WriteText(out / "recognize_stages.md", table);
-    WriteText(out / "recognize_stages.csv", StageTableCsv(columns));
-    WriteText(out / "recognize_stages.json", StageTableJson(columns, extra.str()));
+    WriteTextFileAtomically(out / "recognize_stages.md", table);
+    WriteTextFileAtomically(out / "recognize_stages.csv", StageTableCsv(columns));
+    WriteTextFileAtomically(out / "recognize_stages.json", StageTableJson(columns, extra.str()));
     SaveStageChart(out / "recognize_stages.png", columns, "correspondence grouping: per-stage time [ms], median of " + std::to_string(runs) + " runs");
     std::cout << "\nwrote " << (out / "recognize_stages.{md,csv,json,png}").string() << "\n";
   }

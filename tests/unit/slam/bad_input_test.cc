@@ -1,5 +1,7 @@
 // What the pipeline says about input it cannot use: each case a clear InputError, or a reported tracking loss.
+#include <fstream>
 #include <random>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
@@ -22,6 +24,13 @@ std::string MessageOf(const std::function<void()>& f) {
     return e.what();
   }
   return "(no InputError)";
+}
+
+std::string ReadText(const fs::path& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 RgbdEntry Entry(const fs::path& color, const fs::path& depth) {
@@ -119,12 +128,23 @@ TEST(BadInput, RefusesAFullOutputFolderBeforeReadingAnyImage) {
   RunOptions o;
   o.data = WhiteWall(2);
   o.out = FreshDir("full_out");
-  WriteText(o.out / "old.txt", "x");
+  WriteText(o.out / "report.txt", "x");
   const std::string m = MessageOf([&] { RunSlam(o); });
   EXPECT_NE(m.find("is not empty; pass --force"), std::string::npos) << m;
   o.data = o.out / "nowhere";
   o.force = true;
   EXPECT_NE(MessageOf([&] { RunSlam(o); }).find("is not a folder"), std::string::npos);
+  EXPECT_EQ(ReadText(o.out / "report.txt"), "x");
+}
+
+TEST(BadInput, ForceRefusesAnOutputFolderHoldingTheUsersFiles) {
+  RunOptions o;
+  o.data = WhiteWall(2);
+  o.out = FreshDir("user_out");
+  WriteText(o.out / "old.txt", "x");
+  o.force = true;
+  const std::string m = MessageOf([&] { RunSlam(o); });
+  EXPECT_NE(m.find("holds 'old.txt', which covis did not write there"), std::string::npos) << m;
 }
 
 }  // namespace

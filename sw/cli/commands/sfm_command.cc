@@ -69,8 +69,10 @@ int RunSfmCommand(const std::vector<std::string>& argv) {
   if (WantsHelp(argv)) {
     std::cout << "usage: covis sfm --data SRC --out DIR [options]\n" << kOptionsHelp << cli::AccelUsage()
               << "  --out DIR             writes trajectory.tum, trajectory.kitti, map.ply, stages.csv, stages.json,\n"
-                 "                        stages.png, trajectory.png, report.txt (refuses a non-empty DIR without --force)\n"
-                 "  --force               overwrite files in a non-empty --out\n"
+                 "                        stages.png, trajectory.png, frames.csv, report.txt and covis-manifest.txt (last);\n"
+                 "                        the run is written into DIR.partial-PID and renamed to DIR once complete, so an\n"
+                 "                        interrupted run leaves DIR as it was (Ctrl-C also leaves DIR.partial-PID: delete it)\n"
+                 "  --force               replace the covis run in a non-empty DIR (a DIR holding other files is refused)\n"
                  "  --colmap              also write DIR/colmap/{cameras,images,points3D}.txt\n"
                  "  --quiet               no progress lines\n"
                  "exit status 3 when tracking was lost on any frame (the report says where)\n";

@@ -18,8 +18,9 @@ constexpr const char* kHelp =
     "                             depth.txt (associated by stamp within 0.02 s); groundtruth.txt beside them is used\n"
     "                             for the ATE/RPE in the report\n"
     "  --out OUT                  writes trajectory.tum, pose_graph.g2o, map.ply, map.bt, stages.csv, stages.json,\n"
-    "                             stages.png, trajectory.png, frames.csv, report.txt (refuses a non-empty OUT\n"
-    "                             without --force)\n"
+    "                             stages.png, trajectory.png, frames.csv, report.txt, covis-manifest.txt (last;\n"
+    "                             refuses a non-empty OUT without --force); written as OUT.partial-PID and renamed\n"
+    "                             to OUT once complete, so an interrupted run leaves OUT as it was\n"
     "  --depth-scale S            stored depth / S = metres (default 5000, TUM; 7-Scenes: 1000)\n"
     "  --color-intrinsics K       fx,fy,cx,cy[,width,height] of the colour camera (default 525,525,319.5,239.5,640,480)\n"
     "  --depth-intrinsics K       the depth camera's (default: the colour camera's, i.e. depth registered to colour);\n"
@@ -38,7 +39,7 @@ constexpr const char* kHelp =
     "  --map-voxel M              map.ply voxel size in metres (default 0.01)\n"
     "  --octomap-resolution M     map.bt leaf size in metres (default 0.05)\n"
     "  --no-software-path         with an accelerated --accel: do not also run the software path\n"
-    "  --force                    overwrite files in a non-empty OUT\n"
+    "  --force                    replace the covis run in a non-empty OUT (an OUT holding other files is refused)\n"
     "  --quiet                    no progress lines\n";
 
 // Comma-separated numbers, `count` of them, each in `range`; `form` spells them for the message ("MIN,MAX").

@@ -15,7 +15,9 @@ int Run(const std::vector<std::string>& argv) {
       std::cout << "usage: covis synth --out DIR [--frames N] [--seed S] [--width W --height H] [--force]\n"
                    "  renders a procedurally textured room along a known path: rgb/, gray/, depth/ (16-bit, m*5000),\n"
                    "  rgb.txt, depth.txt, gray.txt, groundtruth.txt (TUM), calibration.yaml; deterministic from --seed\n"
-                   "  defaults: 120 frames, seed 1, 640x480, fx=fy=525, 30 fps\n";
+                   "  defaults: 120 frames, seed 1, 640x480, fx=fy=525, 30 fps\n"
+                   "  DIR is written as DIR.partial-PID and renamed once complete (covis-manifest.txt last); --force\n"
+                   "  replaces a sequence covis wrote there, and refuses a folder holding other files\n";
       return 0;
     }
   }

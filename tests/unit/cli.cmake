@@ -17,3 +17,11 @@ if(TARGET covis)
             ${CMAKE_CURRENT_BINARY_DIR}/cli_interrupted_output)
   set_tests_properties(covis_cli_interrupted_output PROPERTIES LABELS unit TIMEOUT 600 PASS_REGULAR_EXPRESSION "all [0-9]+ cases passed")
 endif()
+
+# --accel board without a board in every command: an error naming the device, nothing written; auto falls back.
+if(TARGET covis)
+  add_test(NAME covis_cli_accel_choice
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/accel_choice_test.sh ${COVIS_CLI_FOR_SCRIPTS} ${COVIS_DATA_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/cli_accel_choice)
+  set_tests_properties(covis_cli_accel_choice PROPERTIES LABELS unit TIMEOUT 600 PASS_REGULAR_EXPRESSION "all [0-9]+ cases passed")
+endif()

@@ -100,7 +100,10 @@ def main():
         expect("too wide is fine in software", rc == 0 and "ran on software" in out, out)
         if twin:
             rc, out = run(covis, "--image", wide, "--accel", "sim")
-            expect("too wide for the twin falls back with a warning",
+            expect("too wide for the twin is an error under sim",
+                   rc == 1 and "exceeds the IP's limits" in out and "does not fall back" in out, out)
+            rc, out = run(covis, "--image", wide, "--accel", "sim", "--on-fault", "fallback")
+            expect("too wide for the twin falls back with a warning when set to",
                    rc == 0 and "exceeds the IP's limits" in out and "ran on software" in out, out)
         else:
             for sim_args in (["--accel", "sim"], ["--backend=sim"]):

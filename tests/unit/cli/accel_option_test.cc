@@ -8,7 +8,9 @@
 namespace covis::cli {
 namespace {
 
+using accel::AccelOptions;
 using accel::Backend;
+using accel::TwinAvailable;
 
 Args Parse(const std::vector<std::string>& argv) {
   return Args(argv, WithSearchOption(WithAccelOptions({"--image"})), {});
@@ -60,6 +62,29 @@ TEST(AccelOptionTest, BackendIsAnAlias) {
     EXPECT_NE(std::string(e.what()).find("'rtl'"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("covis cosim"), std::string::npos) << e.what();
   }
+}
+
+TEST(AccelOptionTest, OnFaultAndMaxFaults) {
+  EXPECT_TRUE(AccelFrom(Parse({})).FallsBack());                      // auto
+  EXPECT_FALSE(AccelFrom(Parse({"--accel", "board"})).FallsBack());
+  EXPECT_TRUE(AccelFrom(Parse({"--accel", "board", "--on-fault", "fallback"})).FallsBack());
+  EXPECT_FALSE(AccelFrom(Parse({"--on-fault", "fail"})).FallsBack());
+  EXPECT_EQ(AccelFrom(Parse({"--max-faults", "7"})).max_faults, 7);
+  EXPECT_EQ(AccelFrom(Parse({})).max_faults, 1);
+  EXPECT_THROW(AccelFrom(Parse({"--max-faults", "0"})), InputError);
+  EXPECT_THROW(AccelFrom(Parse({"--accel", "board", "--max-faults", "3"})), InputError);  // board does not fall back
+  EXPECT_THROW(AccelFrom(Parse({"--on-fault", "sometimes"})), InputError);
+}
+
+TEST(AccelOptionTest, TwinFaultsNeedTheTwin) {
+  if (!TwinAvailable()) GTEST_SKIP() << "built without the twin";
+  const AccelOptions o = AccelFrom(Parse({"--accel", "sim", "--twin-faults", "0.003", "--twin-fault-seed", "9"}));
+  EXPECT_DOUBLE_EQ(o.sim.twin.ddr.fault_slverr, 0.001);
+  EXPECT_DOUBLE_EQ(o.sim.twin.ddr.fault_decerr, 0.001);
+  EXPECT_DOUBLE_EQ(o.sim.twin.ddr.fault_hang, 0.001);
+  EXPECT_EQ(o.sim.twin.ddr.fault_seed, 9u);
+  EXPECT_THROW(AccelFrom(Parse({"--twin-faults", "0.001"})), InputError);  // auto: no twin to inject into
+  EXPECT_THROW(AccelFrom(Parse({"--accel", "sim", "--twin-faults", "0.9"})), InputError);
 }
 
 TEST(AccelOptionTest, SoftwareSearch) {

@@ -135,5 +135,34 @@ TEST(DdrModelTest, RefusesBadStallProbabilities) {
   EXPECT_THROW(DdrModel{options}, InputError);
 }
 
+// The random faults of a fault-injection run: counted, seeded (the same seed, the same faults), off by default;
+// a hang stops the traffic (the PL reset ending it is shown by the drivers' retry tests).
+TEST(DdrModelTest, RandomFaultsAreCountedAndSeeded) {
+  DdrModel clean(Small());
+  EXPECT_TRUE(RunTraffic(clean, 200, 4).data_ok);
+  EXPECT_EQ(clean.injected().total(), 0u);
+
+  DdrOptions errors = Small();
+  errors.fault_slverr = errors.fault_decerr = 0.05;
+  errors.fault_seed = 3;
+  DdrModel a(errors), b(errors);
+  EXPECT_FALSE(RunTraffic(a, 200, 4).data_ok);  // some read bursts come back with an error response
+  RunTraffic(b, 200, 4);
+  EXPECT_GT(a.injected().slverr, 0u);
+  EXPECT_GT(a.injected().decerr, 0u);
+  EXPECT_EQ(a.injected().hang, 0u);
+  EXPECT_EQ(a.injected().slverr, b.injected().slverr);
+  EXPECT_EQ(a.injected().decerr, b.injected().decerr);
+
+  DdrOptions hangs = Small();
+  hangs.fault_hang = 0.5;
+  DdrModel h(hangs);
+  EXPECT_FALSE(RunTraffic(h, 50, 4).data_ok);  // stops answering: the traffic never completes
+  EXPECT_GT(h.injected().hang, 0u);
+  DdrOptions bad = Small();
+  bad.fault_hang = 0.6;
+  EXPECT_THROW(DdrModel{bad}, InputError);
+}
+
 }  // namespace
 }  // namespace covis::sim

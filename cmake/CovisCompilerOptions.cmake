@@ -1,6 +1,14 @@
 # Warnings and the sanitizer build shared by every covis target.
 option(COVIS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(COVIS_WERROR "Treat compiler warnings as errors" OFF)
+# The libFuzzer targets of tests/fuzz: a build of its own, configured with clang (scripts/fuzz). Every covis library
+# is then compiled with libFuzzer's coverage instrumentation and the sanitizers below, so the fuzzers see and check
+# the parsers' own code, not only the harnesses.
+option(COVIS_FUZZ "Build the libFuzzer targets (tests/fuzz); needs clang" OFF)
+if(COVIS_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "COVIS_FUZZ=ON needs clang (libFuzzer), but the C++ compiler is ${CMAKE_CXX_COMPILER_ID} "
+                      "${CMAKE_CXX_COMPILER}; configure a separate build with CC=clang CXX=clang++ (scripts/fuzz)")
+endif()
 
 add_library(covis_compile_options INTERFACE)
 target_compile_options(covis_compile_options INTERFACE -Wall -Wextra)
@@ -8,7 +16,7 @@ if(COVIS_WERROR)
   target_compile_options(covis_compile_options INTERFACE -Werror)
 endif()
 
-if(COVIS_SANITIZE)
+if(COVIS_SANITIZE OR COVIS_FUZZ)
   set(_covis_san -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_compile_options(${_covis_san})
   add_link_options(-fsanitize=address,undefined)
@@ -27,6 +35,9 @@ if(COVIS_SANITIZE)
   # sanitizers was still running after 8 min), so the sanitizer build never reached the twin suites. That cold code
   # is generated, not ours; the per-cycle eval code and all of our C++ stay instrumented.
   set(COVIS_VERILATOR_OPT_SLOW -fno-sanitize=all)
+endif()
+if(COVIS_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link -g)
 endif()
 
 # A 32-bit glibc (armhf) aligns malloc to 8 bytes only, so Eigen hands out its 16-byte aligned objects from its own

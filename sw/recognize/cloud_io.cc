@@ -7,6 +7,7 @@
 #include <fstream>
 #include <map>
 #include <optional>
+#include <set>
 #include <sstream>
 
 #include <pcl/PCLPointCloud2.h>
@@ -76,6 +77,14 @@ void CheckPcdHeader(const std::filesystem::path& path) {
     words >> key;
     std::vector<std::string> values;
     while (words >> word) values.push_back(word);
+    // PCL reads a line it does not know as header too and then fails inside (a null dereference for data lines
+    // ahead of the header), so only the PCD keywords may come before DATA.
+    static const std::set<std::string> kKeywords = {"VERSION", "FIELDS", "COLUMNS", "SIZE",   "TYPE", "COUNT",
+                                                    "WIDTH",   "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
+    if (kKeywords.count(key) == 0) {
+      throw InputError("point cloud '" + name + "' is not a valid PCD file: line " + std::to_string(in.line_number()) +
+                       " is neither a comment nor a header keyword");
+    }
     if (key == "DATA") {
       data_kind = values.empty() ? "" : values[0];
       break;

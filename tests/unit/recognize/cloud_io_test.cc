@@ -57,6 +57,17 @@ TEST(CloudIo, MissingEmptyCorruptAndUnknownFilesAreInputErrors) {
   for (const auto& p : {empty, garbage, garbage_ply, unknown}) fs::remove(p);
 }
 
+// Found by fuzz_cloud: lines that are no PCD keyword ahead of a valid header passed the header check, and PCL's
+// reader then dereferenced a null pointer.
+TEST(CloudIo, DataAheadOfThePcdHeaderIsAnInputError) {
+  const fs::path path = TempPath("data_first.pcd");
+  WriteText(path, "0.5 0.5 0.5\n" + AsciiPcd("1 2 3\n4 5 6\n", 2));
+  ExpectInputErrorNamingFile(path);
+  WriteText(path, AsciiPcd("1 2 3\n4 5 6\n", 2));
+  EXPECT_EQ(LoadCloud(path).size(), 2u);
+  fs::remove(path);
+}
+
 TEST(CloudIo, AllNanAndZeroPointCloudsAreInputErrors) {
   const fs::path nan = TempPath("nan.pcd");
   WriteText(nan, AsciiPcd("nan nan nan\nnan nan nan\n", 2));

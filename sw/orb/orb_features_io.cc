@@ -32,8 +32,13 @@ void ReadOrbFeatures(const std::filesystem::path& path, std::vector<cv::KeyPoint
   if (!fs.isOpened()) throw InputError("cannot read " + path.string());
   const cv::FileNode k = fs["keypoints"], d = fs["descriptors"];
   if (k.empty() || d.empty()) throw InputError(path.string() + " has no 'keypoints' and 'descriptors' nodes");
-  cv::read(k, *keypoints);
-  cv::read(d, *descriptors);
+  try {
+    cv::read(k, *keypoints);
+    cv::read(d, *descriptors);
+  } catch (const cv::Exception& e) {
+    // A node of the wrong shape (a matrix whose data does not fill rows x cols, a keypoint list cut short).
+    throw InputError(path.string() + " holds malformed 'keypoints' or 'descriptors': " + e.err);
+  }
 }
 
 }  // namespace covis

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include <gtest/gtest.h>
 
@@ -52,6 +53,18 @@ TEST(OrbFeaturesIoTest, RoundTripThroughOpenCvReaderAndNoSilentOverwrite) {
   EXPECT_THROW(WriteOrbFeatures("/nonexistent_dir/x.yml", kps, desc, true), InputError);
   EXPECT_THROW(ReadOrbFeatures(dir / "missing.yml", &kps, &desc), InputError);
   std::filesystem::remove_all(dir);
+}
+
+// Found by fuzz_features: a descriptor matrix whose data does not fill rows x cols made cv::read throw
+// cv::Exception, which is no InputError.
+TEST(OrbFeaturesIoTest, MalformedMatrixIsAnInputError) {
+  const auto path = std::filesystem::temp_directory_path() / ("covis_features_" + std::to_string(::getpid()) + ".yml");
+  std::ofstream(path) << "%YAML:1.0\n---\nkeypoints: [ 1., 2., 31., 0., 0., 0, -1 ]\n"
+                         "descriptors: !!opencv-matrix\n   rows: 2\n   cols: 4\n   dt: u\n   data: [ 1, 2, 3 ]\n";
+  std::vector<cv::KeyPoint> keypoints;
+  cv::Mat descriptors;
+  EXPECT_THROW(ReadOrbFeatures(path, &keypoints, &descriptors), InputError);
+  std::filesystem::remove(path);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <opencv2/calib3d.hpp>
 
 #include "sw/core/error.h"
+#include "sw/core/image_io.h"
 #include "sw/core/text_file.h"
 
 namespace covis::sfm {
@@ -64,9 +65,18 @@ Camera ReadOpenCvCalib(const std::filesystem::path& path) {
     throw InputError("calibration file " + path.string() + " is not OpenCV YAML/XML: " + e.err);
   }
   cv::Mat K, dist;
-  fs["camera_matrix"] >> K;
-  fs["distortion_coefficients"] >> dist;
-  if (K.rows != 3 || K.cols != 3) throw InputError(path.string() + ": camera_matrix (3x3) missing");
+  double width = 0, height = 0;
+  try {
+    fs["camera_matrix"] >> K;
+    fs["distortion_coefficients"] >> dist;
+    // As doubles: OpenCV's int conversion of a real beyond int's range is undefined.
+    if (!fs["image_width"].empty()) fs["image_width"] >> width;
+    if (!fs["image_height"].empty()) fs["image_height"] >> height;
+  } catch (const cv::Exception& e) {
+    // A matrix whose data does not fill rows x cols, or a node of the wrong kind.
+    throw InputError("calibration file " + path.string() + " holds a malformed node: " + e.err);
+  }
+  if (K.rows != 3 || K.cols != 3 || K.channels() != 1) throw InputError(path.string() + ": camera_matrix (3x3) missing");
   K.convertTo(K, CV_64F);
   Camera cam;
   cam.fx = K.at<double>(0, 0);
@@ -77,8 +87,14 @@ Camera ReadOpenCvCalib(const std::filesystem::path& path) {
     dist.convertTo(cam.distortion, CV_64F);
     cam.distortion = cam.distortion.reshape(1, 1);
   }
-  if (!fs["image_width"].empty()) cam.width = static_cast<int>(fs["image_width"]);
-  if (!fs["image_height"].empty()) cam.height = static_cast<int>(fs["image_height"]);
+  for (const double side : {width, height}) {
+    if (!(side >= 0 && side <= kMaxImageSide && side == std::floor(side))) {
+      throw InputError(path.string() + ": image_width and image_height must be whole numbers in 0.." +
+                       std::to_string(kMaxImageSide));
+    }
+  }
+  cam.width = static_cast<int>(width);
+  cam.height = static_cast<int>(height);
   try {
     cam.Check();
   } catch (const InputError& e) {

@@ -57,5 +57,18 @@ TEST(Camera, RefusesBadCalibration) {
   EXPECT_THROW(ReadCalibration(Temp("garbage.yaml", "this is : : not yaml [\n")), InputError);
 }
 
+// Found by fuzz_calibration: OpenCV's matrix reader throws cv::Exception for data that does not fill rows x cols,
+// and an image size beyond int's range came back as a negative width.
+TEST(Camera, MalformedYamlNodesAreInputErrors) {
+  const std::string k = "camera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [ ";
+  EXPECT_THROW(ReadCalibration(Temp("short.yaml", "%YAML:1.0\n---\n" + k + "525., 0., 319.5, 0. ]\n")), InputError);
+  const std::string full = k + "525., 0., 319.5, 0., 525., 239.5, 0., 0., 1. ]\n";
+  EXPECT_THROW(ReadCalibration(Temp("huge.yaml", "%YAML:1.0\n---\nimage_width: 1e300\n" + full)), InputError);
+  EXPECT_THROW(ReadCalibration(Temp("negative.yaml", "%YAML:1.0\n---\nimage_height: -480\n" + full)), InputError);
+  const Camera camera = ReadCalibration(Temp("sized.yaml", "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\n" + full));
+  EXPECT_EQ(camera.width, 640);
+  EXPECT_EQ(camera.height, 480);
+}
+
 }  // namespace
 }  // namespace covis::sfm

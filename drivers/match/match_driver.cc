@@ -281,7 +281,8 @@ void MatchDriver::RunOnce(const Run& run, std::vector<uint64_t>* beats_out) {
       const Neighbour e = match::UnpackNeighbour(beat);
       bool ok;
       if (r >= run.train_rows) {
-        ok = e.train == match::kNoTrain;
+        // The IP writes an empty slot as all ones; an index of all ones beside another distance is corrupt.
+        ok = beat == match::kNoNeighbourBeat;
       } else {
         ok = e.train >= run.train_first && e.train < run.train_first + run.train_rows && e.distance <= max_distance;
         if (ok && r > 0) {

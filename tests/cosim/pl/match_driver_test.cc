@@ -244,6 +244,22 @@ TEST(MatchDriver, CorruptResultsAreADecodeErrorWithTheAddress) {
                  "result beat");
 }
 
+// Found by fuzz_match_records: a beat with the empty slot's all-ones index but another distance was taken for an
+// empty slot. One train row and k = 4 leave ranks 1..3 empty; flipping the lowest distance bit of every beat the IP
+// writes keeps rank 0 plausible (wrong by one, undetectable) and makes the empty slots corrupt.
+TEST(MatchDriver, CorruptEmptySlotIsADecodeError) {
+  accel::AccelOptions options = Sim();
+  options.timeout = 1ms;
+  Engine accel(options);
+  const cv::Mat q = test::RandomDescriptors(20, 32, 256, 7), t = test::RandomDescriptors(1, 32, 256, 8);
+  ASSERT_EQ(Accelerated(accel, Metric::kHamming, q, t, 4), Golden(Metric::kHamming, q, t, 4));
+  ASSERT_EQ(accel.backend(), "sim") << accel.reason();
+  accel.twin().twin().ddr().faults().write_xor = uint64_t{1} << 32;
+  EXPECT_EQ(Accelerated(accel, Metric::kHamming, q, t, 4), Golden(Metric::kHamming, q, t, 4));
+  EXPECT_EQ(accel.backend(), "software");
+  EXPECT_NE(accel.reason().find("result beat"), std::string::npos) << accel.reason();
+}
+
 // A device tree that maps match_dma where the bitstream has nothing: every access is a decode error.
 class MisplacedDevice : public Device {
  public:

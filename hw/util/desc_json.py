@@ -18,6 +18,10 @@ def load_object(path, known_keys, required_keys=()):
         raise DescError(f"{path}: cannot read: {e.strerror}")
     except json.JSONDecodeError as e:
         raise DescError(f"{path}: not valid JSON: {e}")
+    except UnicodeDecodeError as e:
+        raise DescError(f"{path}: not UTF-8 text: byte 0x{e.object[e.start]:02x} at offset {e.start}")
+    except RecursionError:
+        raise DescError(f"{path}: nested too deeply")
     if not isinstance(raw, dict):
         raise DescError(f"{path}: the description must be a JSON object")
     for k in raw:

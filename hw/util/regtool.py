@@ -166,18 +166,20 @@ class Desc:
         if not isinstance(self.name, str) or not NAME_RE.match(self.name):
             raise DescError(f"{path}: name {self.name!r} must match [a-z][a-z0-9_]*")
         self.top = raw.get("top", self.name + "_accel")
+        if not isinstance(self.top, str) or not NAME_RE.match(self.top):
+            raise DescError(f"{path}: top {self.top!r} must match [a-z][a-z0-9_]*")
         self.id = check_u32(parse_int(raw["id"], f"{path}: id"), f"{path}: id")
         self.version = check_u32(parse_int(raw["version"], f"{path}: version"), f"{path}: version")
-        self.constants = self._parse_constants(raw.get("constants", []))
+        self.constants = self._parse_constants(self._list(raw.get("constants", []), f"{path}: constants"))
         self.summary = self.text(raw.get("summary", ""), f"{path}: summary")
-        self.params = self._parse_params(raw.get("params", []))
+        self.params = self._parse_params(self._list(raw.get("params", []), f"{path}: params"))
         self.regs = self._control_regs()
         self.args = []
         pos = self._parse_args(raw["args"])
         pos = self._place({}, pos, path)
         pos = self._add_identity_regs(pos)
         pos = self._add_param_regs(pos)
-        self._parse_registers(raw.get("registers", []), pos)
+        self._parse_registers(self._list(raw.get("registers", []), f"{path}: registers"), pos)
         self._check_register_names()
         self.span = max(r.offset for r in self.regs) + 4
         self.addr_width = max(4, (self.span - 1).bit_length())
@@ -191,6 +193,12 @@ class Desc:
         if not isinstance(raw["args"], list):
             raise DescError(f"{path}: args must be a list")
         return raw
+
+    @staticmethod
+    def _list(items, where):
+        if not isinstance(items, list):
+            raise DescError(f"{where}: expected a list, got {items!r}")
+        return items
 
     @staticmethod
     def _keys(obj, where, allowed):
@@ -251,9 +259,12 @@ class Desc:
                 raise DescError(f"{where}: name must match [A-Z][A-Z0-9_]*")
             if "default" not in p:
                 raise DescError(f"{where}: missing 'default'")
+            width = parse_int(p.get("width", 32), where + ".width")
+            if not 1 <= width <= 32:
+                raise DescError(f"{where} ({p['name']}): width {width} outside 1..32")
             params.append({"name": p["name"],
                            "default": check_u32(parse_int(p["default"], where + ".default"), where + ".default"),
-                           "width": parse_int(p.get("width", 32), where + ".width"),
+                           "width": width,
                            "desc": self.text(p.get("desc", ""), where + ".desc"),
                            "register": bool(p.get("register", True))})
         return params
@@ -952,9 +963,12 @@ def write_if_changed(path, text):
                 return
     except OSError:
         pass
-    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
-    with open(path, "w", encoding="utf-8") as f:
-        f.write(text)
+    try:
+        os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+        with open(path, "w", encoding="utf-8") as f:
+            f.write(text)
+    except OSError as e:
+        raise DescError(f"{path}: cannot write: {e.strerror}")
 
 
 def parse_args(argv):

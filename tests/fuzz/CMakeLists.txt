@@ -64,3 +64,14 @@ covis_add_fuzz_target(orb_records
   SOURCES ${PROJECT_SOURCE_DIR}/drivers/orb/orb_records.cc
   LIBS covis_orb_level_regs covis_orb_patch_regs)
 covis_add_fuzz_target(match_records LIBS covis_match_records)
+
+# hw/util/regtool.py is Python: a seeded mutation fuzzer of its own (regtool_fuzz.py) on the real register
+# descriptions, with the same two lengths.
+foreach(_kind smoke long)
+  string(TOUPPER ${_kind} _upper)
+  add_test(NAME fuzz_${_kind}_regtool
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/regtool_fuzz.py --source ${PROJECT_SOURCE_DIR}
+                   --seconds ${COVIS_FUZZ_${_upper}_SECONDS} --artifacts ${_fuzz_dir}/artifacts)
+endforeach()
+set_tests_properties(fuzz_smoke_regtool PROPERTIES LABELS "unit;fuzz" TIMEOUT 300)
+set_tests_properties(fuzz_long_regtool PROPERTIES LABELS "slow;fuzz" TIMEOUT 1200)

@@ -127,12 +127,34 @@ class RegtoolTest(unittest.TestCase):
             (dict(BASE, args=[{"name": "x", "dir": "in", "desc": "1..${NOPE}"}]), "${NOPE} names no constant"),
             # The register of parameter DEPTH is kDepth, and so would be a constant DEPTH.
             (dict(BASE, constants=[{"name": "DEPTH", "value": 1}]), "both generate the name kDepth"),
+            # Found by tests/fuzz/regtool_fuzz.py (each was a Python traceback or, for the width, a silent output).
+            (dict(BASE, params=1.5), "params: expected a list"),
+            (dict(BASE, constants="A"), "constants: expected a list"),
+            (dict(BASE, registers={"name": "r"}), "registers: expected a list"),
+            (dict(BASE, params=[{"name": "P", "default": 1, "width": 0}]), "width 0 outside 1..32"),
+            (dict(BASE, top=7), "top 7 must match"),
         ]
         for desc, message in cases:
             r = self.run_tool(self.write(desc))
             self.assertEqual(r.returncode, 2, msg=f"{desc}: {r.stderr}")
             self.assertIn(message, r.stderr)
             self.assertIn("demo.regs.json", r.stderr)
+
+    def test_undecodable_and_deeply_nested_files_are_desc_errors(self):
+        # Found by tests/fuzz/regtool_fuzz.py: a byte that is not UTF-8 ended in a UnicodeDecodeError traceback.
+        path = os.path.join(self.tmp.name, "demo.regs.json")
+        with open(path, "wb") as f:
+            f.write(json.dumps(BASE).encode()[:-1] + b'"\xa2"}')
+        r = self.run_tool(path)
+        self.assertEqual(r.returncode, 2, msg=r.stderr)
+        self.assertIn("not UTF-8 text: byte 0xa2", r.stderr)
+        self.assertNotIn("Traceback", r.stderr)
+        r = self.run_tool(self.write(dict(BASE, name="x" * 300)), "--sv-out", self.tmp.name)
+        self.assertEqual(r.returncode, 2, msg=r.stderr)
+        self.assertIn("cannot write", r.stderr)
+        r = self.run_tool(self.write("[" * 100000 + "]" * 100000))
+        self.assertEqual(r.returncode, 2, msg=r.stderr)
+        self.assertIn("nested too deeply", r.stderr)
 
     def test_doc_check_detects_a_stale_table(self):
         json_path = self.write(BASE)

@@ -128,6 +128,42 @@ void CheckPcdHeader(const std::filesystem::path& path) {
   }
 }
 
+// PCL 1.13's PLYReader packs red, green and blue into one field that it creates on "red" and fills on "blue"; a
+// vertex with blue but no red before it makes it write outside the cloud and stop on an assertion. The vertex
+// element's colour properties are therefore checked first: none, or red, green and blue (optionally "diffuse_"),
+// each once and in that order.
+void CheckPlyHeader(const std::filesystem::path& path) {
+  TextFileReader in(path, "point cloud", {std::size_t{1} << 30, std::size_t{4} << 10});
+  std::string line, element;
+  std::vector<std::string> colours;
+  bool ended = false;
+  for (int lines = 0; lines < 1024 && in.ReadLine(line); ++lines) {
+    std::istringstream words(line);
+    std::string key, word;
+    words >> key;
+    if (key == "end_header") {
+      ended = true;
+      break;
+    }
+    if (key == "element") {
+      words >> element;
+    } else if (key == "property" && element == "vertex") {
+      std::vector<std::string> rest;
+      while (words >> word) rest.push_back(word);
+      if (rest.empty()) continue;
+      std::string colour = rest.back();
+      if (colour.rfind("diffuse_", 0) == 0) colour = colour.substr(8);
+      if (colour == "red" || colour == "green" || colour == "blue") colours.push_back(colour);
+    }
+  }
+  auto fail = [&](const std::string& why) {
+    throw InputError("point cloud '" + path.string() + "' is not a valid PLY file: " + why);
+  };
+  if (!ended) fail("no end_header line");
+  if (!colours.empty() && colours != std::vector<std::string>{"red", "green", "blue"})
+    fail("the vertex colour properties must be red, green and blue, each once, in that order");
+}
+
 Cloud FromBlob(const pcl::PCLPointCloud2& blob, const std::string& name) {
   const std::size_t n = static_cast<std::size_t>(blob.width) * blob.height;
   if (n == 0) throw InputError("point cloud '" + name + "' has no points");
@@ -195,6 +231,7 @@ Cloud LoadCloud(const std::filesystem::path& path) {
         int version = 0;
         status = reader.read(name, blob, origin, orientation, version);
       } else if (ext == ".ply") {
+        CheckPlyHeader(path);
         pcl::PLYReader reader;
         int version = 0;
         status = reader.read(name, blob, origin, orientation, version);

@@ -68,6 +68,16 @@ TEST(CloudIo, DataAheadOfThePcdHeaderIsAnInputError) {
   fs::remove(path);
 }
 
+// Found by fuzz_cloud: PCL's PLY reader stops the process on an assertion for blue without red before it.
+TEST(CloudIo, PlyColoursOutOfOrderAreAnInputError) {
+  const fs::path path = TempPath("green_blue.ply");
+  WriteText(path, "ply\nformat ascii 1.0\nelement vertex 2\nproperty uchar green\nproperty uchar blue\nend_header\n1 2\n3 4\n");
+  ExpectInputErrorNamingFile(path);
+  WriteText(path, "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\n");
+  ExpectInputErrorNamingFile(path);  // no end_header
+  fs::remove(path);
+}
+
 TEST(CloudIo, AllNanAndZeroPointCloudsAreInputErrors) {
   const fs::path nan = TempPath("nan.pcd");
   WriteText(nan, AsciiPcd("nan nan nan\nnan nan nan\n", 2));

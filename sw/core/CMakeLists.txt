@@ -1,5 +1,6 @@
 add_library(covis_core STATIC
   data_dir.cc
+  file_storage_checks.cc
   image_io.cc
   real_images.cc
   stage_table.cc

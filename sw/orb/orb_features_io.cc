@@ -1,6 +1,7 @@
 #include "sw/orb/orb_features_io.h"
 
 #include "sw/core/error.h"
+#include "sw/core/file_storage_checks.h"
 
 namespace covis {
 
@@ -23,20 +24,25 @@ void WriteOrbFeatures(const std::filesystem::path& path, const std::vector<cv::K
 
 void ReadOrbFeatures(const std::filesystem::path& path, std::vector<cv::KeyPoint>* keypoints, cv::Mat* descriptors) {
   if (!std::filesystem::exists(path)) throw InputError("feature file not found: " + path.string());
+  CheckNoNulByte(path, "feature file " + path.string());
   cv::FileStorage fs;
   try {
     fs.open(path.string(), cv::FileStorage::READ);
   } catch (const cv::Exception& e) {
     throw InputError("cannot read " + path.string() + ": " + e.err);
+  } catch (const std::exception& e) {
+    // OpenCV's YAML parser lets std::length_error and the like escape on some corrupt files.
+    throw InputError("cannot read " + path.string() + ": " + e.what());
   }
   if (!fs.isOpened()) throw InputError("cannot read " + path.string());
-  const cv::FileNode k = fs["keypoints"], d = fs["descriptors"];
-  if (k.empty() || d.empty()) throw InputError(path.string() + " has no 'keypoints' and 'descriptors' nodes");
   try {
+    const cv::FileNode k = fs["keypoints"], d = fs["descriptors"];
+    if (k.empty() || d.empty()) throw InputError(path.string() + " has no 'keypoints' and 'descriptors' nodes");
+    CheckMatrixNode(d, path.string() + ": descriptors");
     cv::read(k, *keypoints);
     cv::read(d, *descriptors);
   } catch (const cv::Exception& e) {
-    // A node of the wrong shape (a matrix whose data does not fill rows x cols, a keypoint list cut short).
+    // A node of the wrong shape (a keypoint list cut short, a top level that is no map: operator[] asserts).
     throw InputError(path.string() + " holds malformed 'keypoints' or 'descriptors': " + e.err);
   }
 }

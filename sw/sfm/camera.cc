@@ -7,6 +7,7 @@
 #include <opencv2/calib3d.hpp>
 
 #include "sw/core/error.h"
+#include "sw/core/file_storage_checks.h"
 #include "sw/core/image_io.h"
 #include "sw/core/text_file.h"
 
@@ -58,22 +59,30 @@ Camera ReadKittiCalib(const std::filesystem::path& path) {
 }
 
 Camera ReadOpenCvCalib(const std::filesystem::path& path) {
+  CheckNoNulByte(path, "calibration file " + path.string());
   cv::FileStorage fs;
   try {
     if (!fs.open(path.string(), cv::FileStorage::READ)) throw InputError("cannot open calibration file " + path.string());
   } catch (const cv::Exception& e) {
     throw InputError("calibration file " + path.string() + " is not OpenCV YAML/XML: " + e.err);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    // OpenCV's YAML parser lets std::length_error and the like escape on some corrupt files.
+    throw InputError("calibration file " + path.string() + " is not OpenCV YAML/XML: " + e.what());
   }
   cv::Mat K, dist;
   double width = 0, height = 0;
   try {
+    CheckMatrixNode(fs["camera_matrix"], path.string() + ": camera_matrix");
+    CheckMatrixNode(fs["distortion_coefficients"], path.string() + ": distortion_coefficients");
     fs["camera_matrix"] >> K;
     fs["distortion_coefficients"] >> dist;
     // As doubles: OpenCV's int conversion of a real beyond int's range is undefined.
     if (!fs["image_width"].empty()) fs["image_width"] >> width;
     if (!fs["image_height"].empty()) fs["image_height"] >> height;
   } catch (const cv::Exception& e) {
-    // A matrix whose data does not fill rows x cols, or a node of the wrong kind.
+    // A node of the wrong kind, or a file of several YAML documents one of which is no map (operator[] asserts).
     throw InputError("calibration file " + path.string() + " holds a malformed node: " + e.err);
   }
   if (K.rows != 3 || K.cols != 3 || K.channels() != 1) throw InputError(path.string() + ": camera_matrix (3x3) missing");

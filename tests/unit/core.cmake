@@ -4,3 +4,5 @@ covis_add_gtest(real_images_test SOURCES core/real_images_test.cc LIBS covis_cor
 # Bounded reading of the text files covis parses, and image headers checked before decoding.
 covis_add_gtest(text_file_test SOURCES core/text_file_test.cc LIBS covis_core LABELS unit)
 covis_add_gtest(image_header_test SOURCES core/image_header_test.cc LIBS covis_core LABELS unit)
+# The checks made of OpenCV FileStorage files before OpenCV reads them (declared matrix sizes, NUL bytes).
+covis_add_gtest(file_storage_checks_test SOURCES core/file_storage_checks_test.cc LIBS covis_core LABELS unit)

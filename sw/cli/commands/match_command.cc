@@ -13,6 +13,7 @@
 #include "sw/cli/args.h"
 #include "sw/cli/command.h"
 #include "sw/core/error.h"
+#include "sw/core/file_storage_checks.h"
 #include "sw/core/image_io.h"
 #include "sw/match/knn_filters.h"
 #include "sw/match/knn_golden.h"
@@ -82,17 +83,24 @@ Features LoadFeatures(const std::string& path, int nfeatures) {
     throw InputError("feature file " + path + " is larger than " + std::to_string(kMaxFeatureFileBytes >> 20) +
                      " MiB (a million ORB descriptors take about 150 MB)");
   }
+  CheckNoNulByte(path, "feature file " + path);
   Features f;
   try {
     cv::FileStorage fs(path, cv::FileStorage::READ);
     if (!fs.isOpened()) throw InputError("cannot read feature file " + path);
     const cv::FileNode desc = fs["descriptors"];
     if (desc.empty() || desc.isNone()) throw InputError("feature file " + path + " has no 'descriptors' node");
+    CheckMatrixNode(desc, "feature file " + path + ": descriptors");
     cv::read(desc, f.descriptors);
     const cv::FileNode kps = fs["keypoints"];
     if (!kps.empty() && !kps.isNone()) cv::read(kps, f.keypoints);
   } catch (const cv::Exception& e) {
     throw InputError("feature file " + path + " is corrupt or not a cv::FileStorage file: " + e.err);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    // OpenCV's YAML parser lets std::length_error and the like escape on some corrupt files.
+    throw InputError("feature file " + path + " is corrupt or not a cv::FileStorage file: " + e.what());
   }
   if (f.descriptors.empty()) throw InputError("feature file " + path + ": 'descriptors' is empty or not a matrix");
   if (f.descriptors.type() != CV_8UC1 && f.descriptors.type() != CV_32FC1) {

@@ -65,6 +65,12 @@ TEST(OrbFeaturesIoTest, MalformedMatrixIsAnInputError) {
   cv::Mat descriptors;
   EXPECT_THROW(ReadOrbFeatures(path, &keypoints, &descriptors), InputError);
   std::filesystem::remove(path);
+  // A declared size the data does not hold is refused before OpenCV allocates it (here 2 GiB for 4 values).
+  const auto json = std::filesystem::temp_directory_path() / ("covis_features_" + std::to_string(::getpid()) + ".json");
+  std::ofstream(json) << R"({"keypoints": [1.0, 2.0, 31.0, 0.0, 0.0, 0, -1], "descriptors": {"type_id": "opencv-matrix", )"
+                         R"("rows": 65536, "cols": 32768, "dt": "u", "data": [1, 2, 3, 4]}})";
+  EXPECT_THROW(ReadOrbFeatures(json, &keypoints, &descriptors), InputError);
+  std::filesystem::remove(json);
 }
 
 }  // namespace

@@ -65,6 +65,13 @@ TEST(Camera, MalformedYamlNodesAreInputErrors) {
   const std::string full = k + "525., 0., 319.5, 0., 525., 239.5, 0., 0., 1. ]\n";
   EXPECT_THROW(ReadCalibration(Temp("huge.yaml", "%YAML:1.0\n---\nimage_width: 1e300\n" + full)), InputError);
   EXPECT_THROW(ReadCalibration(Temp("negative.yaml", "%YAML:1.0\n---\nimage_height: -480\n" + full)), InputError);
+  // OpenCV allocates the declared rows x cols before it looks at the data.
+  EXPECT_THROW(ReadCalibration(Temp("declared.yaml", "%YAML:1.0\n---\ncamera_matrix: !!opencv-matrix\n   rows: 3\n"
+                                                     "   cols: 1000000000\n   dt: d\n   data: [ 1. ]\n")),
+               InputError);
+  // OpenCV's YAML parser did not return on this file (the NUL byte in the third line).
+  const std::string nul_file("%YAML:1.K\n---\x8aimage_width :640\nim,\0<N5covis10Inp[ 6.1, -0.2, 0., 0 ]\n", 69);
+  EXPECT_THROW(ReadCalibration(Temp("nul.yaml", nul_file)), InputError);
   const Camera camera = ReadCalibration(Temp("sized.yaml", "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\n" + full));
   EXPECT_EQ(camera.width, 640);
   EXPECT_EQ(camera.height, 480);

@@ -1,0 +1,51 @@
+#include "sw/core/file_storage_checks.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "sw/core/error.h"
+
+namespace covis {
+namespace {
+
+cv::FileNode Node(cv::FileStorage& fs, const std::string& yaml) {
+  fs.open("%YAML:1.0\n---\nm: " + yaml, cv::FileStorage::READ | cv::FileStorage::MEMORY);
+  return fs["m"];
+}
+
+TEST(FileStorageChecks, MatrixNodeMustHoldWhatItDeclares) {
+  cv::FileStorage fs;
+  EXPECT_NO_THROW(CheckMatrixNode(Node(fs, "!!opencv-matrix\n   rows: 2\n   cols: 2\n   dt: d\n   data: [ 1, 2, 3, 4 ]\n"), "m"));
+  EXPECT_NO_THROW(CheckMatrixNode(Node(fs, "!!opencv-matrix\n   rows: 1\n   cols: 2\n   dt: \"2f\"\n   data: [ 1, 2, 3, 4 ]\n"), "m"));
+  EXPECT_NO_THROW(CheckMatrixNode(fs["absent"], "m"));
+  EXPECT_THROW(CheckMatrixNode(Node(fs, "!!opencv-matrix\n   rows: 2\n   cols: 2\n   dt: d\n   data: [ 1, 2, 3 ]\n"), "m"), InputError);
+  EXPECT_THROW(CheckMatrixNode(Node(fs, "!!opencv-matrix\n   rows: 100000\n   cols: 100000\n   dt: u\n   data: [ 1 ]\n"), "m"), InputError);
+  EXPECT_THROW(CheckMatrixNode(Node(fs, "!!opencv-matrix\n   rows: -1\n   cols: 2\n   dt: u\n   data: [ 1 ]\n"), "m"), InputError);
+  EXPECT_THROW(CheckMatrixNode(Node(fs, "!!opencv-matrix\n   rows: x\n   cols: 2\n   dt: u\n   data: [ 1, 2 ]\n"), "m"), InputError);
+  EXPECT_THROW(CheckMatrixNode(Node(fs, "!!opencv-matrix\n   rows: 1\n   cols: 2\n   data: [ 1, 2 ]\n"), "m"), InputError);
+  EXPECT_THROW(CheckMatrixNode(Node(fs, "[ 1, 2 ]\n"), "m"), InputError);
+}
+
+TEST(FileStorageChecks, TextWithANulByteIsRefused) {
+  const auto dir = std::filesystem::temp_directory_path() / ("covis_fs_checks_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "clean.yml") << "%YAML:1.0\n---\na: 1\n";
+  EXPECT_NO_THROW(CheckNoNulByte(dir / "clean.yml", "clean"));
+  std::ofstream(dir / "nul.yml", std::ios::binary) << std::string("%YAML:1.0\n---\na: \0 1\n", 21);
+  try {
+    CheckNoNulByte(dir / "nul.yml", "nul.yml");
+    FAIL() << "a NUL byte passed";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("offset 17"), std::string::npos) << e.what();
+  }
+  std::ofstream(dir / "packed.yml.gz", std::ios::binary) << std::string("\x1f\x8b\0\0", 4);
+  EXPECT_NO_THROW(CheckNoNulByte(dir / "packed.yml.gz", "gz"));  // compressed: FileStorage inflates it first
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace covis

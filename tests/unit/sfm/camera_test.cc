@@ -72,6 +72,9 @@ TEST(Camera, MalformedYamlNodesAreInputErrors) {
   // OpenCV's YAML parser did not return on this file (the NUL byte in the third line).
   const std::string nul_file("%YAML:1.K\n---\x8aimage_width :640\nim,\0<N5covis10Inp[ 6.1, -0.2, 0., 0 ]\n", 69);
   EXPECT_THROW(ReadCalibration(Temp("nul.yaml", nul_file)), InputError);
+  // OpenCV's operator[] asserts on a top level that is no map; its parser throws std::length_error on the second.
+  EXPECT_THROW(ReadCalibration(Temp("list.yaml", "%YAML:1.0\n- 1\n- 2\n")), InputError);
+  EXPECT_THROW(ReadCalibration(Temp("length.yaml", "%YAML:1.\n   s:0\n   :")), InputError);
   const Camera camera = ReadCalibration(Temp("sized.yaml", "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\n" + full));
   EXPECT_EQ(camera.width, 640);
   EXPECT_EQ(camera.height, 480);

@@ -44,19 +44,20 @@ void CheckMatrixNode(const cv::FileNode& node, const std::string& what) {
   }
 }
 
-void CheckNoNulByte(const std::filesystem::path& path, const std::string& what) {
+void CheckFileStorageText(const std::filesystem::path& path, const std::string& what) {
   if (path.extension() == ".gz") return;
   std::ifstream in(path, std::ios::binary);
-  char buffer[1 << 16];
+  std::string line;
   std::uintmax_t offset = 0;
-  while (in.read(buffer, sizeof(buffer)) || in.gcount() > 0) {
-    const auto got = static_cast<std::size_t>(in.gcount());
-    if (const void* nul = std::memchr(buffer, '\0', got)) {
-      throw InputError(what + " holds a NUL byte at offset " +
-                       std::to_string(offset + static_cast<std::size_t>(static_cast<const char*>(nul) - buffer)) +
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (const size_t nul = line.find('\0'); nul != std::string::npos) {
+      throw InputError(what + " holds a NUL byte at offset " + std::to_string(offset + nul) +
                        "; it is not YAML, XML or JSON text");
     }
-    offset += got;
+    if (line.rfind("---", 0) == 0 && line.find_first_not_of(" \t\r", 3) != std::string::npos) {
+      throw InputError(what + ":" + std::to_string(number) + ": text after the document marker '---'");
+    }
+    offset += line.size() + 1;
   }
 }
 

@@ -14,8 +14,9 @@ namespace covis {
 // passes (the caller decides whether it is needed).
 void CheckMatrixNode(const cv::FileNode& node, const std::string& what);
 
-// Throws InputError naming `what` when a FileStorage text file (any but .gz) holds a NUL byte: no YAML, XML or JSON
-// text has one, and OpenCV 4.6's YAML parser never returns on some files with one.
-void CheckNoNulByte(const std::filesystem::path& path, const std::string& what);
+// Throws InputError naming `what` when a FileStorage text file (any but .gz) holds a NUL byte or a line that starts
+// with the YAML document marker "---" and goes on with text: no YAML, XML or JSON file covis reads has either, and
+// OpenCV 4.6's YAML parser never returns on some files with them.
+void CheckFileStorageText(const std::filesystem::path& path, const std::string& what);
 
 }  // namespace covis

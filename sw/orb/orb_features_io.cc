@@ -24,7 +24,7 @@ void WriteOrbFeatures(const std::filesystem::path& path, const std::vector<cv::K
 
 void ReadOrbFeatures(const std::filesystem::path& path, std::vector<cv::KeyPoint>* keypoints, cv::Mat* descriptors) {
   if (!std::filesystem::exists(path)) throw InputError("feature file not found: " + path.string());
-  CheckNoNulByte(path, "feature file " + path.string());
+  CheckFileStorageText(path, "feature file " + path.string());
   cv::FileStorage fs;
   try {
     fs.open(path.string(), cv::FileStorage::READ);

@@ -120,6 +120,17 @@ void CheckPcdHeader(const std::filesystem::path& path) {
   if (data_kind == "binary" && file_bytes < header_bytes + points * point_bytes)
     fail("truncated: " + std::to_string(file_bytes - std::min<std::uintmax_t>(file_bytes, header_bytes)) + " data bytes for " +
          std::to_string(points) + " points of " + std::to_string(point_bytes) + " bytes");
+  if (data_kind != "ascii") {
+    // PCL 1.13 takes binary data that begins with FIELDS or COLUMNS for one more header line and then asks for
+    // terabytes.
+    std::ifstream data(path, std::ios::binary);
+    data.seekg(static_cast<std::streamoff>(header_bytes));
+    char start[7] = {};
+    data.read(start, sizeof(start));
+    const std::string begins(start, static_cast<std::size_t>(data.gcount()));
+    if (begins.rfind("FIELDS", 0) == 0 || begins.rfind("COLUMNS", 0) == 0)
+      fail("the binary data begins with a header keyword");
+  }
   if (data_kind == "binary_compressed") {
     std::uint32_t sizes[2] = {0, 0};
     if (points > 0 && !in.ReadBytes(reinterpret_cast<char*>(sizes), sizeof(sizes))) fail("truncated compressed data");
@@ -129,37 +140,48 @@ void CheckPcdHeader(const std::filesystem::path& path) {
 }
 
 // PCL 1.13's PLYReader packs red, green and blue into one field that it creates on "red" and fills on "blue"; a
-// vertex with blue but no red before it makes it write outside the cloud and stop on an assertion. The vertex
-// element's colour properties are therefore checked first: none, or red, green and blue (optionally "diffuse_"),
-// each once and in that order.
+// vertex with blue but no red before it, or colours without the coordinates, makes it write outside the cloud and
+// stop on an assertion. The header is therefore checked first: only PLY header keywords, properties spelled
+// "property <type> <name>" or "property list <count type> <type> <name>", a vertex with x, y and z, and colours
+// none or uchar red, green and blue (optionally "diffuse_"), each once and in that order.
 void CheckPlyHeader(const std::filesystem::path& path) {
-  TextFileReader in(path, "point cloud", {std::size_t{1} << 30, std::size_t{4} << 10});
-  std::string line, element;
-  std::vector<std::string> colours;
-  bool ended = false;
-  for (int lines = 0; lines < 1024 && in.ReadLine(line); ++lines) {
-    std::istringstream words(line);
-    std::string key, word;
-    words >> key;
-    if (key == "end_header") {
-      ended = true;
-      break;
-    }
-    if (key == "element") {
-      words >> element;
-    } else if (key == "property" && element == "vertex") {
-      std::vector<std::string> rest;
-      while (words >> word) rest.push_back(word);
-      if (rest.empty()) continue;
-      std::string colour = rest.back();
-      if (colour.rfind("diffuse_", 0) == 0) colour = colour.substr(8);
-      if (colour == "red" || colour == "green" || colour == "blue") colours.push_back(colour);
-    }
-  }
   auto fail = [&](const std::string& why) {
     throw InputError("point cloud '" + path.string() + "' is not a valid PLY file: " + why);
   };
+  static const std::set<std::string> kKeywords = {"ply", "format", "comment", "obj_info", "element", "property"};
+  TextFileReader in(path, "point cloud", {std::size_t{1} << 30, std::size_t{4} << 10});
+  std::string line, element;
+  std::vector<std::string> colours;
+  std::set<std::string> vertex_properties;
+  bool ended = false;
+  for (int lines = 0; lines < 1024 && in.ReadLine(line); ++lines) {
+    std::istringstream words(line);
+    std::vector<std::string> w;
+    for (std::string word; words >> word;) w.push_back(word);
+    if (w.empty()) continue;
+    if (w[0] == "end_header") {
+      ended = true;
+      break;
+    }
+    if (kKeywords.count(w[0]) == 0) fail("line " + std::to_string(in.line_number()) + " is no PLY header line");
+    if (w[0] == "element") {
+      element = w.size() > 1 ? w[1] : "";
+    } else if (w[0] == "property") {
+      const bool list = w.size() > 1 && w[1] == "list";
+      if (w.size() != (list ? 5u : 3u)) fail("line " + std::to_string(in.line_number()) + " is no property line");
+      if (element != "vertex") continue;
+      std::string name = w.back();
+      vertex_properties.insert(name);
+      if (name.rfind("diffuse_", 0) == 0) name = name.substr(8);
+      if (name == "red" || name == "green" || name == "blue") {
+        if (list || (w[1] != "uchar" && w[1] != "uint8")) fail("the vertex colour '" + w.back() + "' is not uchar");
+        colours.push_back(name);
+      }
+    }
+  }
   if (!ended) fail("no end_header line");
+  for (const char* axis : {"x", "y", "z"})
+    if (vertex_properties.count(axis) == 0) fail(std::string("the vertex has no '") + axis + "' property");
   if (!colours.empty() && colours != std::vector<std::string>{"red", "green", "blue"})
     fail("the vertex colour properties must be red, green and blue, each once, in that order");
 }

@@ -59,7 +59,7 @@ Camera ReadKittiCalib(const std::filesystem::path& path) {
 }
 
 Camera ReadOpenCvCalib(const std::filesystem::path& path) {
-  CheckNoNulByte(path, "calibration file " + path.string());
+  CheckFileStorageText(path, "calibration file " + path.string());
   cv::FileStorage fs;
   try {
     if (!fs.open(path.string(), cv::FileStorage::READ)) throw InputError("cannot open calibration file " + path.string());

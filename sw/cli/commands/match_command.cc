@@ -83,7 +83,7 @@ Features LoadFeatures(const std::string& path, int nfeatures) {
     throw InputError("feature file " + path + " is larger than " + std::to_string(kMaxFeatureFileBytes >> 20) +
                      " MiB (a million ORB descriptors take about 150 MB)");
   }
-  CheckNoNulByte(path, "feature file " + path);
+  CheckFileStorageText(path, "feature file " + path);
   Features f;
   try {
     cv::FileStorage fs(path, cv::FileStorage::READ);

@@ -34,16 +34,21 @@ TEST(FileStorageChecks, TextWithANulByteIsRefused) {
   const auto dir = std::filesystem::temp_directory_path() / ("covis_fs_checks_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "clean.yml") << "%YAML:1.0\n---\na: 1\n";
-  EXPECT_NO_THROW(CheckNoNulByte(dir / "clean.yml", "clean"));
+  EXPECT_NO_THROW(CheckFileStorageText(dir / "clean.yml", "clean"));
   std::ofstream(dir / "nul.yml", std::ios::binary) << std::string("%YAML:1.0\n---\na: \0 1\n", 21);
   try {
-    CheckNoNulByte(dir / "nul.yml", "nul.yml");
+    CheckFileStorageText(dir / "nul.yml", "nul.yml");
     FAIL() << "a NUL byte passed";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("offset 17"), std::string::npos) << e.what();
   }
+  // OpenCV's YAML parser did not return on this one (text after '---', then a '-- -' line).
+  std::ofstream(dir / "marker.yml") << "%YAML:1.0\n---r:0\n-- -\n";
+  EXPECT_THROW(CheckFileStorageText(dir / "marker.yml", "marker.yml"), InputError);
+  std::ofstream(dir / "marker.yml") << "%YAML:1.0\n--- \na: 1\n";
+  EXPECT_NO_THROW(CheckFileStorageText(dir / "marker.yml", "marker.yml"));
   std::ofstream(dir / "packed.yml.gz", std::ios::binary) << std::string("\x1f\x8b\0\0", 4);
-  EXPECT_NO_THROW(CheckNoNulByte(dir / "packed.yml.gz", "gz"));  // compressed: FileStorage inflates it first
+  EXPECT_NO_THROW(CheckFileStorageText(dir / "packed.yml.gz", "gz"));  // compressed: FileStorage inflates it first
   std::filesystem::remove_all(dir);
 }
 

@@ -75,6 +75,27 @@ TEST(CloudIo, PlyColoursOutOfOrderAreAnInputError) {
   ExpectInputErrorNamingFile(path);
   WriteText(path, "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\n");
   ExpectInputErrorNamingFile(path);  // no end_header
+  // Colours in order after mangled property lines (the second input of that assertion), and colours without
+  // coordinates (refused before PCL, as the coordinates are needed anyway).
+  WriteText(path, "ply\nformat ascii 1.0\nelement vertex 1\npropertyroperty float z\nproperty uchar rerty uchar red\n"
+                  "property uchar green\nproperty uchar blue\nend_header\n1 2 3\n");
+  ExpectInputErrorNamingFile(path);
+  WriteText(path, "ply\nformat ascii 1.0\nelement vertex 1\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"
+                  "end_header\n1 2 3\n");
+  ExpectInputErrorNamingFile(path);
+  fs::remove(path);
+}
+
+// Found by fuzz_cloud: PCL's reader took binary data beginning with FIELDS for a header line and asked for
+// about 100 TB.
+TEST(CloudIo, BinaryDataThatLooksLikeAHeaderLineIsAnInputError) {
+  const fs::path path = TempPath("fields_data.pcd");
+  const std::string head = "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 4\nHEIGHT 1\n"
+                           "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS 4\nDATA binary\n";
+  WriteText(path, head + "FIELDS" + std::string(42, '\0'));
+  ExpectInputErrorNamingFile(path);
+  WriteText(path, head + std::string(48, '\0'));
+  EXPECT_EQ(LoadCloud(path).size(), 4u);
   fs::remove(path);
 }
 

@@ -75,6 +75,7 @@ TEST(Camera, MalformedYamlNodesAreInputErrors) {
   // OpenCV's operator[] asserts on a top level that is no map; its parser throws std::length_error on the second.
   EXPECT_THROW(ReadCalibration(Temp("list.yaml", "%YAML:1.0\n- 1\n- 2\n")), InputError);
   EXPECT_THROW(ReadCalibration(Temp("length.yaml", "%YAML:1.\n   s:0\n   :")), InputError);
+  EXPECT_THROW(ReadCalibration(Temp("marker.yaml", "%YAML:1.0\n---r:0\n-- -\n")), InputError);  // did not return
   const Camera camera = ReadCalibration(Temp("sized.yaml", "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\n" + full));
   EXPECT_EQ(camera.width, 640);
   EXPECT_EQ(camera.height, 480);

@@ -120,16 +120,16 @@ void CheckPcdHeader(const std::filesystem::path& path) {
   if (data_kind == "binary" && file_bytes < header_bytes + points * point_bytes)
     fail("truncated: " + std::to_string(file_bytes - std::min<std::uintmax_t>(file_bytes, header_bytes)) + " data bytes for " +
          std::to_string(points) + " points of " + std::to_string(point_bytes) + " bytes");
-  if (data_kind != "ascii") {
-    // PCL 1.13 takes binary data that begins with FIELDS or COLUMNS for one more header line and then asks for
-    // terabytes.
+  {
+    // PCL 1.13 takes data (ascii or binary) that begins with FIELDS or COLUMNS for one more header line and then
+    // asks for terabytes.
     std::ifstream data(path, std::ios::binary);
     data.seekg(static_cast<std::streamoff>(header_bytes));
     char start[7] = {};
     data.read(start, sizeof(start));
     const std::string begins(start, static_cast<std::size_t>(data.gcount()));
     if (begins.rfind("FIELDS", 0) == 0 || begins.rfind("COLUMNS", 0) == 0)
-      fail("the binary data begins with a header keyword");
+      fail("the data begins with a header keyword");
   }
   if (data_kind == "binary_compressed") {
     std::uint32_t sizes[2] = {0, 0};

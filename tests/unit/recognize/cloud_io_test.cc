@@ -86,13 +86,15 @@ TEST(CloudIo, PlyColoursOutOfOrderAreAnInputError) {
   fs::remove(path);
 }
 
-// Found by fuzz_cloud: PCL's reader took binary data beginning with FIELDS for a header line and asked for
+// Found by fuzz_cloud: PCL's reader took data beginning with FIELDS or COLUMNS for a header line and asked for
 // about 100 TB.
 TEST(CloudIo, BinaryDataThatLooksLikeAHeaderLineIsAnInputError) {
   const fs::path path = TempPath("fields_data.pcd");
   const std::string head = "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 4\nHEIGHT 1\n"
                            "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS 4\nDATA binary\n";
   WriteText(path, head + "FIELDS" + std::string(42, '\0'));
+  ExpectInputErrorNamingFile(path);
+  WriteText(path, AsciiPcd("COLUMNS0760700700\n", 1));
   ExpectInputErrorNamingFile(path);
   WriteText(path, head + std::string(48, '\0'));
   EXPECT_EQ(LoadCloud(path).size(), 4u);

@@ -59,6 +59,9 @@ std::size_t DatatypeSize(std::uint8_t datatype) {
 }
 
 
+const std::set<std::string> kPcdKeywords = {"VERSION", "FIELDS", "COLUMNS",   "SIZE",   "TYPE", "COUNT",
+                                            "WIDTH",   "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
+
 // PCL 1.13's PCDReader dereferences header fields it never found (it crashes on a file that is not a PCD), so the
 // header is validated here first: every field list of one length, WIDTH x HEIGHT = POINTS, a known DATA kind, and for
 // binary data enough bytes behind the header.
@@ -79,9 +82,7 @@ void CheckPcdHeader(const std::filesystem::path& path) {
     while (words >> word) values.push_back(word);
     // PCL reads a line it does not know as header too and then fails inside (a null dereference for data lines
     // ahead of the header), so only the PCD keywords may come before DATA.
-    static const std::set<std::string> kKeywords = {"VERSION", "FIELDS", "COLUMNS", "SIZE",   "TYPE", "COUNT",
-                                                    "WIDTH",   "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
-    if (kKeywords.count(key) == 0) {
+    if (kPcdKeywords.count(key) == 0) {
       throw InputError("point cloud '" + name + "' is not a valid PCD file: line " + std::to_string(in.line_number()) +
                        " is neither a comment nor a header keyword");
     }
@@ -121,15 +122,15 @@ void CheckPcdHeader(const std::filesystem::path& path) {
     fail("truncated: " + std::to_string(file_bytes - std::min<std::uintmax_t>(file_bytes, header_bytes)) + " data bytes for " +
          std::to_string(points) + " points of " + std::to_string(point_bytes) + " bytes");
   {
-    // PCL 1.13 takes data (ascii or binary) that begins with FIELDS or COLUMNS for one more header line and then
-    // asks for terabytes.
+    // PCL 1.13 takes data (ascii or binary) that begins with a header keyword (FIELDS, COLUMNS, COUNT...) for one
+    // more header line and then asks for terabytes.
     std::ifstream data(path, std::ios::binary);
     data.seekg(static_cast<std::streamoff>(header_bytes));
-    char start[7] = {};
+    char start[9] = {};
     data.read(start, sizeof(start));
     const std::string begins(start, static_cast<std::size_t>(data.gcount()));
-    if (begins.rfind("FIELDS", 0) == 0 || begins.rfind("COLUMNS", 0) == 0)
-      fail("the data begins with a header keyword");
+    for (const std::string& keyword : kPcdKeywords)
+      if (begins.rfind(keyword, 0) == 0) fail("the data begins with the header keyword " + keyword);
   }
   if (data_kind == "binary_compressed") {
     std::uint32_t sizes[2] = {0, 0};

@@ -86,7 +86,7 @@ TEST(CloudIo, PlyColoursOutOfOrderAreAnInputError) {
   fs::remove(path);
 }
 
-// Found by fuzz_cloud: PCL's reader took data beginning with FIELDS or COLUMNS for a header line and asked for
+// Found by fuzz_cloud: PCL's reader took data beginning with FIELDS, COLUMNS or COUNT for a header line and asked for
 // about 100 TB.
 TEST(CloudIo, BinaryDataThatLooksLikeAHeaderLineIsAnInputError) {
   const fs::path path = TempPath("fields_data.pcd");
@@ -95,6 +95,8 @@ TEST(CloudIo, BinaryDataThatLooksLikeAHeaderLineIsAnInputError) {
   WriteText(path, head + "FIELDS" + std::string(42, '\0'));
   ExpectInputErrorNamingFile(path);
   WriteText(path, AsciiPcd("COLUMNS0760700700\n", 1));
+  ExpectInputErrorNamingFile(path);
+  WriteText(path, head + "COUNT" + std::string(43, '\x9e'));
   ExpectInputErrorNamingFile(path);
   WriteText(path, head + std::string(48, '\0'));
   EXPECT_EQ(LoadCloud(path).size(), 4u);

@@ -167,6 +167,12 @@ void CheckPlyHeader(const std::filesystem::path& path) {
     if (kKeywords.count(w[0]) == 0) fail("line " + std::to_string(in.line_number()) + " is no PLY header line");
     if (w[0] == "element") {
       element = w.size() > 1 ? w[1] : "";
+      // Every element takes at least one byte of the file; PCL sizes the cloud from the count before reading.
+      std::error_code ec;
+      const std::string count = w.size() == 3 ? w[2] : "";
+      if (count.empty() || count.size() > 12 || count.find_first_not_of("0123456789") != std::string::npos ||
+          std::stoull(count) > std::filesystem::file_size(path, ec))
+        fail("line " + std::to_string(in.line_number()) + ": element count '" + count + "' is not a count the file holds");
     } else if (w[0] == "property") {
       const bool list = w.size() > 1 && w[1] == "list";
       if (w.size() != (list ? 5u : 3u)) fail("line " + std::to_string(in.line_number()) + " is no property line");

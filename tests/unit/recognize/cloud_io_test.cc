@@ -83,6 +83,10 @@ TEST(CloudIo, PlyColoursOutOfOrderAreAnInputError) {
   WriteText(path, "ply\nformat ascii 1.0\nelement vertex 1\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"
                   "end_header\n1 2 3\n");
   ExpectInputErrorNamingFile(path);
+  // PCL sized the cloud from a negative count (52 GB).
+  WriteText(path, "ply\nformat ascii 1.0\nelement vertex -20\nproperty float x\nproperty float y\nproperty float z\n"
+                  "end_header\n1 2 3\n");
+  ExpectInputErrorNamingFile(path);
   fs::remove(path);
 }
 

@@ -74,7 +74,13 @@ void CheckPcdHeader(const std::filesystem::path& path) {
   std::size_t header_bytes = 0;
   for (int lines = 0; lines < 64 && in.ReadLine(line); ++lines) {
     header_bytes = in.bytes_read();
-    if (line.empty() || line[0] == '#') continue;
+    if (!line.empty() && line[0] == '#') continue;
+    // PCL splits header lines at spaces and tabs only; other control bytes ("\v", a second "\r") made it count
+    // fields differently from this check and dereference a field it never found.
+    if (std::any_of(line.begin(), line.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 && c != '\t'; }))
+      throw InputError("point cloud '" + name + "' is not a valid PCD file: header line " +
+                       std::to_string(in.line_number()) + " holds a control character");
+    if (line.find_first_not_of(" \t") == std::string::npos) continue;
     std::istringstream words(line);
     std::string key, word;
     words >> key;
@@ -111,6 +117,7 @@ void CheckPcdHeader(const std::filesystem::path& path) {
   for (std::size_t i = 0; i < nfields; ++i) {
     const auto size = number("SIZE", i);
     const auto count = keys["COUNT"].empty() ? 1ull : number("COUNT", i);
+    if (count == 0) fail("COUNT 0 for field " + keys["FIELDS"][i]);
     if (size != 1 && size != 2 && size != 4 && size != 8) fail("SIZE " + std::to_string(size) + " is not 1, 2, 4 or 8");
     point_bytes += size * count;
   }

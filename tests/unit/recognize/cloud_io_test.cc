@@ -63,6 +63,11 @@ TEST(CloudIo, DataAheadOfThePcdHeaderIsAnInputError) {
   const fs::path path = TempPath("data_first.pcd");
   WriteText(path, "0.5 0.5 0.5\n" + AsciiPcd("1 2 3\n4 5 6\n", 2));
   ExpectInputErrorNamingFile(path);
+  // Control bytes inside the header made PCL count the fields differently (the same null dereference).
+  std::string vt = AsciiPcd("1 2 3\n4 5 6\n", 2);
+  vt.replace(vt.find("FIELDS x"), 8, "FIELDS x\v\v");
+  WriteText(path, vt);
+  ExpectInputErrorNamingFile(path);
   WriteText(path, AsciiPcd("1 2 3\n4 5 6\n", 2));
   EXPECT_EQ(LoadCloud(path).size(), 2u);
   fs::remove(path);

@@ -75,11 +75,14 @@ void CheckPcdHeader(const std::filesystem::path& path) {
   for (int lines = 0; lines < 64 && in.ReadLine(line); ++lines) {
     header_bytes = in.bytes_read();
     if (!line.empty() && line[0] == '#') continue;
-    // PCL splits header lines at spaces and tabs only; other control bytes ("\v", a second "\r") made it count
+    // PCL splits header lines at spaces and tabs only; other bytes ("\v", a second "\r", 0xA7) made it count
     // fields differently from this check and dereference a field it never found.
-    if (std::any_of(line.begin(), line.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 && c != '\t'; }))
+    if (std::any_of(line.begin(), line.end(), [](char c) {
+          const auto u = static_cast<unsigned char>(c);
+          return (u < 0x20 && c != '\t') || u > 0x7e;
+        }))
       throw InputError("point cloud '" + name + "' is not a valid PCD file: header line " +
-                       std::to_string(in.line_number()) + " holds a control character");
+                       std::to_string(in.line_number()) + " holds a byte that is not printable ASCII");
     if (line.find_first_not_of(" \t") == std::string::npos) continue;
     std::istringstream words(line);
     std::string key, word;
@@ -118,6 +121,8 @@ void CheckPcdHeader(const std::filesystem::path& path) {
     const auto size = number("SIZE", i);
     const auto count = keys["COUNT"].empty() ? 1ull : number("COUNT", i);
     if (count == 0) fail("COUNT 0 for field " + keys["FIELDS"][i]);
+    const std::string& type = keys["TYPE"][i];
+    if (type != "F" && type != "U" && type != "I") fail("TYPE '" + type + "' is not F, U or I");
     if (size != 1 && size != 2 && size != 4 && size != 8) fail("SIZE " + std::to_string(size) + " is not 1, 2, 4 or 8");
     point_bytes += size * count;
   }

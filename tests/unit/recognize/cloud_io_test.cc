@@ -68,6 +68,10 @@ TEST(CloudIo, DataAheadOfThePcdHeaderIsAnInputError) {
   vt.replace(vt.find("FIELDS x"), 8, "FIELDS x\v\v");
   WriteText(path, vt);
   ExpectInputErrorNamingFile(path);
+  std::string type = AsciiPcd("1 2 3\n4 5 6\n", 2);
+  type.replace(type.find("TYPE F"), 6, "TYPE \xff" "F");
+  WriteText(path, type);
+  ExpectInputErrorNamingFile(path);
   WriteText(path, AsciiPcd("1 2 3\n4 5 6\n", 2));
   EXPECT_EQ(LoadCloud(path).size(), 2u);
   fs::remove(path);

@@ -83,7 +83,10 @@ void CheckPcdHeader(const std::filesystem::path& path) {
         }))
       throw InputError("point cloud '" + name + "' is not a valid PCD file: header line " +
                        std::to_string(in.line_number()) + " holds a byte that is not printable ASCII");
-    if (line.find_first_not_of(" \t") == std::string::npos) continue;
+    // PCL reads a blank header line as a keyword it then never finds (the same null dereference).
+    if (line.find_first_not_of(" \t") == std::string::npos)
+      throw InputError("point cloud '" + name + "' is not a valid PCD file: header line " +
+                       std::to_string(in.line_number()) + " is blank");
     std::istringstream words(line);
     std::string key, word;
     words >> key;

@@ -72,6 +72,8 @@ TEST(CloudIo, DataAheadOfThePcdHeaderIsAnInputError) {
   type.replace(type.find("TYPE F"), 6, "TYPE \xff" "F");
   WriteText(path, type);
   ExpectInputErrorNamingFile(path);
+  WriteText(path, " \n" + AsciiPcd("1 2 3\n4 5 6\n", 2));  // a blank header line
+  ExpectInputErrorNamingFile(path);
   WriteText(path, AsciiPcd("1 2 3\n4 5 6\n", 2));
   EXPECT_EQ(LoadCloud(path).size(), 2u);
   fs::remove(path);

@@ -1,6 +1,7 @@
 add_library(covis_core STATIC
   atomic_file.cc
   data_dir.cc
+  file_storage_checks.cc
   image_io.cc
   output_folder.cc
   real_images.cc

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <map>
 #include <optional>
+#include <set>
 #include <sstream>
 
 #include <pcl/PCLPointCloud2.h>
@@ -59,6 +60,9 @@ std::size_t DatatypeSize(std::uint8_t datatype) {
 }
 
 
+const std::set<std::string> kPcdKeywords = {"VERSION", "FIELDS", "COLUMNS",   "SIZE",   "TYPE", "COUNT",
+                                            "WIDTH",   "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
+
 // PCL 1.13's PCDReader dereferences header fields it never found (it crashes on a file that is not a PCD), so the
 // header is validated here first: every field list of one length, WIDTH x HEIGHT = POINTS, a known DATA kind, and for
 // binary data enough bytes behind the header.
@@ -71,12 +75,30 @@ void CheckPcdHeader(const std::filesystem::path& path) {
   std::size_t header_bytes = 0;
   for (int lines = 0; lines < 64 && in.ReadLine(line); ++lines) {
     header_bytes = in.bytes_read();
-    if (line.empty() || line[0] == '#') continue;
+    if (!line.empty() && line[0] == '#') continue;
+    // PCL splits header lines at spaces and tabs only; other bytes ("\v", a second "\r", 0xA7) made it count
+    // fields differently from this check and dereference a field it never found.
+    if (std::any_of(line.begin(), line.end(), [](char c) {
+          const auto u = static_cast<unsigned char>(c);
+          return (u < 0x20 && c != '\t') || u > 0x7e;
+        }))
+      throw InputError("point cloud '" + name + "' is not a valid PCD file: header line " +
+                       std::to_string(in.line_number()) + " holds a byte that is not printable ASCII");
+    // PCL reads a blank header line as a keyword it then never finds (the same null dereference).
+    if (line.find_first_not_of(" \t") == std::string::npos)
+      throw InputError("point cloud '" + name + "' is not a valid PCD file: header line " +
+                       std::to_string(in.line_number()) + " is blank");
     std::istringstream words(line);
     std::string key, word;
     words >> key;
     std::vector<std::string> values;
     while (words >> word) values.push_back(word);
+    // PCL reads a line it does not know as header too and then fails inside (a null dereference for data lines
+    // ahead of the header), so only the PCD keywords may come before DATA.
+    if (kPcdKeywords.count(key) == 0) {
+      throw InputError("point cloud '" + name + "' is not a valid PCD file: line " + std::to_string(in.line_number()) +
+                       " is neither a comment nor a header keyword");
+    }
     if (key == "DATA") {
       data_kind = values.empty() ? "" : values[0];
       break;
@@ -102,6 +124,9 @@ void CheckPcdHeader(const std::filesystem::path& path) {
   for (std::size_t i = 0; i < nfields; ++i) {
     const auto size = number("SIZE", i);
     const auto count = keys["COUNT"].empty() ? 1ull : number("COUNT", i);
+    if (count == 0) fail("COUNT 0 for field " + keys["FIELDS"][i]);
+    const std::string& type = keys["TYPE"][i];
+    if (type != "F" && type != "U" && type != "I") fail("TYPE '" + type + "' is not F, U or I");
     if (size != 1 && size != 2 && size != 4 && size != 8) fail("SIZE " + std::to_string(size) + " is not 1, 2, 4 or 8");
     point_bytes += size * count;
   }
@@ -112,12 +137,76 @@ void CheckPcdHeader(const std::filesystem::path& path) {
   if (data_kind == "binary" && file_bytes < header_bytes + points * point_bytes)
     fail("truncated: " + std::to_string(file_bytes - std::min<std::uintmax_t>(file_bytes, header_bytes)) + " data bytes for " +
          std::to_string(points) + " points of " + std::to_string(point_bytes) + " bytes");
+  {
+    // PCL 1.13 takes data (ascii or binary) that begins with a header keyword (FIELDS, COLUMNS, COUNT...) for one
+    // more header line and then asks for terabytes.
+    std::ifstream data(path, std::ios::binary);
+    data.seekg(static_cast<std::streamoff>(header_bytes));
+    char start[9] = {};
+    data.read(start, sizeof(start));
+    const std::string begins(start, static_cast<std::size_t>(data.gcount()));
+    for (const std::string& keyword : kPcdKeywords)
+      if (begins.rfind(keyword, 0) == 0) fail("the data begins with the header keyword " + keyword);
+  }
   if (data_kind == "binary_compressed") {
     std::uint32_t sizes[2] = {0, 0};
     if (points > 0 && !in.ReadBytes(reinterpret_cast<char*>(sizes), sizeof(sizes))) fail("truncated compressed data");
     if (points > 0 && (sizes[0] > file_bytes - header_bytes - 8 || sizes[1] != points * point_bytes))
       fail("compressed block sizes do not match the file (truncated or corrupt)");
   }
+}
+
+// PCL 1.13's PLYReader packs red, green and blue into one field that it creates on "red" and fills on "blue"; a
+// vertex with blue but no red before it, or colours without the coordinates, makes it write outside the cloud and
+// stop on an assertion. The header is therefore checked first: only PLY header keywords, properties spelled
+// "property <type> <name>" or "property list <count type> <type> <name>", a vertex with x, y and z, and colours
+// none or uchar red, green and blue (optionally "diffuse_"), each once and in that order.
+void CheckPlyHeader(const std::filesystem::path& path) {
+  auto fail = [&](const std::string& why) {
+    throw InputError("point cloud '" + path.string() + "' is not a valid PLY file: " + why);
+  };
+  static const std::set<std::string> kKeywords = {"ply", "format", "comment", "obj_info", "element", "property"};
+  TextFileReader in(path, "point cloud", {std::size_t{1} << 30, std::size_t{4} << 10});
+  std::string line, element;
+  std::vector<std::string> colours;
+  std::set<std::string> vertex_properties;
+  bool ended = false;
+  for (int lines = 0; lines < 1024 && in.ReadLine(line); ++lines) {
+    std::istringstream words(line);
+    std::vector<std::string> w;
+    for (std::string word; words >> word;) w.push_back(word);
+    if (w.empty()) continue;
+    if (w[0] == "end_header") {
+      ended = true;
+      break;
+    }
+    if (kKeywords.count(w[0]) == 0) fail("line " + std::to_string(in.line_number()) + " is no PLY header line");
+    if (w[0] == "element") {
+      element = w.size() > 1 ? w[1] : "";
+      // Every element takes at least one byte of the file; PCL sizes the cloud from the count before reading.
+      std::error_code ec;
+      const std::string count = w.size() == 3 ? w[2] : "";
+      if (count.empty() || count.size() > 12 || count.find_first_not_of("0123456789") != std::string::npos ||
+          std::stoull(count) > std::filesystem::file_size(path, ec))
+        fail("line " + std::to_string(in.line_number()) + ": element count '" + count + "' is not a count the file holds");
+    } else if (w[0] == "property") {
+      const bool list = w.size() > 1 && w[1] == "list";
+      if (w.size() != (list ? 5u : 3u)) fail("line " + std::to_string(in.line_number()) + " is no property line");
+      if (element != "vertex") continue;
+      std::string name = w.back();
+      vertex_properties.insert(name);
+      if (name.rfind("diffuse_", 0) == 0) name = name.substr(8);
+      if (name == "red" || name == "green" || name == "blue") {
+        if (list || (w[1] != "uchar" && w[1] != "uint8")) fail("the vertex colour '" + w.back() + "' is not uchar");
+        colours.push_back(name);
+      }
+    }
+  }
+  if (!ended) fail("no end_header line");
+  for (const char* axis : {"x", "y", "z"})
+    if (vertex_properties.count(axis) == 0) fail(std::string("the vertex has no '") + axis + "' property");
+  if (!colours.empty() && colours != std::vector<std::string>{"red", "green", "blue"})
+    fail("the vertex colour properties must be red, green and blue, each once, in that order");
 }
 
 Cloud FromBlob(const pcl::PCLPointCloud2& blob, const std::string& name) {
@@ -187,6 +276,7 @@ Cloud LoadCloud(const std::filesystem::path& path) {
         int version = 0;
         status = reader.read(name, blob, origin, orientation, version);
       } else if (ext == ".ply") {
+        CheckPlyHeader(path);
         pcl::PLYReader reader;
         int version = 0;
         status = reader.read(name, blob, origin, orientation, version);

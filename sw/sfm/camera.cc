@@ -7,6 +7,8 @@
 #include <opencv2/calib3d.hpp>
 
 #include "sw/core/error.h"
+#include "sw/core/file_storage_checks.h"
+#include "sw/core/image_io.h"
 #include "sw/core/text_file.h"
 
 namespace covis::sfm {
@@ -57,16 +59,33 @@ Camera ReadKittiCalib(const std::filesystem::path& path) {
 }
 
 Camera ReadOpenCvCalib(const std::filesystem::path& path) {
+  CheckFileStorageText(path, "calibration file " + path.string());
   cv::FileStorage fs;
   try {
     if (!fs.open(path.string(), cv::FileStorage::READ)) throw InputError("cannot open calibration file " + path.string());
   } catch (const cv::Exception& e) {
     throw InputError("calibration file " + path.string() + " is not OpenCV YAML/XML: " + e.err);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    // OpenCV's YAML parser lets std::length_error and the like escape on some corrupt files.
+    throw InputError("calibration file " + path.string() + " is not OpenCV YAML/XML: " + e.what());
   }
   cv::Mat K, dist;
-  fs["camera_matrix"] >> K;
-  fs["distortion_coefficients"] >> dist;
-  if (K.rows != 3 || K.cols != 3) throw InputError(path.string() + ": camera_matrix (3x3) missing");
+  double width = 0, height = 0;
+  try {
+    CheckMatrixNode(fs["camera_matrix"], path.string() + ": camera_matrix");
+    CheckMatrixNode(fs["distortion_coefficients"], path.string() + ": distortion_coefficients");
+    fs["camera_matrix"] >> K;
+    fs["distortion_coefficients"] >> dist;
+    // As doubles: OpenCV's int conversion of a real beyond int's range is undefined.
+    if (!fs["image_width"].empty()) fs["image_width"] >> width;
+    if (!fs["image_height"].empty()) fs["image_height"] >> height;
+  } catch (const cv::Exception& e) {
+    // A node of the wrong kind, or a file of several YAML documents one of which is no map (operator[] asserts).
+    throw InputError("calibration file " + path.string() + " holds a malformed node: " + e.err);
+  }
+  if (K.rows != 3 || K.cols != 3 || K.channels() != 1) throw InputError(path.string() + ": camera_matrix (3x3) missing");
   K.convertTo(K, CV_64F);
   Camera cam;
   cam.fx = K.at<double>(0, 0);
@@ -77,8 +96,14 @@ Camera ReadOpenCvCalib(const std::filesystem::path& path) {
     dist.convertTo(cam.distortion, CV_64F);
     cam.distortion = cam.distortion.reshape(1, 1);
   }
-  if (!fs["image_width"].empty()) cam.width = static_cast<int>(fs["image_width"]);
-  if (!fs["image_height"].empty()) cam.height = static_cast<int>(fs["image_height"]);
+  for (const double side : {width, height}) {
+    if (!(side >= 0 && side <= kMaxImageSide && side == std::floor(side))) {
+      throw InputError(path.string() + ": image_width and image_height must be whole numbers in 0.." +
+                       std::to_string(kMaxImageSide));
+    }
+  }
+  cam.width = static_cast<int>(width);
+  cam.height = static_cast<int>(height);
   try {
     cam.Check();
   } catch (const InputError& e) {

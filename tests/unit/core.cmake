@@ -7,3 +7,5 @@ covis_add_gtest(image_header_test SOURCES core/image_header_test.cc LIBS covis_c
 # Outputs written whole: one file through a temporary sibling, a report folder through a staging folder.
 covis_add_gtest(atomic_file_test SOURCES core/atomic_file_test.cc LIBS covis_core LABELS unit)
 covis_add_gtest(output_folder_test SOURCES core/output_folder_test.cc LIBS covis_core LABELS unit)
+# The checks made of OpenCV FileStorage files before OpenCV reads them (declared matrix sizes, NUL bytes).
+covis_add_gtest(file_storage_checks_test SOURCES core/file_storage_checks_test.cc LIBS covis_core LABELS unit)

@@ -57,6 +57,67 @@ TEST(CloudIo, MissingEmptyCorruptAndUnknownFilesAreInputErrors) {
   for (const auto& p : {empty, garbage, garbage_ply, unknown}) fs::remove(p);
 }
 
+// Found by fuzz_cloud: lines that are no PCD keyword ahead of a valid header passed the header check, and PCL's
+// reader then dereferenced a null pointer.
+TEST(CloudIo, DataAheadOfThePcdHeaderIsAnInputError) {
+  const fs::path path = TempPath("data_first.pcd");
+  WriteText(path, "0.5 0.5 0.5\n" + AsciiPcd("1 2 3\n4 5 6\n", 2));
+  ExpectInputErrorNamingFile(path);
+  // Control bytes inside the header made PCL count the fields differently (the same null dereference).
+  std::string vt = AsciiPcd("1 2 3\n4 5 6\n", 2);
+  vt.replace(vt.find("FIELDS x"), 8, "FIELDS x\v\v");
+  WriteText(path, vt);
+  ExpectInputErrorNamingFile(path);
+  std::string type = AsciiPcd("1 2 3\n4 5 6\n", 2);
+  type.replace(type.find("TYPE F"), 6, "TYPE \xff" "F");
+  WriteText(path, type);
+  ExpectInputErrorNamingFile(path);
+  WriteText(path, " \n" + AsciiPcd("1 2 3\n4 5 6\n", 2));  // a blank header line
+  ExpectInputErrorNamingFile(path);
+  WriteText(path, AsciiPcd("1 2 3\n4 5 6\n", 2));
+  EXPECT_EQ(LoadCloud(path).size(), 2u);
+  fs::remove(path);
+}
+
+// Found by fuzz_cloud: PCL's PLY reader stops the process on an assertion for blue without red before it.
+TEST(CloudIo, PlyColoursOutOfOrderAreAnInputError) {
+  const fs::path path = TempPath("green_blue.ply");
+  WriteText(path, "ply\nformat ascii 1.0\nelement vertex 2\nproperty uchar green\nproperty uchar blue\nend_header\n1 2\n3 4\n");
+  ExpectInputErrorNamingFile(path);
+  WriteText(path, "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\n");
+  ExpectInputErrorNamingFile(path);  // no end_header
+  // Colours in order after mangled property lines (the second input of that assertion), and colours without
+  // coordinates (refused before PCL, as the coordinates are needed anyway).
+  WriteText(path, "ply\nformat ascii 1.0\nelement vertex 1\npropertyroperty float z\nproperty uchar rerty uchar red\n"
+                  "property uchar green\nproperty uchar blue\nend_header\n1 2 3\n");
+  ExpectInputErrorNamingFile(path);
+  WriteText(path, "ply\nformat ascii 1.0\nelement vertex 1\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"
+                  "end_header\n1 2 3\n");
+  ExpectInputErrorNamingFile(path);
+  // PCL sized the cloud from a negative count (52 GB).
+  WriteText(path, "ply\nformat ascii 1.0\nelement vertex -20\nproperty float x\nproperty float y\nproperty float z\n"
+                  "end_header\n1 2 3\n");
+  ExpectInputErrorNamingFile(path);
+  fs::remove(path);
+}
+
+// Found by fuzz_cloud: PCL's reader took data beginning with FIELDS, COLUMNS or COUNT for a header line and asked for
+// about 100 TB.
+TEST(CloudIo, BinaryDataThatLooksLikeAHeaderLineIsAnInputError) {
+  const fs::path path = TempPath("fields_data.pcd");
+  const std::string head = "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 4\nHEIGHT 1\n"
+                           "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS 4\nDATA binary\n";
+  WriteText(path, head + "FIELDS" + std::string(42, '\0'));
+  ExpectInputErrorNamingFile(path);
+  WriteText(path, AsciiPcd("COLUMNS0760700700\n", 1));
+  ExpectInputErrorNamingFile(path);
+  WriteText(path, head + "COUNT" + std::string(43, '\x9e'));
+  ExpectInputErrorNamingFile(path);
+  WriteText(path, head + std::string(48, '\0'));
+  EXPECT_EQ(LoadCloud(path).size(), 4u);
+  fs::remove(path);
+}
+
 TEST(CloudIo, AllNanAndZeroPointCloudsAreInputErrors) {
   const fs::path nan = TempPath("nan.pcd");
   WriteText(nan, AsciiPcd("nan nan nan\nnan nan nan\n", 2));

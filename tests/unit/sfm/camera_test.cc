@@ -57,5 +57,29 @@ TEST(Camera, RefusesBadCalibration) {
   EXPECT_THROW(ReadCalibration(Temp("garbage.yaml", "this is : : not yaml [\n")), InputError);
 }
 
+// Found by fuzz_calibration: OpenCV's matrix reader throws cv::Exception for data that does not fill rows x cols,
+// and an image size beyond int's range came back as a negative width.
+TEST(Camera, MalformedYamlNodesAreInputErrors) {
+  const std::string k = "camera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [ ";
+  EXPECT_THROW(ReadCalibration(Temp("short.yaml", "%YAML:1.0\n---\n" + k + "525., 0., 319.5, 0. ]\n")), InputError);
+  const std::string full = k + "525., 0., 319.5, 0., 525., 239.5, 0., 0., 1. ]\n";
+  EXPECT_THROW(ReadCalibration(Temp("huge.yaml", "%YAML:1.0\n---\nimage_width: 1e300\n" + full)), InputError);
+  EXPECT_THROW(ReadCalibration(Temp("negative.yaml", "%YAML:1.0\n---\nimage_height: -480\n" + full)), InputError);
+  // OpenCV allocates the declared rows x cols before it looks at the data.
+  EXPECT_THROW(ReadCalibration(Temp("declared.yaml", "%YAML:1.0\n---\ncamera_matrix: !!opencv-matrix\n   rows: 3\n"
+                                                     "   cols: 1000000000\n   dt: d\n   data: [ 1. ]\n")),
+               InputError);
+  // OpenCV's YAML parser did not return on this file (the NUL byte in the third line).
+  const std::string nul_file("%YAML:1.K\n---\x8aimage_width :640\nim,\0<N5covis10Inp[ 6.1, -0.2, 0., 0 ]\n", 69);
+  EXPECT_THROW(ReadCalibration(Temp("nul.yaml", nul_file)), InputError);
+  // OpenCV's operator[] asserts on a top level that is no map; its parser throws std::length_error on the second.
+  EXPECT_THROW(ReadCalibration(Temp("list.yaml", "%YAML:1.0\n- 1\n- 2\n")), InputError);
+  EXPECT_THROW(ReadCalibration(Temp("length.yaml", "%YAML:1.\n   s:0\n   :")), InputError);
+  EXPECT_THROW(ReadCalibration(Temp("marker.yaml", "%YAML:1.0\n---r:0\n-- -\n")), InputError);  // did not return
+  const Camera camera = ReadCalibration(Temp("sized.yaml", "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\n" + full));
+  EXPECT_EQ(camera.width, 640);
+  EXPECT_EQ(camera.height, 480);
+}
+
 }  // namespace
 }  // namespace covis::sfm

@@ -1,0 +1,64 @@
+#include "sw/core/file_storage_checks.h"
+
+#include <cctype>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+
+#include "sw/core/error.h"
+
+namespace covis {
+namespace {
+
+// Channels of an OpenCV "dt" spelling ("d", "3f", "2u"): the leading count, 1 without one; 0 when malformed.
+int64_t DtChannels(const std::string& dt) {
+  size_t digits = 0;
+  while (digits < dt.size() && std::isdigit(static_cast<unsigned char>(dt[digits]))) ++digits;
+  if (digits == 0) return 1;
+  if (digits > 3) return 0;
+  return std::stoll(dt.substr(0, digits));
+}
+
+int64_t Count(const cv::FileNode& node, const std::string& what, const char* key) {
+  const cv::FileNode n = node[key];
+  if (!n.isInt()) throw InputError(what + ": '" + key + "' must be a whole number");
+  const int64_t v = static_cast<int>(n);
+  if (v < 0) throw InputError(what + ": '" + key + "' must not be negative, got " + std::to_string(v));
+  return v;
+}
+
+}  // namespace
+
+void CheckMatrixNode(const cv::FileNode& node, const std::string& what) {
+  if (node.empty() || node.isNone()) return;
+  if (!node.isMap()) throw InputError(what + " is not a matrix (rows, cols, dt, data)");
+  const int64_t rows = Count(node, what, "rows"), cols = Count(node, what, "cols");
+  const cv::FileNode dt = node["dt"], data = node["data"];
+  if (!dt.isString()) throw InputError(what + ": 'dt' (element type) missing");
+  const int64_t channels = DtChannels(static_cast<std::string>(dt));
+  if (!data.isSeq() && rows * cols > 0) throw InputError(what + ": 'data' must be a list of numbers");
+  const int64_t values = data.isSeq() ? static_cast<int64_t>(data.size()) : 0;
+  if (channels < 1 || rows * cols * channels != values) {
+    throw InputError(what + " declares " + std::to_string(rows) + " x " + std::to_string(cols) + " elements of " +
+                     std::to_string(channels) + " channel(s) but holds " + std::to_string(values) + " values");
+  }
+}
+
+void CheckFileStorageText(const std::filesystem::path& path, const std::string& what) {
+  if (path.extension() == ".gz") return;
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  std::uintmax_t offset = 0;
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (const size_t nul = line.find('\0'); nul != std::string::npos) {
+      throw InputError(what + " holds a NUL byte at offset " + std::to_string(offset + nul) +
+                       "; it is not YAML, XML or JSON text");
+    }
+    if (line.rfind("---", 0) == 0 && line.find_first_not_of(" \t\r", 3) != std::string::npos) {
+      throw InputError(what + ":" + std::to_string(number) + ": text after the document marker '---'");
+    }
+    offset += line.size() + 1;
+  }
+}
+
+}  // namespace covis

@@ -11,6 +11,8 @@
 #include <stdexcept>
 
 #include <gtest/gtest.h>
+
+#include "tests/support/files.h"
 #include <opencv2/imgcodecs.hpp>
 
 #include "sw/core/error.h"
@@ -21,46 +23,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path FreshFolder(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("covis_atomic_" + std::to_string(::getpid()) + "_" + name);
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p;
-}
-
-std::string Read(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-std::set<std::string> Names(const fs::path& folder) {
-  std::set<std::string> names;
-  for (const auto& entry : fs::directory_iterator(folder)) names.insert(entry.path().filename().string());
-  return names;
-}
-
-std::string MessageOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
 TEST(AtomicFileTest, ReplacesTheTargetAndLeavesNothingElse) {
-  const fs::path dir = FreshFolder("replace");
+  const fs::path dir = test::FreshFolder("covis_atomic", "replace");
   std::ofstream(dir / "map.ply") << "old";
   WriteTextFileAtomically(dir / "map.ply", "new content");
-  EXPECT_EQ(Read(dir / "map.ply"), "new content");
-  EXPECT_EQ(Names(dir), (std::set<std::string>{"map.ply"}));
+  EXPECT_EQ(test::ReadFile(dir / "map.ply"), "new content");
+  EXPECT_EQ(test::Names(dir), (std::set<std::string>{"map.ply"}));
   fs::remove_all(dir);
 }
 
 TEST(AtomicFileTest, TheTemporaryIsAHiddenSiblingWithTheTargetsExtensions) {
-  const fs::path dir = FreshFolder("names");
+  const fs::path dir = test::FreshFolder("covis_atomic", "names");
   const AtomicFile gz(dir / "features.yml.gz"), hidden(dir / ".notes.txt"), bare(dir / "README");
   EXPECT_EQ(gz.temporary().parent_path(), dir);
   const std::string name = gz.temporary().filename().string();
@@ -73,7 +46,7 @@ TEST(AtomicFileTest, TheTemporaryIsAHiddenSiblingWithTheTargetsExtensions) {
 }
 
 TEST(AtomicFileTest, AnExceptionWhileWritingLeavesTheTargetAndRemovesTheTemporary) {
-  const fs::path dir = FreshFolder("throw");
+  const fs::path dir = test::FreshFolder("covis_atomic", "throw");
   std::ofstream(dir / "report.txt") << "old";
   EXPECT_THROW(WriteFileAtomically(dir / "report.txt",
                                    [](std::ostream& out) {
@@ -81,27 +54,27 @@ TEST(AtomicFileTest, AnExceptionWhileWritingLeavesTheTargetAndRemovesTheTemporar
                                      throw std::runtime_error("stopped");
                                    }),
                std::runtime_error);
-  EXPECT_EQ(Read(dir / "report.txt"), "old");
-  EXPECT_EQ(Names(dir), (std::set<std::string>{"report.txt"}));
+  EXPECT_EQ(test::ReadFile(dir / "report.txt"), "old");
+  EXPECT_EQ(test::Names(dir), (std::set<std::string>{"report.txt"}));
   fs::remove_all(dir);
 }
 
 TEST(AtomicFileTest, AFailedStreamIsAnErrorNamingTheFile) {
-  const fs::path dir = FreshFolder("badbit");
-  const std::string m = MessageOf([&] {
+  const fs::path dir = test::FreshFolder("covis_atomic", "badbit");
+  const std::string m = test::InputErrorOf([&] {
     WriteFileAtomically(dir / "frames.csv", [](std::ostream& out) {
       out << "half";
       out.setstate(std::ios::badbit);
     });
   });
   EXPECT_NE(m.find("cannot write " + (dir / "frames.csv").string()), std::string::npos) << m;
-  EXPECT_TRUE(Names(dir).empty());
+  EXPECT_TRUE(test::Names(dir).empty());
   fs::remove_all(dir);
 }
 
 // A file size limit fails the writes as a full disk does (EFBIG instead of ENOSPC), without a disk to fill.
 TEST(AtomicFileTest, AWriteTheSystemRefusesLeavesTheOldFile) {
-  const fs::path dir = FreshFolder("limit");
+  const fs::path dir = test::FreshFolder("covis_atomic", "limit");
   std::ofstream(dir / "map.ply") << "old";
   rlimit saved{};
   ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &saved), 0);
@@ -109,19 +82,19 @@ TEST(AtomicFileTest, AWriteTheSystemRefusesLeavesTheOldFile) {
   rlimit limited = saved;
   limited.rlim_cur = 4096;
   ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &limited), 0);
-  const std::string m = MessageOf([&] {
+  const std::string m = test::InputErrorOf([&] {
     WriteFileAtomically(dir / "map.ply", [](std::ostream& out) { out << std::string(100000, 'v'); });
   });
   ::setrlimit(RLIMIT_FSIZE, &saved);
   ::signal(SIGXFSZ, saved_handler);
   EXPECT_NE(m.find("cannot write " + (dir / "map.ply").string() + ": File too large"), std::string::npos) << m;
-  EXPECT_EQ(Read(dir / "map.ply"), "old");
-  EXPECT_EQ(Names(dir), (std::set<std::string>{"map.ply"}));
+  EXPECT_EQ(test::ReadFile(dir / "map.ply"), "old");
+  EXPECT_EQ(test::Names(dir), (std::set<std::string>{"map.ply"}));
   fs::remove_all(dir);
 }
 
 TEST(AtomicFileTest, AnUncommittedFileRemovesItsTemporary) {
-  const fs::path dir = FreshFolder("uncommitted");
+  const fs::path dir = test::FreshFolder("covis_atomic", "uncommitted");
   fs::path temporary;
   {
     AtomicFile file(dir / "chart.png");
@@ -135,26 +108,26 @@ TEST(AtomicFileTest, AnUncommittedFileRemovesItsTemporary) {
 }
 
 TEST(AtomicFileTest, CommittingWithoutATemporaryIsAnErrorNamingTheTarget) {
-  const fs::path dir = FreshFolder("nothing");
+  const fs::path dir = test::FreshFolder("covis_atomic", "nothing");
   AtomicFile file(dir / "out.yml");
-  const std::string m = MessageOf([&] { file.Commit(); });
+  const std::string m = test::InputErrorOf([&] { file.Commit(); });
   EXPECT_NE(m.find("cannot write " + (dir / "out.yml").string()), std::string::npos) << m;
   EXPECT_FALSE(fs::exists(dir / "out.yml"));
   fs::remove_all(dir);
 }
 
 TEST(AtomicFileTest, ImagesAreWrittenWholeAndAnUnknownExtensionIsRefused) {
-  const fs::path dir = FreshFolder("image");
+  const fs::path dir = test::FreshFolder("covis_atomic", "image");
   const cv::Mat image(24, 32, CV_8UC3, cv::Scalar(10, 20, 30));
   WriteImageFile(dir / "chart.png", image);
   const cv::Mat back = cv::imread((dir / "chart.png").string(), cv::IMREAD_UNCHANGED);
   ASSERT_FALSE(back.empty());
   EXPECT_EQ(cv::norm(back, image, cv::NORM_INF), 0);
   std::ofstream(dir / "chart.nope") << "old";
-  const std::string m = MessageOf([&] { WriteImageFile(dir / "chart.nope", image); });
+  const std::string m = test::InputErrorOf([&] { WriteImageFile(dir / "chart.nope", image); });
   EXPECT_NE(m.find("chart.nope"), std::string::npos) << m;
-  EXPECT_EQ(Read(dir / "chart.nope"), "old");
-  EXPECT_EQ(Names(dir), (std::set<std::string>{"chart.png", "chart.nope"}));
+  EXPECT_EQ(test::ReadFile(dir / "chart.nope"), "old");
+  EXPECT_EQ(test::Names(dir), (std::set<std::string>{"chart.png", "chart.nope"}));
   fs::remove_all(dir);
 }
 

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "sw/core/error.h"
+#include "tests/support/files.h"
 
 namespace covis {
 namespace {
@@ -19,35 +20,6 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::set<std::string> kOwn = {"report.txt", "map.ply"};
-
-fs::path FreshParent(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("covis_report_" + std::to_string(::getpid()) + "_" + name);
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p;
-}
-
-std::string Read(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-std::set<std::string> Names(const fs::path& folder) {
-  std::set<std::string> names;
-  for (const auto& entry : fs::directory_iterator(folder)) names.insert(entry.path().filename().string());
-  return names;
-}
-
-std::string MessageOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 // A complete run with `files` (name -> content) in `out`.
 void CompleteRun(const fs::path& out, bool force, const std::map<std::string, std::string>& files) {
@@ -57,7 +29,7 @@ void CompleteRun(const fs::path& out, bool force, const std::map<std::string, st
 }
 
 TEST(ReportFolderTest, ARunIsWrittenBesideTheFolderAndRenamedWithItsManifest) {
-  const fs::path parent = FreshParent("fresh");
+  const fs::path parent = test::FreshFolder("covis_report", "fresh");
   ReportFolder folder(parent / "out", false, kOwn, "test");
   const fs::path staging = folder.Stage();
   EXPECT_EQ(staging, parent / ("out.partial-" + std::to_string(::getpid())));
@@ -66,29 +38,29 @@ TEST(ReportFolderTest, ARunIsWrittenBesideTheFolderAndRenamedWithItsManifest) {
   std::ofstream(staging / "colmap" / "points3D.txt") << "points";
   EXPECT_FALSE(fs::exists(parent / "out"));
   folder.Commit();
-  EXPECT_EQ(Names(parent), (std::set<std::string>{"out"}));
-  EXPECT_EQ(Read(parent / "out" / "report.txt"), "run");
-  EXPECT_EQ(Read(parent / "out" / kManifestName), "covis test: a complete run; its files:\ncolmap/points3D.txt\nreport.txt\n");
+  EXPECT_EQ(test::Names(parent), (std::set<std::string>{"out"}));
+  EXPECT_EQ(test::ReadFile(parent / "out" / "report.txt"), "run");
+  EXPECT_EQ(test::ReadFile(parent / "out" / kManifestName), "covis test: a complete run; its files:\ncolmap/points3D.txt\nreport.txt\n");
   fs::remove_all(parent);
 }
 
 TEST(ReportFolderTest, ForceReplacesTheOldRunOnlyOnceTheNewOneIsComplete) {
-  const fs::path parent = FreshParent("force");
+  const fs::path parent = test::FreshFolder("covis_report", "force");
   CompleteRun(parent / "out", false, {{"report.txt", "old"}, {"extra.csv", "old only"}});
   {
     ReportFolder folder(parent / "out", true, kOwn, "test");
     std::ofstream(folder.Stage() / "report.txt") << "new";
-    EXPECT_EQ(Read(parent / "out" / "report.txt"), "old");
+    EXPECT_EQ(test::ReadFile(parent / "out" / "report.txt"), "old");
     folder.Commit();
   }
-  EXPECT_EQ(Read(parent / "out" / "report.txt"), "new");
-  EXPECT_EQ(Names(parent / "out"), (std::set<std::string>{"report.txt", kManifestName}));
-  EXPECT_EQ(Names(parent), (std::set<std::string>{"out"}));
+  EXPECT_EQ(test::ReadFile(parent / "out" / "report.txt"), "new");
+  EXPECT_EQ(test::Names(parent / "out"), (std::set<std::string>{"report.txt", kManifestName}));
+  EXPECT_EQ(test::Names(parent), (std::set<std::string>{"out"}));
   fs::remove_all(parent);
 }
 
 TEST(ReportFolderTest, AnErrorDuringTheRunLeavesTheOldRunAndRemovesTheStagingFolder) {
-  const fs::path parent = FreshParent("error");
+  const fs::path parent = test::FreshFolder("covis_report", "error");
   CompleteRun(parent / "out", false, {{"report.txt", "old"}});
   EXPECT_THROW(
       {
@@ -97,67 +69,67 @@ TEST(ReportFolderTest, AnErrorDuringTheRunLeavesTheOldRunAndRemovesTheStagingFol
         throw std::runtime_error("disk full");
       },
       std::runtime_error);
-  EXPECT_EQ(Names(parent), (std::set<std::string>{"out"}));
-  EXPECT_EQ(Read(parent / "out" / "report.txt"), "old");
+  EXPECT_EQ(test::Names(parent), (std::set<std::string>{"out"}));
+  EXPECT_EQ(test::ReadFile(parent / "out" / "report.txt"), "old");
   fs::remove_all(parent);
 }
 
 TEST(ReportFolderTest, RefusesANonEmptyFolderWithoutForceAndAFileInItsPlace) {
-  const fs::path parent = FreshParent("refuse");
+  const fs::path parent = test::FreshFolder("covis_report", "refuse");
   CompleteRun(parent / "out", false, {{"report.txt", "old"}});
-  EXPECT_NE(MessageOf([&] { ReportFolder(parent / "out", false, kOwn, "test"); }).find("is not empty; pass --force"),
+  EXPECT_NE(test::InputErrorOf([&] { ReportFolder(parent / "out", false, kOwn, "test"); }).find("is not empty; pass --force"),
             std::string::npos);
   std::ofstream(parent / "file") << "x";
-  EXPECT_NE(MessageOf([&] { ReportFolder(parent / "file", true, kOwn, "test"); }).find("exists and is not a folder"),
+  EXPECT_NE(test::InputErrorOf([&] { ReportFolder(parent / "file", true, kOwn, "test"); }).find("exists and is not a folder"),
             std::string::npos);
-  EXPECT_EQ(Read(parent / "file"), "x");
+  EXPECT_EQ(test::ReadFile(parent / "file"), "x");
   fs::remove_all(parent);
 }
 
 TEST(ReportFolderTest, ForceRefusesAFolderHoldingTheUsersFiles) {
-  const fs::path parent = FreshParent("user");
+  const fs::path parent = test::FreshFolder("covis_report", "user");
   // A folder without manifest (an older covis): its names must be the command's.
   fs::create_directories(parent / "older");
   std::ofstream(parent / "older" / "report.txt") << "old";
   CompleteRun(parent / "older", true, {{"map.ply", "new"}});
-  EXPECT_EQ(Names(parent / "older"), (std::set<std::string>{"map.ply", kManifestName}));
+  EXPECT_EQ(test::Names(parent / "older"), (std::set<std::string>{"map.ply", kManifestName}));
   // Anything else, beside a manifest or not, is the user's.
   fs::create_directories(parent / "mine");
   std::ofstream(parent / "mine" / "notes.txt") << "mine";
   std::ofstream(parent / "older" / "notes.txt") << "mine too";
   for (const char* name : {"mine", "older"}) {
-    const std::string m = MessageOf([&] { ReportFolder(parent / name, true, kOwn, "test"); });
+    const std::string m = test::InputErrorOf([&] { ReportFolder(parent / name, true, kOwn, "test"); });
     EXPECT_NE(m.find("holds 'notes.txt', which covis did not write there"), std::string::npos) << m;
   }
-  EXPECT_EQ(Read(parent / "mine" / "notes.txt"), "mine");
-  EXPECT_EQ(Read(parent / "older" / "notes.txt"), "mine too");
+  EXPECT_EQ(test::ReadFile(parent / "mine" / "notes.txt"), "mine");
+  EXPECT_EQ(test::ReadFile(parent / "older" / "notes.txt"), "mine too");
   fs::remove_all(parent);
 }
 
 TEST(ReportFolderTest, AFileTheUserAddsDuringTheRunKeepsTheOldFolderAndTheNewRun) {
-  const fs::path parent = FreshParent("during");
+  const fs::path parent = test::FreshFolder("covis_report", "during");
   CompleteRun(parent / "out", false, {{"report.txt", "old"}});
   ReportFolder folder(parent / "out", true, kOwn, "test");
   std::ofstream(folder.Stage() / "report.txt") << "new";
   std::ofstream(parent / "out" / "notes.txt") << "mine";
-  const std::string m = MessageOf([&] { folder.Commit(); });
+  const std::string m = test::InputErrorOf([&] { folder.Commit(); });
   EXPECT_NE(m.find("the new run is complete in " + folder.Stage().string()), std::string::npos) << m;
-  EXPECT_EQ(Read(parent / "out" / "notes.txt"), "mine");
-  EXPECT_EQ(Read(parent / "out" / "report.txt"), "old");
-  EXPECT_EQ(Read(folder.Stage() / "report.txt"), "new");
+  EXPECT_EQ(test::ReadFile(parent / "out" / "notes.txt"), "mine");
+  EXPECT_EQ(test::ReadFile(parent / "out" / "report.txt"), "old");
+  EXPECT_EQ(test::ReadFile(folder.Stage() / "report.txt"), "new");
   EXPECT_TRUE(fs::exists(folder.Stage() / kManifestName));
   fs::remove_all(parent);
 }
 
 TEST(ReportFolderTest, RefusesTheCurrentFolder) {
-  const fs::path parent = FreshParent("cwd");
+  const fs::path parent = test::FreshFolder("covis_report", "cwd");
   CompleteRun(parent / "out", false, {{"report.txt", "old"}});
   const fs::path saved = fs::current_path();
   fs::current_path(parent / "out");
-  const std::string m = MessageOf([&] { ReportFolder(".", true, kOwn, "test"); });
+  const std::string m = test::InputErrorOf([&] { ReportFolder(".", true, kOwn, "test"); });
   fs::current_path(saved);
   EXPECT_NE(m.find("is the current folder or holds it"), std::string::npos) << m;
-  EXPECT_EQ(Read(parent / "out" / "report.txt"), "old");
+  EXPECT_EQ(test::ReadFile(parent / "out" / "report.txt"), "old");
   fs::remove_all(parent);
 }
 

@@ -54,8 +54,10 @@ void CheckFileStorageText(const std::filesystem::path& path, const std::string& 
       throw InputError(what + " holds a NUL byte at offset " + std::to_string(offset + nul) +
                        "; it is not YAML, XML or JSON text");
     }
-    if (line.rfind("---", 0) == 0 && line.find_first_not_of(" \t\r", 3) != std::string::npos) {
-      throw InputError(what + ":" + std::to_string(number) + ": text after the document marker '---'");
+    // OpenCV's YAML parser never returns on a line that starts with "--" and is not the bare document marker.
+    if (line.rfind("--", 0) == 0 &&
+        (line.rfind("---", 0) != 0 || line.find_first_not_of(" \t\r", 3) != std::string::npos)) {
+      throw InputError(what + ":" + std::to_string(number) + ": a line starting with '--' that is not the document marker '---'");
     }
     offset += line.size() + 1;
   }

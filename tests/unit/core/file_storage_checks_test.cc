@@ -47,6 +47,9 @@ TEST(FileStorageChecks, TextWithANulByteIsRefused) {
   EXPECT_THROW(CheckFileStorageText(dir / "marker.yml", "marker.yml"), InputError);
   std::ofstream(dir / "marker.yml") << "%YAML:1.0\n--- \na: 1\n";
   EXPECT_NO_THROW(CheckFileStorageText(dir / "marker.yml", "marker.yml"));
+  // Nor on a line starting with "--" after a mapping (found by fuzz_features with the smoke run's seed 1).
+  std::ofstream(dir / "dashes.yml") << "%YAML:1.0\n   cols: 321\n ! :\n--386,- 0\n 0\n";
+  EXPECT_THROW(CheckFileStorageText(dir / "dashes.yml", "dashes.yml"), InputError);
   std::ofstream(dir / "packed.yml.gz", std::ios::binary) << std::string("\x1f\x8b\0\0", 4);
   EXPECT_NO_THROW(CheckFileStorageText(dir / "packed.yml.gz", "gz"));  // compressed: FileStorage inflates it first
   std::filesystem::remove_all(dir);

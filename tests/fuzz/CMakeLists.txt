@@ -27,7 +27,14 @@ function(covis_add_fuzz_target name)
   # -rss_limit_mb: a parser that allocates without bound is a finding; -timeout: one input taking seconds is a hang.
   set(run $<TARGET_FILE:${target}> -rss_limit_mb=2048 -timeout=10 -max_len=16384 -print_final_stats=1
           -artifact_prefix=${_fuzz_dir}/artifacts/${name}- ${_fuzz_dir}/corpus/${name} ${_fuzz_dir}/seeds/${name})
-  add_test(NAME fuzz_smoke_${name} COMMAND ${run} -max_total_time=${COVIS_FUZZ_SMOKE_SECONDS})
+  # The smoke run is reproducible: a fixed seed, from the seeds alone into an emptied corpus of its own, so that the
+  # default suite checks the same inputs on every machine (a fast one gets further along the same sequence).
+  set(smoke_corpus ${_fuzz_dir}/smoke-corpus/${name})
+  add_test(NAME fuzz_smoke_${name}
+           COMMAND sh -c "rm -rf \"$1\" && mkdir -p \"$1\" && shift && exec \"$@\"" fuzz_smoke ${smoke_corpus}
+                   $<TARGET_FILE:${target}> -seed=1 -rss_limit_mb=2048 -timeout=10 -max_len=16384 -print_final_stats=1
+                   -artifact_prefix=${_fuzz_dir}/artifacts/${name}- ${smoke_corpus} ${_fuzz_dir}/seeds/${name}
+                   -max_total_time=${COVIS_FUZZ_SMOKE_SECONDS})
   math(EXPR smoke_timeout "${COVIS_FUZZ_SMOKE_SECONDS} * 3 + 60")
   set_tests_properties(fuzz_smoke_${name} PROPERTIES LABELS "unit;fuzz" TIMEOUT ${smoke_timeout}
                        FIXTURES_REQUIRED fuzz_seeds)

@@ -251,6 +251,7 @@ TEST(MatchDriver, CorruptResultsAreADecodeErrorWithTheAddress) {
 TEST(MatchDriver, CorruptEmptySlotIsADecodeError) {
   accel::AccelOptions options = Sim();
   options.timeout = 1ms;
+  options.on_fault = accel::OnFault::kFallBack;
   Engine accel(options);
   const cv::Mat q = test::RandomDescriptors(20, 32, 256, 7), t = test::RandomDescriptors(1, 32, 256, 8);
   ASSERT_EQ(Accelerated(accel, Metric::kHamming, q, t, 4), Golden(Metric::kHamming, q, t, 4));

@@ -82,18 +82,22 @@ TEST(KernelFallback, AFaultWarnsOnceResetsAndEveryEngineOfThatKernelRunsSoftware
   EXPECT_EQ(other.Run(count, [] { return -1; }), 1);  // another kernel keeps the fabric
 }
 
-TEST(KernelFallback, TheSoftResetIsUsedWhenNothingElseResets) {
+// The soft reset does not reset the PL, so the first fault also ends the retries.
+TEST(KernelFallback, TheSoftResetIsUsedWhenNothingElseResetsAndEndsTheRetries) {
   drivers::test::FakeBoard board;
   board.AddUio(0, "loopback_dma", 0x4001'0000, 0x1'0000);
   AccelOptions o;
   o.backend = Backend::kAuto;
   o.board = board.options();
   o.log = false;
-  KernelFallback f(Accelerator::Create(o), kSite);
+  o.max_faults = 5;
+  auto accelerator = Accelerator::Create(o);
+  KernelFallback f(accelerator, kSite);
   int soft_resets = 0;
   f.set_soft_reset([&] { ++soft_resets; }, "DMA soft reset");
   EXPECT_EQ(f.Run([](drivers::Platform&) -> int { throw DeviceError("bus error"); }, [] { return 0; }), 0);
   EXPECT_EQ(soft_resets, 1);
+  EXPECT_TRUE(accelerator->GaveUp("loopback"));
 }
 
 TEST(KernelFallback, BoardAskedForAndAbsentIsADeviceErrorAndNothingRuns) {
@@ -164,20 +168,6 @@ TEST(KernelFallback, RetriesTheFabricAfterEachResetUntilMaxFaults) {
   EXPECT_EQ(uses[0].Describe(),
             "loopback: sim for 1 call, software for 3 calls; fell back after 2 faults, then software for good (last: "
             "bus error)");
-}
-
-TEST(KernelFallback, WithoutAPlResetTheFirstFaultEndsTheRetries) {
-  drivers::test::FakeBoard board;
-  board.AddUio(0, "loopback_dma", 0x4001'0000, 0x1'0000);
-  AccelOptions o;
-  o.backend = Backend::kAuto;
-  o.board = board.options();
-  o.log = false;
-  o.max_faults = 5;
-  auto accelerator = Accelerator::Create(o);
-  KernelFallback f(accelerator, kSite);
-  EXPECT_EQ(f.Run([](drivers::Platform&) -> int { throw DeviceError("bus error"); }, [] { return 0; }), 0);
-  EXPECT_TRUE(accelerator->GaveUp("loopback"));
 }
 
 TEST(KernelFallback, BoardAskedForAndAbsentSetToFallBackIsTheFirstFault) {

@@ -6,29 +6,19 @@
 covis=$1
 data=$2
 work=$3
+here=$(cd "$(dirname "$0")" && pwd)
 rm -rf "$work" && mkdir -p "$work/noboard" && cd "$work" || exit 1
-cases=0
-failed=0
+. "$here/cases.sh"
 box=$data/opencv-box/box.png
 scene=$data/opencv-box/box_in_scene.png
 board="--accel board --uio-root $work/noboard"
-
-fail() {
-  failed=$((failed + 1))
-  echo "FAIL: $1"
-  sed 's/^/    stderr: /' err.txt
-}
 
 # expect_no_board DEVICE OUTPUT ARGS...: exit 1, one stderr line naming DEVICE, OUTPUT not created.
 expect_no_board() {
   device=$1
   output=$2
   shift 2
-  cases=$((cases + 1))
-  "$covis" "$@" >out.txt 2>err.txt
-  rc=$?
-  if [ "$rc" -ne 1 ]; then fail "covis $* exited $rc, expected 1"; return; fi
-  if [ "$(wc -l <err.txt)" -ne 1 ]; then fail "covis $* wrote $(wc -l <err.txt) stderr lines, expected 1"; return; fi
+  run_covis 1 "$@" && one_error_line "$@" || return
   grep -q -- "--accel board: no UIO device named '$device'" err.txt || fail "covis $*: stderr does not name $device"
   if [ -n "$output" ] && [ -e "$output" ]; then fail "covis $* left $output behind"; fi
 }
@@ -38,10 +28,7 @@ expect_status() {
   want=$1
   pattern=$2
   shift 2
-  cases=$((cases + 1))
-  "$covis" "$@" >out.txt 2>err.txt
-  rc=$?
-  if [ "$rc" -ne "$want" ]; then fail "covis $* exited $rc, expected $want"; return; fi
+  run_covis "$want" "$@" || return
   cat out.txt err.txt | grep -Eq -- "$pattern" || { fail "covis $*: output does not match '$pattern'"; sed 's/^/    stdout: /' out.txt; }
 }
 
@@ -69,6 +56,4 @@ expect_status() {
   expect_status 2 "option --on-fault must be one of" orb --image "$box" --on-fault maybe
 }
 
-echo "$cases cases, $failed failed"
-[ "$failed" -eq 0 ] && echo "all $cases cases passed"
-[ "$failed" -eq 0 ]
+finish

@@ -5,25 +5,15 @@
 covis=$1
 work=$2
 twin=$3
+here=$(cd "$(dirname "$0")" && pwd)
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
-cases=0
-failed=0
-
-fail() {
-  failed=$((failed + 1))
-  echo "FAIL: $1"
-  sed 's/^/    stderr: /' err.txt
-}
+. "$here/cases.sh"
 
 # expect REGEX ARGS...: exit status 2 and one stderr line matching REGEX.
 expect() {
   pattern=$1
   shift
-  cases=$((cases + 1))
-  "$covis" "$@" >out.txt 2>err.txt
-  rc=$?
-  if [ "$rc" -ne 2 ]; then fail "covis $* exited $rc, expected 2"; return; fi
-  if [ "$(wc -l <err.txt)" -ne 1 ]; then fail "covis $* wrote $(wc -l <err.txt) stderr lines, expected 1"; return; fi
+  run_covis 2 "$@" && one_error_line "$@" || return
   grep -Eq -- "$pattern" err.txt || fail "covis $*: stderr does not match '$pattern'"
 }
 
@@ -31,10 +21,7 @@ expect() {
 expect_ok() {
   pattern=$1
   shift
-  cases=$((cases + 1))
-  "$covis" "$@" >out.txt 2>err.txt
-  rc=$?
-  if [ "$rc" -ne 0 ]; then fail "covis $* exited $rc, expected 0"; return; fi
+  run_covis 0 "$@" || return
   grep -Eq -- "$pattern" out.txt || { fail "covis $*: stdout does not match '$pattern'"; sed 's/^/    stdout: /' out.txt; }
 }
 
@@ -133,6 +120,4 @@ expect "/dev/zero:1: line longer than" eval ate --est /dev/zero --ref stamped/po
 ln -s /dev/zero zero.yml
 expect "feature file zero.yml is not a regular file" match --query zero.yml --train img.pgm
 
-echo "$cases cases, $failed failed"
-[ "$failed" -eq 0 ] && echo "all $cases cases passed"
-[ "$failed" -eq 0 ]
+finish

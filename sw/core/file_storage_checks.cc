@@ -5,6 +5,7 @@
 #include <cstring>
 #include <fstream>
 
+#include "drivers/device/hex.h"
 #include "sw/core/error.h"
 
 namespace covis {
@@ -54,7 +55,16 @@ void CheckFileStorageText(const std::filesystem::path& path, const std::string& 
       throw InputError(what + " holds a NUL byte at offset " + std::to_string(offset + nul) +
                        "; it is not YAML, XML or JSON text");
     }
-    // OpenCV's YAML parser never returns on a line that starts with "--" and is not the bare document marker.
+    // OpenCV's YAML parser never returns on some lines holding control characters or bytes past ASCII (found by
+    // fuzzing); the files it writes, and those written by hand, are ASCII text.
+    for (size_t i = 0; i < line.size(); ++i) {
+      const unsigned char c = static_cast<unsigned char>(line[i]);
+      if ((c < 0x20 && c != '\t' && c != '\r') || c >= 0x7F) {
+        throw InputError(what + ":" + std::to_string(number) + ": byte " + Hex(c, 2) + " at offset " +
+                         std::to_string(offset + i) + "; YAML, XML and JSON files are read as ASCII text");
+      }
+    }
+    // Nor on a line that starts with "--" and is not the bare document marker.
     if (line.rfind("--", 0) == 0 &&
         (line.rfind("---", 0) != 0 || line.find_first_not_of(" \t\r", 3) != std::string::npos)) {
       throw InputError(what + ":" + std::to_string(number) + ": a line starting with '--' that is not the document marker '---'");

@@ -8,7 +8,9 @@
 # keep the inputs they find in the build folder (fuzz/corpus/<target>); a crash leaves its input in
 # fuzz/artifacts/ and fails the test.
 
-set(COVIS_FUZZ_SMOKE_SECONDS 30 CACHE STRING "Length of each fuzz_smoke_* run (seconds)")
+set(COVIS_FUZZ_SMOKE_SECONDS 60 CACHE STRING "Upper bound of each fuzz_smoke_* run (seconds)")
+# The smoke run's length in inputs: with the fixed seed every machine runs the same inputs (about 5-45 s here).
+set(COVIS_FUZZ_SMOKE_RUNS 20000 CACHE STRING "Inputs of each fuzz_smoke_* run")
 set(COVIS_FUZZ_LONG_SECONDS 600 CACHE STRING "Length of each fuzz_long_* run (seconds)")
 set(_fuzz_dir ${CMAKE_CURRENT_BINARY_DIR})
 add_custom_target(covis_fuzz_targets)
@@ -34,7 +36,7 @@ function(covis_add_fuzz_target name)
            COMMAND sh -c "rm -rf \"$1\" && mkdir -p \"$1\" && shift && exec \"$@\"" fuzz_smoke ${smoke_corpus}
                    $<TARGET_FILE:${target}> -seed=1 -rss_limit_mb=2048 -timeout=10 -max_len=16384 -print_final_stats=1
                    -artifact_prefix=${_fuzz_dir}/artifacts/${name}- ${smoke_corpus} ${_fuzz_dir}/seeds/${name}
-                   -max_total_time=${COVIS_FUZZ_SMOKE_SECONDS})
+                   -runs=${COVIS_FUZZ_SMOKE_RUNS} -max_total_time=${COVIS_FUZZ_SMOKE_SECONDS})
   math(EXPR smoke_timeout "${COVIS_FUZZ_SMOKE_SECONDS} * 3 + 60")
   set_tests_properties(fuzz_smoke_${name} PROPERTIES LABELS "unit;fuzz" TIMEOUT ${smoke_timeout}
                        FIXTURES_REQUIRED fuzz_seeds)
@@ -74,11 +76,12 @@ covis_add_fuzz_target(match_records LIBS covis_match_records)
 
 # hw/util/regtool.py is Python: a seeded mutation fuzzer of its own (regtool_fuzz.py) on the real register
 # descriptions, with the same two lengths.
+set(_regtool_smoke_seconds 30)
+set(_regtool_long_seconds ${COVIS_FUZZ_LONG_SECONDS})
 foreach(_kind smoke long)
-  string(TOUPPER ${_kind} _upper)
   add_test(NAME fuzz_${_kind}_regtool
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/regtool_fuzz.py --source ${PROJECT_SOURCE_DIR}
-                   --seconds ${COVIS_FUZZ_${_upper}_SECONDS} --artifacts ${_fuzz_dir}/artifacts)
+                   --seconds ${_regtool_${_kind}_seconds} --artifacts ${_fuzz_dir}/artifacts)
 endforeach()
 set_tests_properties(fuzz_smoke_regtool PROPERTIES LABELS "unit;fuzz" TIMEOUT 300)
 set_tests_properties(fuzz_long_regtool PROPERTIES LABELS "slow;fuzz" TIMEOUT 1200)

@@ -50,6 +50,13 @@ TEST(FileStorageChecks, TextWithANulByteIsRefused) {
   // Nor on a line starting with "--" after a mapping (found by fuzz_features with the smoke run's seed 1).
   std::ofstream(dir / "dashes.yml") << "%YAML:1.0\n   cols: 321\n ! :\n--386,- 0\n 0\n";
   EXPECT_THROW(CheckFileStorageText(dir / "dashes.yml", "dashes.yml"), InputError);
+  // Nor on control characters or bytes past ASCII (two more fuzz_calibration / fuzz_features findings).
+  std::ofstream(dir / "control.yml") << "%YAML:1.0\n   cols: 3\nP\x10-- d\n   dt: d\n";
+  EXPECT_THROW(CheckFileStorageText(dir / "control.yml", "control.yml"), InputError);
+  std::ofstream(dir / "high.yml") << "%YAML:1.0\nrow: BBB\x86\x8f\x90}\n";
+  EXPECT_THROW(CheckFileStorageText(dir / "high.yml", "high.yml"), InputError);
+  std::ofstream(dir / "tabs.yml") << "%YAML:1.0\r\n---\r\na:\t1\r\n";
+  EXPECT_NO_THROW(CheckFileStorageText(dir / "tabs.yml", "tabs.yml"));
   std::ofstream(dir / "packed.yml.gz", std::ios::binary) << std::string("\x1f\x8b\0\0", 4);
   EXPECT_NO_THROW(CheckFileStorageText(dir / "packed.yml.gz", "gz"));  // compressed: FileStorage inflates it first
   std::filesystem::remove_all(dir);

@@ -8,9 +8,9 @@
 # keep the inputs they find in the build folder (fuzz/corpus/<target>); a crash leaves its input in
 # fuzz/artifacts/ and fails the test.
 
-set(COVIS_FUZZ_SMOKE_SECONDS 60 CACHE STRING "Upper bound of each fuzz_smoke_* run (seconds)")
-# The smoke run's length in inputs: with the fixed seed every machine runs the same inputs (about 5-45 s here).
-set(COVIS_FUZZ_SMOKE_RUNS 20000 CACHE STRING "Inputs of each fuzz_smoke_* run")
+set(COVIS_FUZZ_SMOKE_SECONDS 120 CACHE STRING "Upper bound of each fuzz_smoke_* run (seconds)")
+# The smoke run's length in inputs: with the fixed seed every machine runs the same inputs (1.5-94 s each on the 2-core VM).
+set(COVIS_FUZZ_SMOKE_RUNS 60000 CACHE STRING "Inputs of each fuzz_smoke_* run")
 set(COVIS_FUZZ_LONG_SECONDS 600 CACHE STRING "Length of each fuzz_long_* run (seconds)")
 set(_fuzz_dir ${CMAKE_CURRENT_BINARY_DIR})
 add_custom_target(covis_fuzz_targets)

@@ -1,10 +1,10 @@
 #!/bin/sh
 # Bad input given to each covis command must end in exactly one error line on stderr and exit status 2, before any
 # work, and must leave the user's files as they were.
-# usage: bad_input_test.sh COVIS WORK_DIR WITH_TWIN(0|1)
+# usage: bad_input_test.sh COVIS WITH_TWIN(0|1) WORK_DIR
 covis=$1
-work=$2
-twin=$3
+twin=$2
+work=$3
 here=$(cd "$(dirname "$0")" && pwd)
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 . "$here/cases.sh"

@@ -2,10 +2,10 @@
 
 #include <cctype>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 
-#include "drivers/device/hex.h"
 #include "sw/core/error.h"
 
 namespace covis {
@@ -60,7 +60,9 @@ void CheckFileStorageText(const std::filesystem::path& path, const std::string& 
     for (size_t i = 0; i < line.size(); ++i) {
       const unsigned char c = static_cast<unsigned char>(line[i]);
       if ((c < 0x20 && c != '\t' && c != '\r') || c >= 0x7F) {
-        throw InputError(what + ":" + std::to_string(number) + ": byte " + Hex(c, 2) + " at offset " +
+        char byte[8];
+        std::snprintf(byte, sizeof(byte), "0x%02x", c);
+        throw InputError(what + ":" + std::to_string(number) + ": byte " + byte + " at offset " +
                          std::to_string(offset + i) + "; YAML, XML and JSON files are read as ASCII text");
       }
     }

@@ -120,11 +120,17 @@ void CheckPcdHeader(const std::filesystem::path& path) {
     if (w.size() > 12) fail(key + " '" + w + "' is implausibly large");
     return std::stoull(w);
   };
+  std::error_code ec;
+  const auto file_bytes = std::filesystem::file_size(path, ec);
   std::size_t point_bytes = 0;
   for (std::size_t i = 0; i < nfields; ++i) {
     const auto size = number("SIZE", i);
     const auto count = keys["COUNT"].empty() ? 1ull : number("COUNT", i);
     if (count == 0) fail("COUNT 0 for field " + keys["FIELDS"][i]);
+    // PCL sizes its field table from COUNT while reading the header; every value takes at least a byte of the file.
+    if (count > file_bytes) {
+      fail("COUNT " + std::to_string(count) + " for field " + keys["FIELDS"][i] + " is more values than the file has bytes");
+    }
     const std::string& type = keys["TYPE"][i];
     if (type != "F" && type != "U" && type != "I") fail("TYPE '" + type + "' is not F, U or I");
     if (size != 1 && size != 2 && size != 4 && size != 8) fail("SIZE " + std::to_string(size) + " is not 1, 2, 4 or 8");
@@ -132,8 +138,6 @@ void CheckPcdHeader(const std::filesystem::path& path) {
   }
   const auto width = number("WIDTH", 0), height = number("HEIGHT", 0), points = number("POINTS", 0);
   if (width * height != points) fail("WIDTH x HEIGHT != POINTS");
-  std::error_code ec;
-  const auto file_bytes = std::filesystem::file_size(path, ec);
   if (data_kind == "binary" && file_bytes < header_bytes + points * point_bytes)
     fail("truncated: " + std::to_string(file_bytes - std::min<std::uintmax_t>(file_bytes, header_bytes)) + " data bytes for " +
          std::to_string(points) + " points of " + std::to_string(point_bytes) + " bytes");

@@ -79,6 +79,16 @@ TEST(CloudIo, DataAheadOfThePcdHeaderIsAnInputError) {
   fs::remove(path);
 }
 
+// Found by fuzz_cloud's smoke run: a COUNT of 155 million values per point made PCL's header reader allocate 2.4 GB.
+TEST(CloudIo, CountBeyondTheFileIsAnInputError) {
+  const fs::path path = TempPath("count.pcd");
+  std::string pcd = AsciiPcd("1 2 3\n4 5 6\n", 2);
+  pcd.replace(pcd.find("COUNT 1 1 1"), 11, "COUNT 1 1 155555555");
+  WriteText(path, pcd);
+  ExpectInputErrorNamingFile(path);
+  fs::remove(path);
+}
+
 // Found by fuzz_cloud: PCL's PLY reader stops the process on an assertion for blue without red before it.
 TEST(CloudIo, PlyColoursOutOfOrderAreAnInputError) {
   const fs::path path = TempPath("green_blue.ply");

@@ -184,11 +184,14 @@ std::string Calls(int n) { return std::to_string(n) + (n == 1 ? " call" : " call
 
 }  // namespace
 
-std::string KernelRan(const Accelerator& accelerator, const std::string& kernel, const std::string& uncalled) {
+std::string FrontEndRan(const Accelerator& accelerator) {
+  std::string orb = "sw", matcher = "bf";
   for (const KernelUse& use : accelerator.Uses()) {
-    if (use.kernel == kernel && !use.Ran().empty()) return use.Ran();
+    if (use.Ran().empty()) continue;
+    if (use.kernel == "ORB") orb = use.Ran();
+    if (use.kernel == "matcher") matcher = use.Ran();
   }
-  return uncalled;
+  return "covis::Orb(" + orb + ") + covis::Matcher(" + matcher + ")";
 }
 
 std::string KernelUse::Ran() const {

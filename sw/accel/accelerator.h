@@ -108,8 +108,9 @@ class Accelerator {
   std::map<std::string, KernelUse> uses_;                            // by kernel
 };
 
-// What `kernel` ran on over `accelerator`'s life (KernelUse::Ran), `uncalled` when it was never called.
-std::string KernelRan(const Accelerator& accelerator, const std::string& kernel, const std::string& uncalled);
+// An ORB + matcher front end named by what its kernels ran on over `accelerator`'s life (KernelUse::Ran):
+// "covis::Orb(sim) + covis::Matcher(sim+software)"; a kernel never called is named by its software ("sw", "bf").
+std::string FrontEndRan(const Accelerator& accelerator);
 
 // The platform `options` selects for one device, owned by the caller (covis info, the cosimulation tools, tests
 // that want a platform of their own); nullptr means software, with the reason in `why`. DeviceError when board

@@ -110,8 +110,7 @@ void Summarise(const VisualOdometry& vo, RunReport* report) {
   report->front_end = vo.front_end().detector_name + " + " + vo.front_end().matcher_name;
   if (const auto& accelerator = vo.front_end().accelerator) {
     // The names say what was asked for; after a fallback the calls tell what ran.
-    report->front_end = "covis::Orb(" + accel::KernelRan(*accelerator, "ORB", "sw") + ") + covis::Matcher(" +
-                        accel::KernelRan(*accelerator, "matcher", "bf") + ")";
+    report->front_end = accel::FrontEndRan(*accelerator);
     report->kernels = accelerator->Uses();
   }
 }

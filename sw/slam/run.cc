@@ -174,8 +174,7 @@ RunReport RunSlam(const RunOptions& options) {
 
   report.front_end = slam.front_end().detector_name + " + " + slam.front_end().matcher_name;
   if (const auto& accelerator = slam.front_end().accelerator; accelerator && options.slam.front_end.accel.backend != accel::Backend::kOff) {
-    report.front_end = "covis::Orb(" + accel::KernelRan(*accelerator, "ORB", "sw") + ") + covis::Matcher(" +
-                       accel::KernelRan(*accelerator, "matcher", "bf") + ")";
+    report.front_end = accel::FrontEndRan(*accelerator);
     report.kernels = accelerator->Uses();
   }
   report.frames = static_cast<int>(slam.frames().size());

@@ -2,6 +2,7 @@
 
 #include <stdio.h>  // renameat2, RENAME_EXCHANGE
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -52,6 +53,22 @@ std::set<std::string> ManifestNames(const fs::path& manifest) {
   return names;
 }
 
+// The pid in a staging folder's name "<out>.partial-<pid>" or "<out>.partial-<pid>-<n>", or 0.
+pid_t StagingPid(const std::string& name, const std::string& prefix) {
+  if (name.rfind(prefix, 0) != 0) return 0;
+  const std::string rest = name.substr(prefix.size());
+  const std::size_t digits = rest.find_first_not_of("0123456789");
+  const std::string pid = rest.substr(0, digits);
+  if (pid.empty() || pid.size() > 9) return 0;
+  if (digits != std::string::npos &&
+      (rest[digits] != '-' || rest.size() == digits + 1 || rest.find_first_not_of("0123456789", digits + 1) != std::string::npos)) {
+    return 0;
+  }
+  return static_cast<pid_t>(std::stol(pid));
+}
+
+bool ProcessAlive(pid_t pid) { return ::kill(pid, 0) == 0 || errno == EPERM; }
+
 }  // namespace
 
 ReportFolder::ReportFolder(fs::path out, bool force, std::set<std::string> own_names, std::string command)
@@ -90,8 +107,26 @@ void ReportFolder::CheckReplaceable() const {
   }
 }
 
+void ReportFolder::RemoveAbandonedStagingFolders() const {
+  // A run stopped by a signal or a crash cannot remove its staging folder; the next run beside it does, once the
+  // process that wrote it is gone. A staging folder with a manifest holds a complete run that could not be put in
+  // place (Commit's errors name it): that one is the user's to keep.
+  const std::string prefix = out_.filename().string() + ".partial-";
+  std::error_code ec;
+  for (const fs::directory_entry& entry : fs::directory_iterator(out_.parent_path(), ec)) {
+    const std::string name = entry.path().filename().string();
+    const pid_t pid = StagingPid(name, prefix);
+    if (pid <= 0 || pid == ::getpid() || ProcessAlive(pid)) continue;
+    std::error_code entry_ec;
+    if (!entry.is_directory(entry_ec) || entry.is_symlink(entry_ec)) continue;
+    if (fs::exists(entry.path() / kManifestName, entry_ec)) continue;
+    fs::remove_all(entry.path(), entry_ec);
+  }
+}
+
 const fs::path& ReportFolder::Stage() {
   if (!staging_.empty()) return staging_;
+  RemoveAbandonedStagingFolders();
   const std::string base = out_.filename().string() + ".partial-" + std::to_string(::getpid());
   for (int n = 0;; ++n) {
     const fs::path candidate = out_.parent_path() / (n == 0 ? base : base + "-" + std::to_string(n));

@@ -15,7 +15,8 @@ inline constexpr const char* kManifestName = "covis-manifest.txt";
 // A run writes into a staging folder "<out>.partial-<pid>" beside `out`; Commit() writes the manifest into it and
 // puts it in `out`'s place with one rename (an old `out` is exchanged with it and then deleted). So:
 // - an interrupted run (an error, Ctrl-C, a kill, a power loss) leaves `out` as it was; an error removes the
-//   staging folder, a signal or a crash leaves it, without a manifest: it is never a result;
+//   staging folder, a signal or a crash leaves it, without a manifest: it is never a result, and the next run
+//   into `out` removes it once its process has ended;
 // - --force replaces the old run only once the new one is complete, and never mixes the two.
 // What --force may replace: a folder holding only what covis writes there, i.e. the files its manifest lists, or,
 // in a folder without manifest (written by an older covis), names the command writes (`own_names`). A folder with
@@ -41,6 +42,7 @@ class ReportFolder {
 
  private:
   void CheckReplaceable() const;
+  void RemoveAbandonedStagingFolders() const;
   std::vector<std::string> StagedFiles() const;
 
   std::filesystem::path out_;

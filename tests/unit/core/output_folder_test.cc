@@ -1,5 +1,6 @@
 #include "sw/core/output_folder.h"
 
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -118,6 +119,38 @@ TEST(ReportFolderTest, AFileTheUserAddsDuringTheRunKeepsTheOldFolderAndTheNewRun
   EXPECT_EQ(test::ReadFile(parent / "out" / "report.txt"), "old");
   EXPECT_EQ(test::ReadFile(folder.Stage() / "report.txt"), "new");
   EXPECT_TRUE(fs::exists(folder.Stage() / kManifestName));
+  fs::remove_all(parent);
+}
+
+// The pid of a process that has ended.
+pid_t EndedPid() {
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  return child;
+}
+
+TEST(ReportFolderTest, ARunRemovesStagingFoldersLeftByEndedRunsOnly) {
+  const fs::path parent = test::FreshFolder("covis_report", "abandoned");
+  const std::string ended = std::to_string(EndedPid());
+  const auto stage = [&](const std::string& name, bool complete) {
+    fs::create_directories(parent / name);
+    std::ofstream(parent / name / "report.txt") << name;
+    if (complete) std::ofstream(parent / name / kManifestName) << "covis test: a complete run; its files:\nreport.txt\n";
+  };
+  stage("out.partial-" + ended, false);        // killed mid-run: removed
+  stage("out.partial-" + ended + "-2", false);  // the same, a second staging name
+  stage("out.partial-" + ended + "-c", false);  // not a name covis makes: kept
+  stage("out.partial-1", false);                // its process (init) still runs: kept
+  stage("out.partial-" + ended + "-4", true);    // a complete run Commit could not put in place: kept
+  stage("other.partial-" + ended, false);       // another output's: kept
+  std::ofstream(parent / ("out.partial-" + ended + "-3")) << "a file, not a folder: kept";
+  CompleteRun(parent / "out", false, {{"report.txt", "new"}});
+  EXPECT_EQ(test::Names(parent),
+            (std::set<std::string>{"out", "out.partial-" + ended + "-c", "out.partial-1", "out.partial-" + ended + "-4",
+                                   "other.partial-" + ended, "out.partial-" + ended + "-3"}));
+  EXPECT_EQ(test::ReadFile(parent / "out" / "report.txt"), "new");
   fs::remove_all(parent);
 }
 

@@ -531,7 +531,12 @@ TEST(UioPlatformDeathTest, BoardSigbusOutsideARegisterAccessStillEndsTheProcess)
         p[1] = 1;
         std::exit(0);
       },
+#if defined(__SANITIZE_ADDRESS__)
+      // AddressSanitizer's handler was there first: it reports the SIGBUS and exits, as it does without ours.
+      testing::ExitedWithCode(1), "AddressSanitizer: BUS");
+#else
       testing::KilledBySignal(SIGBUS), "");
+#endif
 }
 
 // A Vitis export of fast_accel has the hand RTL's register map without ID, VERSION and MAX_WIDTH (those words

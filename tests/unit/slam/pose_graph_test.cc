@@ -138,7 +138,9 @@ TEST(PoseGraph, ResidualIsZeroForConsistentPosesAndOptionsAreChecked) {
   for (const auto& t : truth) g.AddNode(t);
   g.edges.push_back(Edge(truth, 2, 5, EdgeKind::kKeyframe, Vector6d::Zero(), 0.01, 0.01));
   EXPECT_LT(EdgeResidual(g, g.edges[0]).norm(), 1e-12);
-  g.edges.push_back(Edge(truth, 2, 9, EdgeKind::kKeyframe, Vector6d::Zero(), 0.01, 0.01));
+  PoseGraphEdge dangling = g.edges[0];  // to a node the graph does not have
+  dangling.to = 9;
+  g.edges.push_back(dangling);
   EXPECT_THROW(OptimisePoseGraph(&g, PoseGraphOptions{}), InputError);
   PoseGraphOptions bad;
   bad.prune_rounds = 0;

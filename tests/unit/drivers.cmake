@@ -37,7 +37,10 @@ if(COVIS_TCLSH)
 endif()
 add_test(NAME deploy_dry_run COMMAND ${PROJECT_SOURCE_DIR}/scripts/deploy --board root@zynq.example --dry-run)
 set_tests_properties(deploy_dry_run PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION
-  "env PKG_CONFIG_PATH= PKG_CONFIG_LIBDIR=/usr/lib/arm-linux-gnueabihf/pkgconfig[^\n]* cmake -S .*arm-linux-gnueabihf-g\\+\\+.*dtc -@.*scp .*covis root@zynq.example:/opt/covis/covis.*root@zynq.example:/lib/firmware/covis_pl.bit.bin.*rmdir /sys/kernel/config/device-tree/overlays/covis.*modprobe uio_pdrv_genirq of_id=generic-uio.*modprobe u-dma-buf.*mkdir /sys/kernel/config/device-tree/overlays/covis && cat /lib/firmware/covis-pl.dtbo > /sys/kernel/config/device-tree/overlays/covis/dtbo.*covis info --accel board")
+  "scripts/cross armhf.*scripts/bundle.py --binary [^\n]*/sw/cli/covis [^\n]*--bitstream [^\n]*covis_pl.bit.bin.*scp -rq [^\n]*root@zynq.example:/opt/covis.new/.*install.sh /.*root@zynq.example /opt/covis/covis-pl-load.*covis info --accel board")
+add_test(NAME deploy_bundle_dry_run COMMAND ${PROJECT_SOURCE_DIR}/scripts/deploy --bundle ${CMAKE_CURRENT_BINARY_DIR}/bundle --dry-run)
+set_tests_properties(deploy_bundle_dry_run PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION
+  "scripts/cross armhf.*scripts/bundle.py [^\n]*--out [^\n]*/bundle" FAIL_REGULAR_EXPRESSION "ssh|scp")
 add_test(NAME deploy_needs_board COMMAND ${PROJECT_SOURCE_DIR}/scripts/deploy --dry-run)
 set_tests_properties(deploy_needs_board PROPERTIES LABELS unit WILL_FAIL TRUE)
 
@@ -68,3 +71,9 @@ add_test(NAME covis_info_board_absent COMMAND covis info --accel board --uio-roo
 set_tests_properties(covis_info_board_absent PROPERTIES LABELS unit WILL_FAIL TRUE)
 add_test(NAME covis_info_help COMMAND covis info --help)
 set_tests_properties(covis_info_help PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "--accel auto\\|board\\|sim\\|off")
+
+# The board bundle on an emulated Cortex-A9 Debian system (qemu-system-arm, vexpress-a9): it cross-builds, makes
+# the bundle, boots, runs covis info, sfm and recognize inside and compares them with this build's covis.
+add_test(NAME board_emulated COMMAND ${PROJECT_SOURCE_DIR}/scripts/board-emulated)
+set_tests_properties(board_emulated PROPERTIES LABELS slow TIMEOUT 10800 RUN_SERIAL TRUE
+  ENVIRONMENT "COVIS_HOST_BUILD_DIR=${CMAKE_BINARY_DIR};COVIS_DATA_DIR=${COVIS_DATA_DIR};COVIS_EMU_DIR=${CMAKE_CURRENT_BINARY_DIR}/board-emulated")

@@ -466,35 +466,59 @@ size_t LineMatching(const std::string& out, const std::string& pattern) {
   return std::string::npos;
 }
 
-TEST(BoardDeploy, DeployCrossBuildGivesPkgConfigTheArmhfPathsInTheEnvironment) {
+TEST(BoardDeploy, DeployCrossBuildsWithTheArmhfToolchainAndBundlesTheBinary) {
   const std::string out = DeployDryRun();
+  const size_t cross = LineMatching(out, R"(^\+ env COVIS_BUILD_DIR=\S+ \S*scripts/cross armhf$)");
+  const size_t bundle = LineMatching(out, R"(^\+ python3 \S*scripts/bundle\.py --binary \S*/sw/cli/covis .*--overlay \S*covis-pl\.dtso .*--pl-load \S*covis-pl-load .*--bitstream \S*covis_pl\.bit\.bin)");
+  ASSERT_NE(cross, std::string::npos) << out;
+  ASSERT_NE(bundle, std::string::npos) << out;
+  EXPECT_LT(cross, bundle);
   // pkg-config reads PKG_CONFIG_LIBDIR from its environment only; as a CMake -D it is ignored and the host's .pc
-  // files (x86-64 -L paths) end up in the armhf link.
-  EXPECT_EQ(out.find("-DPKG_CONFIG_LIBDIR"), std::string::npos) << out;
-  EXPECT_NE(LineMatching(out, R"(^\+ env .*PKG_CONFIG_LIBDIR=/usr/lib/arm-linux-gnueabihf/pkgconfig.* cmake -S )"), std::string::npos) << out;
-  EXPECT_NE(LineMatching(out, R"(^\+ env .*PKG_CONFIG_LIBDIR=/usr/lib/arm-linux-gnueabihf/pkgconfig.* cmake --build )"), std::string::npos) << out;
-  EXPECT_NE(LineMatching(out, R"(^\+ env .*PKG_CONFIG_PATH= )"), std::string::npos) << out;
+  // files (x86-64 -L paths) end up in the armhf link. The toolchain file sets the environment.
+  const std::string toolchain = ReadText(SourceDir() / "cmake" / "toolchains" / "armhf.cmake");
+  EXPECT_NE(toolchain.find("set(ENV{PKG_CONFIG_LIBDIR} \"${COVIS_ARMHF_SYSROOT}/usr/lib/arm-linux-gnueabihf/pkgconfig"),
+            std::string::npos);
+  EXPECT_EQ(toolchain.find("-DPKG_CONFIG_LIBDIR"), std::string::npos);
 }
 
-TEST(BoardDeploy, DeployReappliesTheOverlayWithItsDriversLoaded) {
+TEST(BoardDeploy, DeployInstallsTheBundleThenAppliesTheOverlay) {
   const std::string out = DeployDryRun();
-  const std::string overlay = "/sys/kernel/config/device-tree/overlays/covis";
-  const size_t remove = LineMatching(out, "rmdir " + overlay);
-  const size_t uio = LineMatching(out, R"(modprobe uio_pdrv_genirq of_id=generic-uio)");
-  const size_t udmabuf = LineMatching(out, R"(modprobe u-dma-buf)");
-  const size_t apply = LineMatching(out, "mkdir (-p )?" + overlay);
+  const size_t copy = LineMatching(out, R"(^\+ scp -rq \S*bundle/\. root@zynq\.example:/opt/covis\.new/$)");
+  const size_t install = LineMatching(out, R"(^\+ ssh root@zynq\.example sh /opt/covis\.new/install\.sh /)");
+  const size_t load = LineMatching(out, R"(^\+ ssh root@zynq\.example /opt/covis/covis-pl-load$)");
   const size_t check = LineMatching(out, "covis info --accel board");
-  ASSERT_NE(remove, std::string::npos) << "an overlay already applied must be removed first\n" << out;
-  ASSERT_NE(uio, std::string::npos) << out;
-  ASSERT_NE(udmabuf, std::string::npos) << out;
-  ASSERT_NE(apply, std::string::npos) << out;
+  ASSERT_NE(copy, std::string::npos) << out;
+  ASSERT_NE(install, std::string::npos) << out;
+  ASSERT_NE(load, std::string::npos) << out;
   ASSERT_NE(check, std::string::npos) << out;
+  EXPECT_LT(copy, install);
+  EXPECT_LT(install, load);
+  EXPECT_LT(load, check);
+}
+
+TEST(BoardDeploy, PlLoadReappliesTheOverlayWithItsDriversLoaded) {
+  const std::string script = ReadText(SourceDir() / "hw" / "top" / "deploy" / "covis-pl-load");
+  const std::string overlay = "/sys/kernel/config/device-tree/overlays/covis";
+  const size_t remove = LineMatching(script, R"(rmdir "\$overlay")");
+  const size_t uio = LineMatching(script, R"(^modprobe uio_pdrv_genirq of_id=generic-uio)");
+  const size_t udmabuf = LineMatching(script, R"(^modprobe u-dma-buf)");
+  const size_t apply = LineMatching(script, R"(^mkdir "\$overlay")");
+  const size_t dtbo = LineMatching(script, R"(cat /lib/firmware/covis-pl\.dtbo > "\$overlay/dtbo")");
+  ASSERT_NE(script.find("overlay=" + overlay), std::string::npos) << script;
+  ASSERT_NE(remove, std::string::npos) << "an overlay already applied must be removed first\n" << script;
+  ASSERT_NE(uio, std::string::npos) << script;
+  ASSERT_NE(udmabuf, std::string::npos) << script;
+  ASSERT_NE(apply, std::string::npos) << script;
+  ASSERT_NE(dtbo, std::string::npos) << script;
   EXPECT_LT(remove, apply);
   EXPECT_LT(uio, apply);
   EXPECT_LT(udmabuf, apply);
-  EXPECT_LT(apply, check);
-  // The region loads the bitstream under the name the overlay asks for, whatever --bitstream was called.
-  EXPECT_NE(LineMatching(out, R"(^\+ scp .* root@zynq\.example:/lib/firmware/covis_pl\.bit\.bin)"), std::string::npos) << out;
+  EXPECT_LT(apply, dtbo);
+  // The region loads the bitstream under the name the overlay asks for, whatever --bitstream was called: the
+  // bundle stores it as firmware/covis_pl.bit.bin and install.sh copies that name into /lib/firmware.
+  const std::string bundle = ReadText(SourceDir() / "scripts" / "bundle.py");
+  EXPECT_NE(bundle.find(R"(os.path.join(staging, "firmware", "covis_pl.bit.bin"))"), std::string::npos);
+  EXPECT_NE(bundle.find(R"(cp "$here/firmware/covis_pl.bit.bin" "$root/lib/firmware/")"), std::string::npos);
 }
 
 }  // namespace

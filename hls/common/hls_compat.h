@@ -3,8 +3,10 @@
 // C++ C-simulation here. Under Vitis HLS (__SYNTHESIS__, or COVIS_USE_VENDOR_HLS_HEADERS for a vendor C-sim)
 // the vendor headers are used instead and this shim is not compiled.
 //
-// Limits of the shim: ap_uint/ap_int up to 64 bits, wrap-around arithmetic only (no ap_fixed, no saturation
-// modes); wider words are built from arrays of ap_uint<64>.
+// The shim offers only members ap_int.h / ap_axi_sdata.h / hls_stream.h have, so a kernel that compiles here
+// compiles under Vitis (hls_compat_test holds the ones the shim once had and the vendor has not). Limits:
+// ap_uint/ap_int up to 64 bits, wrap-around arithmetic only (no ap_fixed, no saturation modes); wider words are
+// built from arrays of ap_uint<64>.
 
 #if defined(__SYNTHESIS__) || defined(COVIS_USE_VENDOR_HLS_HEADERS)
 #include <ap_axi_sdata.h>
@@ -20,52 +22,79 @@
 #include <type_traits>
 
 template <int W>
+class ap_uint;
+
+// What ap_int.h's ap_range_ref / ap_bit_ref do for the kernels: a range or bit of a word, read as a value and
+// written by assignment (`x.range(63, 32) = v`, `x(7, 0) = p`, `x[3] = b`).
+template <int W>
+class ap_range_ref {
+ public:
+  constexpr ap_range_ref(ap_uint<W>& word, int hi, int lo) : word_(word), hi_(hi), lo_(lo) {}
+  constexpr operator uint64_t() const { return word_.range_value(hi_, lo_); }
+  constexpr uint64_t to_uint64() const { return word_.range_value(hi_, lo_); }
+  constexpr ap_range_ref& operator=(uint64_t value) {
+    word_.assign_range(hi_, lo_, value);
+    return *this;
+  }
+  constexpr ap_range_ref& operator=(const ap_range_ref& other) { return *this = static_cast<uint64_t>(other); }
+
+ private:
+  ap_uint<W>& word_;
+  int hi_, lo_;
+};
+
+template <int W>
 class ap_uint {
   static_assert(W >= 1 && W <= 64, "the C-sim shim supports ap_uint<1..64>");
 
  public:
   using storage = uint64_t;
-  static constexpr storage kMask = W == 64 ? ~storage{0} : ((storage{1} << W) - 1);
 
   constexpr ap_uint() = default;
   template <typename T, typename = std::enable_if_t<std::is_integral_v<T>>>
-  constexpr ap_uint(T v) : v_(static_cast<storage>(v) & kMask) {}
+  constexpr ap_uint(T v) : v_(static_cast<storage>(v) & kValueMask) {}
   template <int W2>
-  constexpr ap_uint(const ap_uint<W2>& o) : v_(o.to_uint64() & kMask) {}
+  constexpr ap_uint(const ap_uint<W2>& o) : v_(o.to_uint64() & kValueMask) {}
+  template <int W2>
+  constexpr ap_uint(const ap_range_ref<W2>& r) : v_(r.to_uint64() & kValueMask) {}
 
   constexpr operator storage() const { return v_; }
   constexpr storage to_uint64() const { return v_; }
   constexpr unsigned to_uint() const { return static_cast<unsigned>(v_); }
   constexpr int to_int() const { return static_cast<int>(v_); }
 
-  // Bit select and range select (hi >= lo), read-only in the shim; use set_range()/set_bit() to write.
+  // Bit select and range select (hi >= lo), as ap_int.h names them.
   constexpr bool operator[](int bit) const { return (v_ >> bit) & 1u; }
-  constexpr storage range(int hi, int lo) const {
-    const int n = hi - lo + 1;
-    const storage mask = n >= 64 ? ~storage{0} : ((storage{1} << n) - 1);
-    return (v_ >> lo) & mask;
-  }
-  constexpr void set_range(int hi, int lo, storage value) {
-    const int n = hi - lo + 1;
-    const storage mask = (n >= 64 ? ~storage{0} : ((storage{1} << n) - 1)) << lo;
-    v_ = ((v_ & ~mask) | ((value << lo) & mask)) & kMask;
-  }
-  constexpr void set_bit(int bit, bool value) { set_range(bit, bit, value ? 1 : 0); }
+  constexpr ap_range_ref<W> operator[](int bit) { return ap_range_ref<W>(*this, bit, bit); }
+  constexpr storage range(int hi, int lo) const { return Extract(v_, hi, lo); }
+  constexpr ap_range_ref<W> range(int hi, int lo) { return ap_range_ref<W>(*this, hi, lo); }
+  constexpr storage operator()(int hi, int lo) const { return Extract(v_, hi, lo); }
+  constexpr ap_range_ref<W> operator()(int hi, int lo) { return ap_range_ref<W>(*this, hi, lo); }
 
   template <typename T>
-  constexpr ap_uint& operator+=(T o) { v_ = (v_ + static_cast<storage>(o)) & kMask; return *this; }
+  constexpr ap_uint& operator+=(T o) { v_ = (v_ + static_cast<storage>(o)) & kValueMask; return *this; }
   template <typename T>
-  constexpr ap_uint& operator-=(T o) { v_ = (v_ - static_cast<storage>(o)) & kMask; return *this; }
+  constexpr ap_uint& operator-=(T o) { v_ = (v_ - static_cast<storage>(o)) & kValueMask; return *this; }
   template <typename T>
-  constexpr ap_uint& operator|=(T o) { v_ = (v_ | static_cast<storage>(o)) & kMask; return *this; }
+  constexpr ap_uint& operator|=(T o) { v_ = (v_ | static_cast<storage>(o)) & kValueMask; return *this; }
   template <typename T>
-  constexpr ap_uint& operator&=(T o) { v_ = (v_ & static_cast<storage>(o)) & kMask; return *this; }
+  constexpr ap_uint& operator&=(T o) { v_ = (v_ & static_cast<storage>(o)) & kValueMask; return *this; }
   template <typename T>
-  constexpr ap_uint& operator^=(T o) { v_ = (v_ ^ static_cast<storage>(o)) & kMask; return *this; }
-  constexpr ap_uint& operator++() { v_ = (v_ + 1) & kMask; return *this; }
+  constexpr ap_uint& operator^=(T o) { v_ = (v_ ^ static_cast<storage>(o)) & kValueMask; return *this; }
+  constexpr ap_uint& operator++() { v_ = (v_ + 1) & kValueMask; return *this; }
   constexpr ap_uint operator++(int) { ap_uint old = *this; ++*this; return old; }
 
  private:
+  friend class ap_range_ref<W>;
+  constexpr storage range_value(int hi, int lo) const { return Extract(v_, hi, lo); }
+  constexpr void assign_range(int hi, int lo, storage value) {
+    const storage mask = Ones(hi - lo + 1) << lo;
+    v_ = ((v_ & ~mask) | ((value << lo) & mask)) & kValueMask;
+  }
+  static constexpr storage Ones(int n) { return n >= 64 ? ~storage{0} : ((storage{1} << n) - 1); }
+  static constexpr storage Extract(storage v, int hi, int lo) { return (v >> lo) & Ones(hi - lo + 1); }
+  // Not part of ap_int.h's interface: a kernel that needs the all-ones value writes it (e.g. `ap_uint<W>(-1)`).
+  static constexpr storage kValueMask = Ones(W);
   storage v_ = 0;
 };
 
@@ -94,12 +123,14 @@ class ap_int {
   int64_t v_ = 0;
 };
 
-// AXI4-Stream beat with side channels, as in ap_axi_sdata.h.
+// AXI4-Stream beat with side channels, as in ap_axi_sdata.h. The vendor's struct leaves keep and strb as a kernel
+// sets them (uninitialised otherwise); here they start at 0, so a top that does not set them all ones, as the RTL
+// drives them and an S2MM DMA needs them, is caught by the C-sim's readers (sim/*_csim.cc check every beat).
 template <int D, int U, int TI, int TD>
 struct ap_axiu {
   ap_uint<D> data;
-  ap_uint<(D + 7) / 8> keep = ap_uint<(D + 7) / 8>::kMask;
-  ap_uint<(D + 7) / 8> strb = ap_uint<(D + 7) / 8>::kMask;
+  ap_uint<(D + 7) / 8> keep = 0;
+  ap_uint<(D + 7) / 8> strb = 0;
   ap_uint<(U > 0 ? U : 1)> user;
   ap_uint<1> last;
   ap_uint<(TI > 0 ? TI : 1)> id;

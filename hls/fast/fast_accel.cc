@@ -21,6 +21,8 @@ void WriteRecord(hls::stream<FastCornerBeat>& out, ap_uint<32> data, bool last) 
 #pragma HLS INLINE
   FastCornerBeat beat;
   beat.data = data;
+  beat.keep = -1;  // every byte valid, as the RTL drives it (an S2MM DMA drops bytes whose TKEEP is low)
+  beat.strb = -1;
   beat.user = 0;
   beat.last = last ? 1 : 0;
   out.write(beat);

@@ -173,7 +173,7 @@ init:
 #pragma HLS UNROLL
     for (int j = 0; j < kMatchMaxK; ++j) {
 #pragma HLS UNROLL
-      best_d[l][j] = MatchDist(MatchDist::kMask);
+      best_d[l][j] = MatchDist(kMatchDistEmpty);
       best_i[l][j] = 0;
     }
   }
@@ -242,13 +242,15 @@ emit:
 #pragma HLS LOOP_TRIPCOUNT min = 1 max = 104
     MatchBeat beat;
     const MatchDist dist = best_d[out_lane][rank];
-    if (static_cast<uint64_t>(dist) == MatchDist::kMask) {
+    if (static_cast<uint64_t>(dist) == kMatchDistEmpty) {
       beat.data = ap_uint<64>((static_cast<uint64_t>(covis::regs::match::kNoNeighbourBeat) << 32) |
                               covis::regs::match::kNoNeighbourBeat);
     } else {
       const uint64_t index = static_cast<uint32_t>(train_base + static_cast<unsigned>(best_i[out_lane][rank]));
       beat.data = ap_uint<64>((static_cast<uint64_t>(dist) << 32) | index);
     }
+    beat.keep = -1;  // every byte valid, as the RTL drives it (an S2MM DMA drops bytes whose TKEEP is low)
+    beat.strb = -1;
     beat.user = rank == 0 ? 1 : 0;
     beat.last = final_batch && o + 1 == nb * kk ? 1 : 0;
     knn.write(beat);

@@ -45,5 +45,7 @@ constexpr unsigned kMatchFlagKeepTrain = covis::regs::match::kFlagsKeepTrain;
 // Distance register width: < 2^25 for 352 bytes of squared differences; all ones marks "no neighbour".
 constexpr int kMatchDistBits = 26;
 typedef ap_uint<kMatchDistBits> MatchDist;
+// The largest distance a MatchDist holds: the distance of a neighbour slot nothing has filled yet.
+constexpr uint64_t kMatchDistEmpty = (uint64_t{1} << kMatchDistBits) - 1;
 typedef ap_uint<16> MatchIdx;
 typedef ap_uint<25> MatchNorm;  // |v|^2 of a row of at most 352 bytes

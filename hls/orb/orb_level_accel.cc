@@ -228,7 +228,7 @@ corners:
         if ((found & 1u) == 0) {
           pair = token.record.to_uint64();
         } else {
-          pair.set_range(63, 32, token.record.to_uint64());
+          pair.range(63, 32) = token.record.to_uint64();
           corners[found >> 1] = pair;
         }
       }
@@ -250,7 +250,7 @@ rows:
 #pragma HLS PIPELINE II = 1
 #pragma HLS LOOP_TRIPCOUNT min = 8 max = 2048
       const Pixel p = i < w ? in.read() : Pixel(0);
-      word.set_range(8 * (i & 7u) + 7, 8 * (i & 7u), p.to_uint64());
+      word.range(8 * (i & 7u) + 7, 8 * (i & 7u)) = p.to_uint64();
       if ((i & 7u) == 7) dst[y * stride_words + (i >> 3)] = word;
     }
   }

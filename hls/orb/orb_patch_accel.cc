@@ -191,7 +191,7 @@ tests:
     const unsigned b1 = ob + kBriefR + dx1, b2 = ob + kBriefR + dx2;
     const Pixel p1 = WordByte(patch[kBriefR + dy1][b1 >> 3], b1 & 7u);
     const Pixel p2 = WordByte(patch[kBriefR + dy2][b2 >> 3], b2 & 7u);
-    desc[i >> 6].set_bit(i & 63u, p1 < p2);  // bit j of byte k = test 8k + j: little-endian bit i of the 256
+    desc[i >> 6][i & 63u] = p1 < p2;  // bit j of byte k = test 8k + j: little-endian bit i of the 256
   }
   record[0] = ap_uint<64>(static_cast<unsigned long long>(static_cast<unsigned>(m10)) |
                           (static_cast<unsigned long long>(static_cast<unsigned>(m01)) << 32));

@@ -1,5 +1,7 @@
 #include "sim/fast/fast_csim.h"
 
+#include <stdexcept>
+
 #include "hls/fast/fast_accel.h"
 #include "sim/fast/fast_frame.h"
 
@@ -27,6 +29,9 @@ FastAccelResult RunFastAccelCsimRaw(const std::vector<drivers::FastPixel>& beats
   drivers::FastCornerDecoder decoder;
   while (!out.empty()) {
     const FastCornerBeat beat = out.read();
+    if (beat.keep != 0xFu || beat.strb != 0xFu) {
+      throw std::logic_error("fast_accel C-sim: a corner beat with TKEEP/TSTRB not all ones (the RTL drives all ones)");
+    }
     decoder.Push(beat.data.to_uint(), beat.last != 0);
   }
   result.corners = decoder.corners();

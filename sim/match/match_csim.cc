@@ -28,6 +28,9 @@ CsimRaw RunMatchCsimRaw(uint32_t n_train, uint32_t n_query, uint32_t k, uint32_t
   raw.left_in_src = in.size();
   while (!out.empty()) {
     const MatchBeat beat = out.read();
+    if (beat.keep != 0xFFu || beat.strb != 0xFFu) {
+      throw std::logic_error("match_accel C-sim: a result beat with TKEEP/TSTRB not all ones (the RTL drives all ones)");
+    }
     raw.out.push_back(beat.data.to_uint64());
     raw.out_last.push_back(beat.last != 0);
     raw.out_user.push_back(beat.user != 0);

@@ -50,7 +50,18 @@ void CheckFileStorageText(const std::filesystem::path& path, const std::string& 
   std::ifstream in(path, std::ios::binary);
   std::string line;
   std::uintmax_t offset = 0;
+  // XML state: the text is XML when it starts with '<' (OpenCV's test, after white space); inside a tag, after an
+  // attribute's '=', inside a quoted value.
+  bool xml = false, decided = false, in_tag = false, awaiting_value = false;
+  char quote = 0;
   for (int number = 1; std::getline(in, line); ++number) {
+    if (!decided) {
+      const size_t first = line.find_first_not_of(" \t\r");
+      if (first != std::string::npos) {
+        decided = true;
+        xml = line[first] == '<';
+      }
+    }
     if (const size_t nul = line.find('\0'); nul != std::string::npos) {
       throw InputError(what + " holds a NUL byte at offset " + std::to_string(offset + nul) +
                        "; it is not YAML, XML or JSON text");
@@ -71,8 +82,30 @@ void CheckFileStorageText(const std::filesystem::path& path, const std::string& 
         (line.rfind("---", 0) != 0 || line.find_first_not_of(" \t\r", 3) != std::string::npos)) {
       throw InputError(what + ":" + std::to_string(number) + ": a line starting with '--' that is not the document marker '---'");
     }
+    // OpenCV's XML parser dereferences a null pointer when an attribute's '=' is followed by nothing but white
+    // space up to the end of the file (found by fuzzing). XML requires a quoted value after it: checked inside
+    // tags, where attributes are, across lines.
+    for (size_t i = 0; i < line.size(); ++i) {
+      const char c = line[i];
+      if (awaiting_value) {
+        if (c == ' ' || c == '\t' || c == '\r') continue;
+        if (c != '"' && c != '\'') {
+          throw InputError(what + ":" + std::to_string(number) + ": an XML attribute whose value is not quoted");
+        }
+        awaiting_value = false;
+        quote = c;
+      } else if (quote != 0) {
+        if (c == quote) quote = 0;
+      } else if (in_tag) {
+        if (c == '>') in_tag = false;
+        if (c == '=') awaiting_value = true;
+      } else if (c == '<' && xml) {
+        in_tag = true;
+      }
+    }
     offset += line.size() + 1;
   }
+  if (awaiting_value) throw InputError(what + ": an XML attribute without a value at the end of the file");
 }
 
 }  // namespace covis

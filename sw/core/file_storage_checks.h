@@ -14,9 +14,10 @@ namespace covis {
 // passes (the caller decides whether it is needed).
 void CheckMatrixNode(const cv::FileNode& node, const std::string& what);
 
-// Throws InputError naming `what` when a FileStorage text file (any but .gz) holds a NUL byte or a line that starts
-// with the YAML document marker "---" and goes on with text: no YAML, XML or JSON file covis reads has either, and
-// OpenCV 4.6's YAML parser never returns on some files with them.
+// Throws InputError naming `what` when a FileStorage text file (any but .gz) holds a NUL byte, a control character
+// or a byte past ASCII, a line that starts with "--" and is not the YAML document marker, or (XML) an attribute
+// whose value is not quoted: no YAML, XML or JSON file covis reads has these, and OpenCV 4.6's parsers never
+// return on some of them (YAML) or crash (XML, an '=' with nothing after it).
 void CheckFileStorageText(const std::filesystem::path& path, const std::string& what);
 
 }  // namespace covis

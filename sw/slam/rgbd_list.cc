@@ -115,8 +115,13 @@ void CheckFiles(const fs::path& root, std::vector<RgbdEntry>* entries) {
     e.color = root / e.color;
     e.depth = root / e.depth;
     for (const fs::path* p : {&e.color, &e.depth}) {
-      if (!fs::is_regular_file(*p)) {
-        throw InputError(e.origin + ": " + (p == &e.color ? "colour" : "depth") + " image " + p->string() + " does not exist");
+      // The error_code form: a name the file system refuses (too long, say) is the list's fault, not a crash.
+      std::error_code ec;
+      if (!fs::is_regular_file(*p, ec)) {
+        const std::string kind = p == &e.color ? "colour" : "depth";
+        const bool absent = !ec || ec == std::errc::no_such_file_or_directory || ec == std::errc::not_a_directory;
+        throw InputError(e.origin + ": " + kind + " image " + p->string() +
+                         (absent ? " does not exist" : " cannot be looked up: " + ec.message()));
       }
     }
   }

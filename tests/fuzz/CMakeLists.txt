@@ -30,12 +30,15 @@ function(covis_add_fuzz_target name)
   set(run $<TARGET_FILE:${target}> -rss_limit_mb=2048 -timeout=10 -max_len=16384 -print_final_stats=1
           -artifact_prefix=${_fuzz_dir}/artifacts/${name}- ${_fuzz_dir}/corpus/${name} ${_fuzz_dir}/seeds/${name})
   # The smoke run is reproducible: a fixed seed, from the seeds alone into an emptied corpus of its own, so that the
-  # default suite checks the same inputs on every machine (a fast one gets further along the same sequence).
+  # default suite checks the same inputs on every machine (a fast one gets further along the same sequence). The
+  # seeds go in as a list sorted by name (-seed_inputs): read from their folder, their order would be the file
+  # system's, which differs between machines (libFuzzer's sort by size keeps it among seeds of one size).
   set(smoke_corpus ${_fuzz_dir}/smoke-corpus/${name})
   add_test(NAME fuzz_smoke_${name}
-           COMMAND sh -c "rm -rf \"$1\" && mkdir -p \"$1\" && shift && exec \"$@\"" fuzz_smoke ${smoke_corpus}
+           COMMAND sh -c [=[corpus=$1 seeds=$2; shift 2; rm -rf "$corpus" && mkdir -p "$corpus" && find "$seeds" -type f | LC_ALL=C sort | paste -sd, - > "$corpus.seeds" && exec "$@" "-seed_inputs=@$corpus.seeds" "$corpus"]=]
+                   fuzz_smoke ${smoke_corpus} ${_fuzz_dir}/seeds/${name}
                    $<TARGET_FILE:${target}> -seed=1 -rss_limit_mb=2048 -timeout=10 -max_len=16384 -print_final_stats=1
-                   -artifact_prefix=${_fuzz_dir}/artifacts/${name}- ${smoke_corpus} ${_fuzz_dir}/seeds/${name}
+                   -artifact_prefix=${_fuzz_dir}/artifacts/${name}-
                    -runs=${COVIS_FUZZ_SMOKE_RUNS} -max_total_time=${COVIS_FUZZ_SMOKE_SECONDS})
   math(EXPR smoke_timeout "${COVIS_FUZZ_SMOKE_SECONDS} * 3 + 60")
   set_tests_properties(fuzz_smoke_${name} PROPERTIES LABELS "unit;fuzz" TIMEOUT ${smoke_timeout}

@@ -57,6 +57,18 @@ TEST(FileStorageChecks, TextWithANulByteIsRefused) {
   EXPECT_THROW(CheckFileStorageText(dir / "high.yml", "high.yml"), InputError);
   std::ofstream(dir / "tabs.yml") << "%YAML:1.0\r\n---\r\na:\t1\r\n";
   EXPECT_NO_THROW(CheckFileStorageText(dir / "tabs.yml", "tabs.yml"));
+  // OpenCV's XML parser crashed (null pointer) on an attribute's '=' with only white space after it up to the end
+  // of the file (fuzz_calibration, smoke run with the seeds in name order); XML wants a quoted value there.
+  for (const char* text : {"<?xml versionP=", "<?xml a= \n", "<?xml version=\"1.0\"?>\n<opencv_storage>\n<x a=",
+                           "<?xml version=\"1.0\"?>\n<opencv_storage>\n<x a=1>"}) {
+    std::ofstream(dir / "attr.xml") << text;
+    EXPECT_THROW(CheckFileStorageText(dir / "attr.xml", "attr.xml"), InputError) << text;
+  }
+  std::ofstream(dir / "attr.xml") << "<?xml version=\"1.0\"?>\n<opencv_storage>\n<K type_id = 'opencv-matrix'>\n"
+                                     "<rows>1</rows><note>a=b</note></K>\n</opencv_storage>\n";
+  EXPECT_NO_THROW(CheckFileStorageText(dir / "attr.xml", "attr.xml"));
+  std::ofstream(dir / "equals.yml") << "%YAML:1.0\nname: \"<a b=\"\n";  // not XML: '<' and '=' are text there
+  EXPECT_NO_THROW(CheckFileStorageText(dir / "equals.yml", "equals.yml"));
   std::ofstream(dir / "packed.yml.gz", std::ios::binary) << std::string("\x1f\x8b\0\0", 4);
   EXPECT_NO_THROW(CheckFileStorageText(dir / "packed.yml.gz", "gz"));  // compressed: FileStorage inflates it first
   std::filesystem::remove_all(dir);

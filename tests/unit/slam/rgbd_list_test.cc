@@ -83,6 +83,15 @@ TEST(RgbdList, NamesTheLineOfAMissingFileAndRefusesBadLists) {
     EXPECT_NE(std::string(e.what()).find("associations.txt:2: depth image"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("does not exist"), std::string::npos) << e.what();
   }
+  // A name the file system refuses (longer than NAME_MAX) is the list's error too, not an escaped filesystem_error
+  // (fuzz_frame_lists).
+  WriteText(d / "associations.txt", "1.0 rgb/" + std::string(300, 'x') + ".png 1.0 depth/a.png\n");
+  try {
+    ReadRgbdList(d);
+    FAIL() << "a 300-character name was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("associations.txt:1: colour image"), std::string::npos) << e.what();
+  }
   WriteText(d / "associations.txt", "2.0 rgb/a.png 2.0 depth/a.png\n1.0 rgb/a.png 1.0 depth/a.png\n");
   EXPECT_THROW(ReadRgbdList(d), InputError);  // stamps go backwards
   WriteText(d / "associations.txt", "1.0 rgb/a.png\n");
